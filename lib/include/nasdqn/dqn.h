@@ -1,0 +1,70 @@
+// The Double-DQN learner (paper, sections 2.2.3 and 2.3.1).
+//
+// One update: sample a minibatch uniformly (with replacement) from the replay
+// ring, compute y = r + gamma * Q_target(s', argmax_a Q_online(s', a)) (y = r
+// for terminal transitions), take the Huber gradient -clip(y - Q, -d, d)
+// averaged over the batch, backpropagate, clip every gradient element to
+// [-C, C] and take a plain SGD step.
+#pragma once
+
+#include <cstdint>
+
+#include "nasdqn/arch.h"
+#include "nasdqn/mlp.h"
+#include "nasdqn/replay.h"
+#include "nasdqn/rng.h"
+#include "nasdqn/status.h"
+
+namespace nasdqn {
+
+// Every learner hyperparameter with the paper's / issue's default.
+struct DqnConfig {
+  float gamma = 0.99f;                  // discount, [0, 1]
+  std::uint32_t batch_size = 64;        // N, 1..4096
+  std::uint32_t replay_capacity = 50000;  // transitions, 1..2^24
+  std::uint32_t learning_starts = 1000; // updates begin once D holds this many
+  std::uint32_t target_sync_steps = 500;  // w- <- w every this many env steps
+  float learning_rate = 1e-3f;          // alpha, > 0
+  float grad_clip = 1.0f;               // C, element-wise, > 0
+  float huber_delta = 1.0f;             // delta of the Huber loss, > 0
+  float epsilon_start = 1.0f;           // epsilon-greedy, per episode:
+  float epsilon_decay = 0.995f;         //   eps <- max(eps_min, eps * decay)
+  float epsilon_min = 0.01f;            //   after every episode
+  // The paper treats the end of the horizon as terminal (y = r on the last
+  // step). true bootstraps through the time limit instead (Gymnasium's
+  // truncation convention).
+  bool bootstrap_on_time_limit = false;
+};
+
+Status dqn_validate(const DqnConfig& config);
+
+// Scratch memory of one update, carved from the trainer's arena. Every
+// buffer is sized for the largest network the trainer may build.
+struct DqnWorkspace {
+  float* states = nullptr;        // batch * 3
+  float* next_states = nullptr;   // batch * 3
+  float* rewards = nullptr;       // batch
+  std::uint8_t* actions = nullptr;// batch
+  std::uint8_t* dones = nullptr;  // batch
+  float* hidden[kMaxHiddenLayers] = {};  // batch * max_units each
+  float* scratch_a = nullptr;     // batch * max_units
+  float* scratch_b = nullptr;     // batch * max_units
+  float* q = nullptr;             // batch * 3, Q_online(s)
+  float* q_next_online = nullptr; // batch * 3
+  float* q_next_target = nullptr; // batch * 3
+  float* dq = nullptr;            // batch * 3, dJ/dQ
+  float* grads = nullptr;         // max_params
+};
+
+// One minibatch update of `online` (target is read only).
+void dqn_update(const DqnConfig& config, const MlpView& online, const MlpView& target,
+                const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws);
+
+// epsilon-greedy action for one observation: one uniform draw u; u < epsilon
+// explores with a second draw uniform over the 3 actions, otherwise argmax Q.
+// scratch_a/scratch_b hold max_units floats each, q_out 3 floats.
+std::uint32_t dqn_select_action(const MlpView& online, const float* observation,
+                                float epsilon, Rng& explore_rng, float* scratch_a,
+                                float* scratch_b, float* q_out);
+
+}  // namespace nasdqn

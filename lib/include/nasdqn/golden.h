@@ -1,0 +1,49 @@
+// The fixed golden scenario: a short training run of each of the five agent
+// kinds whose every output is hashed from float bit patterns. The tests, the
+// host app's `selftest` and the cross-target checks all run this same code,
+// so one 64-bit value says whether a build computes exactly what the
+// reference build computes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "nasdqn/status.h"
+#include "nasdqn/trainer.h"
+
+namespace nasdqn {
+
+constexpr std::uint32_t kGoldenAgentCount = 5;     // nas, random, small, medium, large
+constexpr std::uint32_t kGoldenEpisodes = 9;
+constexpr std::uint32_t kGoldenMaxDecisions = 9;
+
+// "nas", "random", "small", "medium", "large".
+const char* golden_agent_name(std::uint32_t agent_index);
+
+// The scenario's configuration for one agent: the paper's pendulum and
+// learner with a short horizon (40 steps), batch 8, replay 400, learning
+// from 50 transitions, M = 3 episodes, 9 episodes, seed 3.
+TrainerConfig golden_config(std::uint32_t agent_index);
+
+struct GoldenAgentResult {
+  float returns[kGoldenEpisodes] = {};
+  std::uint16_t arch_per_episode[kGoldenEpisodes] = {};
+  std::uint32_t decisions = 0;
+  std::uint32_t switches = 0;
+  std::uint64_t episodes_hash = 0;   // every EpisodeRecord field
+  std::uint64_t decisions_hash = 0;  // every DecisionRecord field
+  std::uint64_t weights_hash = 0;    // final online then target network
+  std::uint64_t hash = 0;            // the three above combined
+};
+
+// Bytes of storage that golden_run_agent needs for any agent index.
+std::size_t golden_storage_bytes();
+
+// Runs one agent of the scenario in `storage` (64-byte aligned).
+Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
+                        GoldenAgentResult* out);
+
+// The scenario's single hash over the results of all agents in order.
+std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count);
+
+}  // namespace nasdqn

@@ -1,0 +1,51 @@
+// What the trainer reports while it runs, through a caller-supplied sink.
+// Plain fixed-size records: lib/ never formats text or allocates for them.
+#pragma once
+
+#include <cstdint>
+
+#include "nasdqn/arch.h"
+#include "nasdqn/controller.h"
+
+namespace nasdqn {
+
+struct EpisodeRecord {
+  std::uint32_t episode = 0;       // 1-based
+  float episode_return = 0.0f;     // G, sum of rewards in step order
+  std::uint16_t arch_index = 0;    // configuration trained in this episode
+  ArchConfig arch;
+  std::uint32_t steps = 0;         // environment steps in this episode
+  std::uint32_t updates = 0;       // minibatch updates in this episode
+  float epsilon = 0.0f;            // epsilon-greedy value used in this episode
+};
+
+// One architecture update (lines 19-31 of Algorithm 1).
+struct DecisionRecord {
+  std::uint32_t update = 0;          // k, 1-based
+  std::uint32_t episode = 0;         // episode after which it ran
+  std::uint16_t previous_index = 0;  // c_current
+  float interval_score = 0.0f;       // S(c_current) = mean(R_interval)
+  std::uint32_t interval_episodes = 0;
+  bool score_updated = false;        // false for Random-NAS (step skipped)
+  SampleTrace sample;                // eps_k, draws, C_best, z, P, chosen
+  float epsilon_after = 0.0f;        // eps_{k+1}
+  bool switched = false;             // c_new != c_current
+  // Q drift of the transfer over the probe states: |Q_old - Q_new| after
+  // the weight transfer, before any training on the new network.
+  float q_drift_max = 0.0f;
+  float q_drift_mean = 0.0f;
+  std::uint32_t replay_before = 0;   // |D| before pruning
+  std::uint32_t replay_after = 0;    // |D| after pruning
+};
+
+// Callbacks are optional (null = not called). `context` is passed through.
+struct TrainerSink {
+  void* context = nullptr;
+  void (*on_episode)(void* context, const EpisodeRecord& record) = nullptr;
+  void (*on_decision)(void* context, const DecisionRecord& record) = nullptr;
+  // Bracket the build/transfer/prune work of a switch, so a host can time it.
+  void (*on_switch_begin)(void* context) = nullptr;
+  void (*on_switch_end)(void* context) = nullptr;
+};
+
+}  // namespace nasdqn

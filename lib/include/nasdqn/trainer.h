@@ -1,0 +1,144 @@
+// The NAS-DQN trainer: Algorithm 1 of the paper over one caller-owned block
+// of memory.
+//
+// Two phases. trainer_storage_bytes() says how many bytes a configuration
+// needs; trainer_init() validates every value, carves that block into the
+// networks pool, replay ring and scratch buffers, and returns a Status. After
+// that, trainer_step() cannot fail and never allocates: it runs one
+// environment step (with its minibatch update), and at the end of an episode
+// the interval bookkeeping and, every M episodes, the architecture update.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "nasdqn/controller.h"
+#include "nasdqn/dqn.h"
+#include "nasdqn/mlp.h"
+#include "nasdqn/pendulum.h"
+#include "nasdqn/records.h"
+#include "nasdqn/replay.h"
+#include "nasdqn/rng.h"
+#include "nasdqn/search_space.h"
+#include "nasdqn/status.h"
+
+namespace nasdqn {
+
+enum class AgentKind : std::uint8_t {
+  kNasDqn = 0,     // learned controller over `space`
+  kRandomNas = 1,  // uniform controller over `space`
+  kFixed = 2,      // `fixed_arch` for the whole run
+};
+
+constexpr std::uint32_t kMaxProbeStates = 1024;
+
+struct TrainerConfig {
+  AgentKind agent = AgentKind::kNasDqn;
+  ArchConfig fixed_arch = fixed_medium();  // used by kFixed only
+  SearchSpace space = paper_search_space();  // used by kNasDqn / kRandomNas
+  std::uint64_t seed = 1;                  // master seed of every stream
+  std::uint32_t total_episodes = 2000;     // N_total
+  std::uint32_t interval_episodes = 200;   // M, episodes between updates
+  float prune_keep_fraction = 0.25f;       // replay kept on a switch, [0, 1]
+  // Q drift probes: fixed states drawn once at init from the probe stream,
+  // theta ~ U(-probe_theta, probe_theta), omega ~ U(-probe_omega, probe_omega).
+  std::uint32_t probe_states = 64;         // 1..kMaxProbeStates
+  float probe_theta = 0.5f;                // rad
+  float probe_omega = 1.0f;                // rad/s
+  PendulumConfig env;
+  DqnConfig dqn;
+  ControllerConfig controller;
+};
+
+Status trainer_config_validate(const TrainerConfig& config);
+
+// What the trainer's memory holds, for a configuration (bytes, each rounded
+// up to the arena's 64-byte alignment). `total` is what trainer_init needs.
+struct TrainerFootprint {
+  std::size_t networks = 0;     // 2 slots x (online + target) at max size
+  std::size_t gradients = 0;    // one gradient buffer at max size
+  std::size_t activations = 0;  // batch activations, deltas, minibatch
+  std::size_t replay = 0;       // replay ring
+  std::size_t probes = 0;       // probe states and their scratch
+  std::size_t total = 0;        // sum of the above
+  std::size_t max_params = 0;   // floats of the largest network
+};
+
+// Validates `config` and reports its memory needs.
+Status trainer_footprint(const TrainerConfig& config, TrainerFootprint* out);
+
+// Shorthand: *bytes = footprint.total.
+Status trainer_storage_bytes(const TrainerConfig& config, std::size_t* bytes);
+
+// Alignment the storage block must have.
+constexpr std::size_t kStorageAlignment = 64;
+
+struct Trainer {
+  TrainerConfig config;
+  SearchSpace space;            // effective space ({fixed_arch} for kFixed)
+  Controller controller;
+  TrainerFootprint footprint;
+
+  // The pool: two slots, each an (online, target) pair at max size. The
+  // active slot trains; the other receives the next architecture on a switch.
+  float* slot_params[2][2] = {};
+  std::uint8_t active_slot = 0;
+  std::uint16_t current = 0;    // c_current, index into `space`
+  MlpView online;
+  MlpView target;
+
+  ReplayBuffer replay;
+  DqnWorkspace work;
+  float* probe_x = nullptr;     // probe_states * 3
+  float* probe_q_old = nullptr; // probe_states * 3
+  float* probe_q_new = nullptr; // probe_states * 3
+  float* probe_scratch_a = nullptr;
+  float* probe_scratch_b = nullptr;
+
+  Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng;
+
+  PendulumState env;
+  float observation[kObservationSize] = {};
+  float epsilon = 1.0f;              // epsilon-greedy, decays per episode
+  std::uint32_t episodes_done = 0;   // completed episodes
+  std::uint32_t episode_step = 0;    // steps taken in the running episode
+  std::uint32_t episode_updates = 0;
+  float episode_return = 0.0f;       // G
+  std::uint64_t total_steps = 0;
+  std::uint64_t total_updates = 0;
+  float interval_return_sum = 0.0f;  // sum of R_interval
+  std::uint32_t interval_episodes = 0;  // ep_interval
+  std::uint32_t arch_updates = 0;    // k
+  std::uint32_t switches = 0;
+};
+
+// Carves `storage` (at least trainer_storage_bytes, kStorageAlignment-aligned)
+// and starts Algorithm 1: samples c_current and initialises its networks.
+Status trainer_init(Trainer* trainer, const TrainerConfig& config, void* storage,
+                    std::size_t storage_bytes);
+
+bool trainer_finished(const Trainer& trainer);
+
+// One environment step of Algorithm 1 (with episode end and architecture
+// update when they fall due). A no-op once finished. `sink` may be null.
+void trainer_step(Trainer& trainer, const TrainerSink* sink);
+
+// Steps until the episode in progress (or the next one) has ended.
+void trainer_run_episode(Trainer& trainer, const TrainerSink* sink);
+
+// Steps until total_episodes are done.
+void trainer_run(Trainer& trainer, const TrainerSink* sink);
+
+// The configuration currently trained.
+inline const ArchConfig& trainer_current_arch(const Trainer& t) { return t.space.configs[t.current]; }
+
+// Greedy Q-values of the online network for one observation (3 floats out).
+void trainer_q_values(Trainer& trainer, const float* observation, float* q_out);
+
+// Copies the overlapping blocks of `from` into `to` (Algorithm 1, line 25):
+// hidden layer l of both networks -> the common rows x columns of W and the
+// common prefix of b; the output layer -> the output layer likewise.
+// Everything else in `to` is left as it was (its fresh initialisation).
+void transfer_weights(const MlpView& from, const MlpView& to);
+
+}  // namespace nasdqn

@@ -1,0 +1,594 @@
+// Deterministic float transcendentals (see lib/include/nasdqn/dmath.h).
+//
+// Rules this file follows, and why:
+//  * Only IEEE-754 binary32 +, -, *, / (plus std::sqrt(float) in
+//    dmath::sqrt), integer arithmetic and bit copies. Each of those is exactly
+//    specified, so the result depends only on the order of operations.
+//  * That order is fixed by the source: every polynomial is written out in
+//    Horner form with explicit parentheses, and the file must be compiled
+//    with -ffp-contract=off so no a*b+c is fused into an FMA (an FMA rounds
+//    once instead of twice and would change the bits on FMA-capable targets).
+//    -ffast-math (which licenses reassociation) is rejected below.
+//  * No double: the Cortex-M4F FPU is single precision only.
+//  * Float -> int conversions only happen on values already known to be
+//    small integers (x86 and ARM disagree on out-of-range / NaN inputs).
+//  * Rounding to the nearest integer uses the "add and subtract 1.5 * 2^23"
+//    trick: for |v| < 2^22, v + 1.5*2^23 lies in [2^23, 2^24) where the float
+//    spacing is exactly 1, so the addition rounds v to an integer (ties to
+//    even, the IEEE default mode) and the subtraction is exact. The compiler
+//    may not fold (v + M) - M into v without -ffast-math.
+//  * Every NaN result is the canonical quiet NaN 0x7FC00000 (also for NaN
+//    inputs: the payload is dropped). NaNs produced by hardware arithmetic
+//    are not portable: x86 generates 0xFFC00000, ARM 0x7FC00000, and payload
+//    propagation rules differ, so no NaN is ever created by arithmetic here.
+//  * Subnormals are produced and consumed (exp/expm1 results below 2^-126,
+//    log of subnormal inputs). A target that runs its FPU in flush-to-zero
+//    mode will differ from the others in exactly those cases.
+//
+// Polynomial coefficients are Taylor coefficients (1/n!, 2/(2n+1)) rounded
+// to nearest float, with enough terms that truncation is far below half an
+// ulp on the reduced interval; measured errors are in tests/test_dmath.cpp.
+
+#include "nasdqn/dmath.h"
+
+#include <cfloat>
+#include <cmath>  // std::sqrt(float) only
+#include <cstdint>
+#include <cstring>
+
+#if defined(__FAST_MATH__)
+#error "dmath.cpp must not be compiled with -ffast-math (it relies on exact IEEE semantics)"
+#endif
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
+#error "dmath.cpp needs FLT_EVAL_METHOD == 0 (float expressions evaluated in float, e.g. SSE not x87)"
+#endif
+#if defined(__clang__)
+// Belt and braces: the build passes -ffp-contract=off; this keeps clang from
+// contracting even if a user builds the file with other flags. (GCC has no
+// equivalent pragma; it relies on the command-line flag.)
+#pragma clang fp contract(off)
+#endif
+
+namespace nasdqn {
+namespace dmath {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Bit helpers.
+
+inline std::uint32_t to_bits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+inline float from_bits(std::uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+constexpr std::uint32_t kSignMask = 0x80000000u;
+constexpr std::uint32_t kAbsMask = 0x7FFFFFFFu;
+constexpr std::uint32_t kInfBits = 0x7F800000u;
+constexpr std::uint32_t kQuietNanBits = 0x7FC00000u;
+
+inline float quiet_nan() { return from_bits(kQuietNanBits); }
+inline float pos_inf() { return from_bits(kInfBits); }
+inline float neg_inf() { return from_bits(kInfBits | kSignMask); }
+inline bool is_nan_bits(std::uint32_t u) { return (u & kAbsMask) > kInfBits; }
+
+// 2^n for n in [-126, 127], built from the exponent field (always exact).
+inline float pow2i(int n) {
+  return from_bits(static_cast<std::uint32_t>(n + 127) << 23);
+}
+
+// v rounded to the nearest integer (ties to even); requires |v| < 2^22.
+constexpr float kRoundMagic = 12582912.0f;  // 1.5 * 2^23
+inline float round_small(float v) { return (v + kRoundMagic) - kRoundMagic; }
+
+// ---------------------------------------------------------------------------
+// Error-free transformations (exact in round-to-nearest binary32 without
+// FMA, as long as nothing overflows or underflows).
+
+// s + e == a + b exactly, s = fl(a + b) (Knuth's TwoSum; no magnitude
+// precondition).
+inline void two_sum(float a, float b, float& s, float& e) {
+  s = a + b;
+  const float bv = s - a;
+  const float av = s - bv;
+  e = (a - av) + (b - bv);
+}
+
+// Veltkamp split: a == hi + lo exactly, hi and lo have at most 12
+// significant bits each, so any product of two halves is exact in float.
+inline void split(float a, float& hi, float& lo) {
+  const float c = 4097.0f * a;  // 2^12 + 1
+  hi = c - (c - a);
+  lo = a - hi;
+}
+
+// Returns e such that a*b == p + e exactly, where p = fl(a*b) (Dekker).
+inline float two_prod_err(float a, float b, float p) {
+  float ah, al, bh, bl;
+  split(a, ah, al);
+  split(b, bh, bl);
+  return (((ah * bh - p) + ah * bl) + al * bh) + al * bl;
+}
+
+// ---------------------------------------------------------------------------
+// exp / expm1 core.
+
+constexpr float kInvLn2 = 1.44269502f;  // 1/ln2 rounded (0x3FB8AA3B)
+// ln2 split in two: kLn2Hi keeps only 15 significant bits (0x3F317200, the
+// low 9 mantissa bits are zero) so k * kLn2Hi is exact for every |k| < 2^9
+// (exp/log never need |k| > 152); kLn2Lo = fl(ln2 - kLn2Hi). Together they
+// carry ln2 to ~2^-44, i.e. k*ln2 to ~2^-36 absolute.
+constexpr float kLn2Hi = 0.693145752f;     // 0x3F317200
+constexpr float kLn2Lo = 1.42860677e-06f;  // 0x35BFBE8E
+
+// Taylor coefficients 1/n! rounded to float.
+constexpr float kInvFact2 = 0.5f;
+constexpr float kInvFact3 = 0.166666672f;     // 0x3E2AAAAB
+constexpr float kInvFact4 = 0.0416666679f;    // 0x3D2AAAAB
+constexpr float kInvFact5 = 0.00833333377f;   // 0x3C088889
+constexpr float kInvFact6 = 0.00138888892f;   // 0x3AB60B61
+constexpr float kInvFact7 = 0.000198412701f;  // 0x39500D01
+constexpr float kInvFact8 = 2.48015876e-05f;  // 0x37D00D01
+constexpr float kInvFact9 = 2.75573188e-06f;  // 0x3638EF1D
+
+// e^r - 1 for |r| <= 0.5, given as r + rc where rc is a tiny correction
+// (|rc| <= ulp(r)): r + r^2 * (1/2! + r/3! + ... + r^7/9!) + rc.
+// Truncation: the first omitted term r^10/10! is < 5.5e-10 * |r| at
+// |r| = 0.5, about 1% of an ulp. Adding the small terms before r keeps the
+// final addition the only rounding that matters.
+inline float expm1_poly(float r, float rc) {
+  const float p =
+      kInvFact2 +
+      r * (kInvFact3 +
+           r * (kInvFact4 +
+                r * (kInvFact5 +
+                     r * (kInvFact6 +
+                          r * (kInvFact7 + r * (kInvFact8 + r * kInvFact9))))));
+  return r + (rc + (r * r) * p);
+}
+
+// Range reduction shared by exp and expm1: x = k*ln2 + (r + rc), |r| <~ ln2/2,
+// rc the rounding error of r. Requires |x| <= 104 so |k| <= 151.
+inline void exp_reduce(float x, int& k, float& r, float& rc) {
+  const float kf = round_small(x * kInvLn2);
+  k = static_cast<int>(kf);  // exact: kf is an integer in [-151, 129]
+  // kf * kLn2Hi is exact (trailing zeros of kLn2Hi); x - kf*kLn2Hi is exact
+  // too: for k != 0, x lies within a factor of 2 of kf*kLn2Hi (Sterbenz).
+  const float t = x - kf * kLn2Hi;
+  const float c = kf * kLn2Lo;  // < 2.2e-4, its rounding error is ~1e-11
+  two_sum(t, -c, r, rc);        // keep the rounding error of t - c
+}
+
+// y * 2^k for k in [-150, 128], y in [0.5, 2]. Two exact-range steps so
+// neither power of two leaves the normal range: y * 2^k1 stays normal, and
+// only the second multiplication rounds (once) into the subnormal range or
+// overflows to +Inf.
+inline float scale_pow2(float y, int k) {
+  const int k1 = k / 2;  // truncates toward zero; |k1|, |k - k1| <= 75
+  return (y * pow2i(k1)) * pow2i(k - k1);
+}
+
+// ---------------------------------------------------------------------------
+// sin / cos core.
+
+// Taylor coefficients for sin (odd powers) and cos (even powers), rounded.
+constexpr float kSin3 = -0.166666672f;     // -1/3!
+constexpr float kSin5 = 0.00833333377f;    //  1/5!
+constexpr float kSin7 = -0.000198412701f;  // -1/7!
+constexpr float kSin9 = 2.75573188e-06f;   //  1/9!
+constexpr float kSin11 = -2.50521079e-08f; // -1/11!
+constexpr float kCos4 = 0.0416666679f;     //  1/4!
+constexpr float kCos6 = -0.00138888892f;   // -1/6!
+constexpr float kCos8 = 2.48015876e-05f;   //  1/8!
+constexpr float kCos10 = -2.755732e-07f;   // -1/10!
+constexpr float kCos12 = 2.08767559e-09f;  //  1/12!
+
+// sin(r + rl), |r| <= 0.81, |rl| <= ulp(r)/2. Truncation after r^11: the
+// next term r^13/13! is < 1.3e-11 relative. sin(r + rl) ~= sin(r) + rl *
+// (1 - r^2/2); the rl*r^2/2 part is below 0.2 ulp and kept anyway since it
+// costs two operations.
+inline float sin_poly(float r, float rl) {
+  const float z = r * r;
+  const float p = kSin3 + z * (kSin5 + z * (kSin7 + z * (kSin9 + z * kSin11)));
+  const float rl_term = rl - rl * (0.5f * z);
+  return r + (rl_term + (r * z) * p);
+}
+
+// cos(r + rl), |r| <= 0.81. cos = 1 - z/2 + z^2 * (1/4! - z/6! + ...),
+// truncated after z^6 (next term r^14/14! < 1e-12). 1 - z/2 is done as an
+// exact two-term sum (w + werr) so its rounding does not add to the error,
+// and z itself is carried as z + zl (Dekker) because z/2 is the largest
+// correction (up to 0.31) and a plain fl(r*r) would cost up to ~0.16 ulp.
+// The rl part: cos(r + rl) ~= cos(r) - rl*r.
+inline float cos_poly(float r, float rl) {
+  const float z = r * r;
+  const float zl = two_prod_err(r, r, z);
+  const float hz = 0.5f * z;
+  const float w = 1.0f - hz;            // hz <= 0.33, so w in [0.67, 1]
+  const float werr = (1.0f - w) - hz;   // exact rounding error of 1 - hz
+  const float p = kCos4 + z * (kCos6 + z * (kCos8 + z * (kCos10 + z * kCos12)));
+  const float small = (z * z) * p - (0.5f * zl + r * rl);
+  return w + (werr + small);
+}
+
+// pi/2 as the sum of three floats: kPio2A = fl(pi/2), kPio2B = fl(pi/2 - A),
+// kPio2C = fl(pi/2 - A - B); |pi/2 - (A + B + C)| < 1.1e-23 (~2^-76).
+//
+// Why not the classic Cody-Waite split with trailing zeros in the leading
+// parts: for |x| <= 1e5 (k < 2^17) each exact part could hold only 7 bits,
+// so three parts carry pi/2 to ~2^-40. But some floats lie within 2^-27.8
+// of a multiple of pi/2 (x = 252.898208618, k = 161), and to get r there to
+// a few ulp we need pi/2 to ~2^-60 and beyond. Instead k*A and k*B are made
+// exact with Dekker's two-product (pure float, no FMA), which lets every
+// part use all 24 bits: 72+ bits of pi/2 from three floats.
+constexpr float kPio2A = 1.57079637f;        // 0x3FC90FDB
+constexpr float kPio2B = -4.37113883e-08f;   // 0xB33BBD2E
+constexpr float kPio2C = -1.71512451e-15f;   // 0xA6F72CED
+constexpr float kTwoOverPi = 0.636619747f;   // 0x3F22F983
+constexpr std::uint32_t kPio4Bits = 0x3F490FDBu;       // fl(pi/4), slightly > pi/4
+constexpr std::uint32_t kCodyWaiteMaxBits = 0x48000000u; // 131072 = 2^17
+
+struct Reduced {
+  float hi;         // x - q*pi/2 ~= hi + lo, |hi| <= ~0.8
+  float lo;
+  std::uint32_t q;  // quadrant, q mod 4 is what matters
+};
+
+// Cody-Waite reduction for pi/4 < |x| <= 2^17.
+//   k = round(x * 2/pi), |k| <= 83443 < 2^17, computed with an error of at
+//   most |x * 2/pi| * 2^-23 < 0.01, so |r| stays below pi/4 + 0.016.
+//   r = x - k*A - k*B - k*C evaluated as follows:
+//   * p1 + e1 == k*A exactly (two-product).
+//   * x - p1 is exact: k >= 1 and x is within a factor of 2 of p1 (Sterbenz).
+//   * (x - p1) - e1 is exact: both are multiples of 2^-24 (|x| > 0.78 so
+//     ulp(x) >= 2^-24; k*A is a multiple of ulp(A) = 2^-23) and the result
+//     |x - k*A| < 0.79 + k*|B| < 1 fits in 24 bits at that spacing.
+//   * t - p2 is done as a TwoSum (exact), then the tiny remaining terms
+//     (e2 and k*C, both < 2^-32) are added to its low part. If t and p2
+//     nearly cancel, the TwoSum low part is 0 (Sterbenz) and only those
+//     tiny terms carry error, so r keeps ~45 good bits even when it is
+//     2^-28.
+Reduced reduce_cody_waite(float x) {
+  const float kf = round_small(x * kTwoOverPi);
+  const float p1 = kf * kPio2A;
+  const float e1 = two_prod_err(kf, kPio2A, p1);
+  const float p2 = kf * kPio2B;
+  const float e2 = two_prod_err(kf, kPio2B, p2);
+  const float t = (x - p1) - e1;
+  float h, l;
+  two_sum(t, -p2, h, l);
+  const float tail = l - (e2 + kf * kPio2C);
+  Reduced out;
+  two_sum(h, tail, out.hi, out.lo);
+  // kf is an integer with |kf| < 2^17, so the conversion is exact; going
+  // through int32 then uint32 gives k mod 2^32 (well defined for negative k).
+  out.q = static_cast<std::uint32_t>(static_cast<std::int32_t>(kf));
+  return out;
+}
+
+// 2/pi in binary, 32 bits per word, most significant first; word 0 is the
+// integer part (zero) so that bit j after the binary point sits at bit
+// position j + 31 of this big-endian bit string.
+constexpr std::uint32_t kTwoOverPiBits[8] = {
+    0x00000000u, 0xA2F9836Eu, 0x4E441529u, 0xFC2757D1u,
+    0xF534DDC0u, 0xDB629599u, 0x3C439041u, 0xFE5163ABu,
+};
+// pi/2 * 2^62, rounded to nearest.
+constexpr std::uint64_t kPio2Fixed62 = 0x6487ED5110B4611Aull;
+
+// 32 bits of kTwoOverPiBits starting at bit position pos (pos <= 223).
+inline std::uint32_t two_over_pi_window(unsigned pos) {
+  const unsigned w = pos / 32u;
+  const unsigned sh = pos % 32u;
+  const std::uint64_t pair =
+      (static_cast<std::uint64_t>(kTwoOverPiBits[w]) << 32) | kTwoOverPiBits[w + 1];
+  return static_cast<std::uint32_t>((pair << sh) >> 32);
+}
+
+// High 64 bits of the 128-bit product a*b (exact floor), from 32-bit
+// halves so it needs no __int128 (absent on 32-bit ARM).
+inline std::uint64_t mul_hi64(std::uint64_t a, std::uint64_t b) {
+  const std::uint64_t a0 = a & 0xFFFFFFFFu, a1 = a >> 32;
+  const std::uint64_t b0 = b & 0xFFFFFFFFu, b1 = b >> 32;
+  const std::uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const std::uint64_t mid = (p00 >> 32) + (p01 & 0xFFFFFFFFu) + (p10 & 0xFFFFFFFFu);
+  return p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+}
+
+// Payne-Hanek reduction for |x| > 2^17, all in integer arithmetic (exact
+// and identical on every target). Outside the documented accuracy domain,
+// but it keeps sin/cos accurate for every finite float instead of merely
+// finite.
+//   |x| = m * 2^E, m a 24-bit integer, E >= -6. x*2/pi = sum_j b_j m 2^(E-j);
+//   bits with j <= E-2 contribute multiples of 4 and are skipped, so a 96-bit
+//   window F of 2/pi starting at bit j0 = E-1 gives
+//   (x*2/pi) mod 4 = (m*F mod 2^96) * 2^-94 + (error < 2^-70).
+//   The top 2 bits are the quadrant, the next 64 the fraction f; rounding to
+//   the nearest quadrant makes f signed in [-1/2, 1/2), and r = f * pi/2.
+//   Even the floats closest to a multiple of pi/2 (|r| ~ 2^-30) keep > 30
+//   significant bits of r.
+Reduced reduce_payne_hanek(float x) {
+  const std::uint32_t ix = to_bits(x);
+  const std::uint32_t m = (ix & 0x007FFFFFu) | 0x00800000u;
+  const int e = static_cast<int>((ix >> 23) & 0xFFu) - 150;  // in [-6, 104]
+  const unsigned pos = static_cast<unsigned>(e + 30);        // (E - 1) + 31
+  const std::uint64_t f0 = two_over_pi_window(pos);
+  const std::uint64_t f1 = two_over_pi_window(pos + 32u);
+  const std::uint64_t f2 = two_over_pi_window(pos + 64u);
+  // (m * F) mod 2^96 as three 32-bit words L2:L1:L0.
+  const std::uint64_t t2 = m * f2;
+  const std::uint64_t t1 = m * f1 + (t2 >> 32);
+  const std::uint64_t t0 = m * f0 + (t1 >> 32);
+  const std::uint32_t l2 = static_cast<std::uint32_t>(t0);
+  const std::uint32_t l1 = static_cast<std::uint32_t>(t1);
+  const std::uint32_t l0 = static_cast<std::uint32_t>(t2);
+  std::uint32_t q = l2 >> 30;
+  std::uint64_t frac = (static_cast<std::uint64_t>(l2) << 34) |
+                       (static_cast<std::uint64_t>(l1) << 2) | (l0 >> 30);
+  bool negative = false;
+  if ((frac >> 63) != 0u) {  // fraction >= 1/2: next quadrant, f = frac - 1
+    q += 1u;
+    frac = ~frac + 1u;  // 2^64 - frac, magnitude of the negative fraction
+    negative = true;
+  }
+  // |r| = frac * 2^-64 * pi/2 ~= v * 2^-62.
+  std::uint64_t v = mul_hi64(frac, kPio2Fixed62);
+  Reduced out;
+  if (v == 0u) {
+    out.hi = 0.0f;
+    out.lo = 0.0f;
+  } else {
+    int n = 0;  // normalize so bit 63 is set
+    if ((v >> 32) == 0u) { v <<= 32; n += 32; }
+    if ((v >> 48) == 0u) { v <<= 16; n += 16; }
+    if ((v >> 56) == 0u) { v <<= 8; n += 8; }
+    if ((v >> 60) == 0u) { v <<= 4; n += 4; }
+    if ((v >> 62) == 0u) { v <<= 2; n += 2; }
+    if ((v >> 63) == 0u) { v <<= 1; n += 1; }
+    // Top 24 bits and the next 24 bits, each exactly representable; their
+    // scales 2^(-22-n) and 2^(-46-n) stay within the normal range (n <= 63).
+    const float hi = static_cast<float>(static_cast<std::uint32_t>(v >> 40)) * pow2i(-22 - n);
+    const float lo = static_cast<float>(static_cast<std::uint32_t>((v >> 16) & 0xFFFFFFu)) *
+                     pow2i(-46 - n);
+    two_sum(hi, lo, out.hi, out.lo);  // round hi to nearest, keep the rest
+  }
+  if (negative) {
+    out.hi = -out.hi;
+    out.lo = -out.lo;
+  }
+  out.q = q;
+  if ((ix & kSignMask) != 0u) {  // reduce(-x) = -reduce(x)
+    out.hi = -out.hi;
+    out.lo = -out.lo;
+    out.q = 0u - out.q;
+  }
+  return out;
+}
+
+// Caller guarantees x is finite with |x| > fl(pi/4).
+inline Reduced reduce_pio2(float x) {
+  if ((to_bits(x) & kAbsMask) <= kCodyWaiteMaxBits) return reduce_cody_waite(x);
+  return reduce_payne_hanek(x);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+
+float sin(float x) {
+  const std::uint32_t ax = to_bits(x) & kAbsMask;
+  if (ax >= kInfBits) return quiet_nan();  // sin(+-Inf) and sin(NaN)
+  // |x| < 2^-12: sin x = x (1 - x^2/6) rounds to x (x^2/6 < 2^-26.5, below
+  // half an ulp even at a power of two). This also returns -0 for -0.
+  if (ax < 0x39800000u) return x;
+  if (ax <= kPio4Bits) return sin_poly(x, 0.0f);
+  const Reduced red = reduce_pio2(x);
+  switch (red.q & 3u) {
+    case 0u: return sin_poly(red.hi, red.lo);
+    case 1u: return cos_poly(red.hi, red.lo);
+    case 2u: return -sin_poly(red.hi, red.lo);
+    default: return -cos_poly(red.hi, red.lo);
+  }
+}
+
+float cos(float x) {
+  const std::uint32_t ax = to_bits(x) & kAbsMask;
+  if (ax >= kInfBits) return quiet_nan();
+  if (ax <= kPio4Bits) return cos_poly(x, 0.0f);  // cos_poly(+-0) == 1
+  const Reduced red = reduce_pio2(x);
+  switch (red.q & 3u) {
+    case 0u: return cos_poly(red.hi, red.lo);
+    case 1u: return -sin_poly(red.hi, red.lo);
+    case 2u: return -cos_poly(red.hi, red.lo);
+    default: return sin_poly(red.hi, red.lo);
+  }
+}
+
+float exp(float x) {
+  const std::uint32_t ix = to_bits(x);
+  if (is_nan_bits(ix)) return quiet_nan();
+  // Beyond these the result is certainly +Inf / +0 (ln(FLT_MAX) = 88.72,
+  // ln(2^-150) = -103.97); also catches +-Inf. Between 88.72 and 89 the
+  // final scaling overflows to +Inf by itself, and between -104 and -103.97
+  // it rounds to 0 by itself.
+  if (x > 89.0f) return pos_inf();
+  if (x < -104.0f) return 0.0f;
+  int k;
+  float r, rc;
+  exp_reduce(x, k, r, rc);
+  // e^x = 2^k * (1 + (e^(r+rc) - 1)); 1 + q is the only large rounding.
+  // Results below 2^-126 are subnormal, rounded once from 1 + q (so within
+  // about one subnormal ulp).
+  const float y = 1.0f + expm1_poly(r, rc);
+  return scale_pow2(y, k);
+}
+
+float expm1(float x) {
+  const std::uint32_t ix = to_bits(x);
+  if (is_nan_bits(ix)) return quiet_nan();
+  if (x > 89.0f) return pos_inf();
+  // e^x < 2^-25 below -17.33, so e^x - 1 rounds to -1 (also catches -Inf).
+  if (x < -18.0f) return -1.0f;
+  const std::uint32_t ax = ix & kAbsMask;
+  // |x| < 2^-25: e^x - 1 = x (1 + x/2 + ...) rounds to x; returns -0 for -0.
+  if (ax < 0x33000000u) return x;
+  // |x| < 0.5: the polynomial directly, no reduction. Reducing here would
+  // mean computing 2^k(1+q) - 1 with k = +-1 and q near -0.29, which cancels.
+  if (ax < 0x3F000000u) return expm1_poly(x, 0.0f);
+  int k;
+  float r, rc;
+  exp_reduce(x, k, r, rc);  // |x| >= 0.5, so k != 0
+  const float q = expm1_poly(r, rc);
+  if (k > 24) {
+    // e^x - 1 = 2^k * (1 + (q - 2^-k)): 1 - 2^-k is no longer exact, but
+    // q - 2^-k is (nearly) exact and the single rounding of 1 + (q - 2^-k)
+    // is the only one before the exact (or overflowing) scaling. For k >= 64
+    // the 2^-k is far below the rounding error of q and is dropped (2^-k
+    // would also leave the normal range for k > 126).
+    const float qk = k < 64 ? q - pow2i(-k) : q;
+    return scale_pow2(1.0f + qk, k);
+  }
+  if (k < -24) {
+    // x in [-18, -16.6): the result is -1 + 2^k(1+q) with 2^k(1+q) < 2^-24.
+    return (1.0f + q) * pow2i(k) - 1.0f;
+  }
+  // e^x - 1 = 2^k * (q + (1 - 2^-k)). For |k| <= 24, 1 - 2^-k is exact
+  // (at most 24 significant bits) and the multiplication by 2^k is exact,
+  // so the one addition is the only rounding.
+  return (q + (1.0f - pow2i(-k))) * pow2i(k);
+}
+
+// log constants: 2/(2n+1) rounded, for log(m) = 2*atanh(s) = 2s + 2s^3/3 + ...
+constexpr float kLog3 = 0.666666687f;  // 2/3
+constexpr float kLog5 = 0.400000006f;  // 2/5
+constexpr float kLog7 = 0.285714298f;  // 2/7
+constexpr float kLog9 = 0.222222224f;  // 2/9
+constexpr float kLog11 = 0.181818187f; // 2/11
+constexpr float kLog13 = 0.15384616f;  // 2/13
+
+float log(float x) {
+  std::uint32_t ix = to_bits(x);
+  if (is_nan_bits(ix)) return quiet_nan();
+  if ((ix & kAbsMask) == 0u) return neg_inf();  // log(+-0) = -Inf
+  if ((ix & kSignMask) != 0u) return quiet_nan();  // x < 0, including -Inf
+  if (ix == kInfBits) return pos_inf();
+  int e = 0;
+  if (ix < 0x00800000u) {
+    // Subnormal: scale by 2^25 (exact) so the exponent field is meaningful.
+    ix = to_bits(x * 33554432.0f);
+    e = -25;
+  }
+  e += static_cast<int>(ix >> 23) - 127;
+  std::uint32_t mbits = ix & 0x007FFFFFu;
+  // m in [sqrt(2)/2, sqrt(2)): mantissas at or above 0x3504F4 (1.41421366,
+  // the first float above sqrt(2)) are halved, so |m - 1| <= 0.415 and the
+  // series variable s below satisfies |s| <= 0.1716.
+  if (mbits >= 0x003504F4u) {
+    mbits |= 0x3F000000u;  // m/2 in [0.7071, 1)
+    e += 1;
+  } else {
+    mbits |= 0x3F800000u;  // m in [1, 1.4142)
+  }
+  const float m = from_bits(mbits);
+  // With f = m - 1 (exact, Sterbenz) and s = f/(2+f) = (m-1)/(m+1):
+  //   log m = 2 atanh s = 2s + s*T,  T = s^2 (2/3 + s^2 (2/5 + ...)),
+  // and since s(2+f) = f, 2s = f - s*f, so
+  //   log m = f - s*(f - T).
+  // The exact f carries the leading part; s (rounded twice) only enters the
+  // correction s*(f - T) ~ f^2/2, so its error is scaled down by |f|/2.
+  // Truncation after s^13 (next term 2 s^15/15 < 4e-13).
+  const float f = m - 1.0f;
+  const float s = f / (2.0f + f);
+  const float z = s * s;
+  const float t =
+      z * (kLog3 + z * (kLog5 + z * (kLog7 + z * (kLog9 + z * (kLog11 + z * kLog13)))));
+  const float ef = static_cast<float>(e);   // |e| <= 150: exact
+  const float hi = ef * kLn2Hi;             // exact (trailing zeros of kLn2Hi)
+  const float lo = ef * kLn2Lo - s * (f - t);
+  return hi + (f + lo);
+}
+
+// Taylor coefficients of tanh x = x - x^3/3 + 2x^5/15 - 17x^7/315 + ...
+// (2^(2n)(2^(2n)-1) B_2n / (2n)!), rounded to float.
+constexpr float kTanh3 = -0.333333343f;     // -1/3
+constexpr float kTanh5 = 0.13333334f;       //  2/15
+constexpr float kTanh7 = -0.0539682545f;    // -17/315
+constexpr float kTanh9 = 0.0218694881f;     //  62/2835
+constexpr float kTanh11 = -0.00886323582f;  // -1382/155925
+constexpr float kTanh13 = 0.00359212793f;   //  21844/6081075
+constexpr float kTanh15 = -0.00145583437f;  // -929569/638512875
+constexpr float kTanh17 = 0.000590027426f;  //  6404582/10854718875
+constexpr float kTanh19 = -0.00023912912f;  // -443861162/1856156927625
+constexpr float kTanh21 = 9.69153771e-05f;  //  18888466084/194896477400625
+
+float tanh(float x) {
+  const std::uint32_t ix = to_bits(x);
+  if (is_nan_bits(ix)) return quiet_nan();
+  const std::uint32_t sign = ix & kSignMask;
+  const std::uint32_t ax_bits = ix & kAbsMask;
+  // |x| > 9 (also +-Inf): saturate to exactly +-1. (tanh(9) = 1 - 3.05e-8,
+  // so for 9 < |x| < 9.02 this is one ulp from the rounded true value.)
+  if (ax_bits > 0x41100000u) return sign != 0u ? -1.0f : 1.0f;
+  // |x| < 2^-12: tanh x = x (1 - x^2/3 + ...) rounds to x; keeps -0.
+  if (ax_bits < 0x39800000u) return x;
+  const float ax = from_bits(ax_bits);
+  // Computed on |x| and the sign copied back, so tanh(-x) == -tanh(x) bit
+  // for bit.
+  float t;
+  if (ax_bits < 0x3F0C9F54u) {
+    // |x| < 0.549306 = atanh(1/2): Taylor series x + x*z*P(z), z = x^2,
+    // through x^21 (the first omitted term is < 7.5e-11 relative at the
+    // top of the range). The quotient form below would be exact in exact
+    // arithmetic here too, but rounding e, e + 2 and the division each cost
+    // up to an ulp of the result (measured 2.4 ulp); here the result is x
+    // plus a correction of at most 11%, so only the last addition counts.
+    const float z = ax * ax;
+    const float p =
+        kTanh3 +
+        z * (kTanh5 +
+             z * (kTanh7 +
+                  z * (kTanh9 +
+                       z * (kTanh11 +
+                            z * (kTanh13 +
+                                 z * (kTanh15 +
+                                      z * (kTanh17 + z * (kTanh19 + z * kTanh21))))))));
+    t = ax + (ax * z) * p;
+  } else {
+    // tanh|x| = 1 - 2 / (e^(2|x|) + 1) = 1 - u, u = 2 / (e + 2), with
+    // e = expm1(2|x|). u <= 1/2 is a correction to 1, but near the branch
+    // point it is half the result, so the roundings of e + 2 and of the
+    // division are compensated (they cost up to 1.4 ulp uncompensated):
+    //   d + dl == e + 2 exactly (TwoSum),
+    //   rem = 2 - u0*d exactly (u0*d = pd + pe by two-product; 2 - pd is
+    //   exact since pd is within a factor 2 of 2),
+    //   2/(d + dl) ~= u0 + (rem - u0*dl)/d.
+    // What is left is essentially the error of e, scaled by 2/(e+2) < 1/2.
+    const float e = expm1(2.0f * ax);
+    float d, dl;
+    two_sum(e, 2.0f, d, dl);
+    const float u0 = 2.0f / d;
+    const float pd = u0 * d;
+    const float pe = two_prod_err(u0, d, pd);
+    const float rem = (2.0f - pd) - pe;
+    const float u = u0 + (rem - u0 * dl) / d;
+    t = 1.0f - u;
+  }
+  return from_bits(to_bits(t) | sign);
+}
+
+float sqrt(float x) {
+  const std::uint32_t ix = to_bits(x);
+  // NaN in and x < 0 give the canonical NaN, not whatever the FPU makes.
+  // -0 is not < 0: sqrt(-0) = -0 as IEEE requires.
+  if (is_nan_bits(ix) || x < 0.0f) return quiet_nan();
+  return std::sqrt(x);  // IEEE-754 requires sqrt to be correctly rounded
+}
+
+}  // namespace dmath
+}  // namespace nasdqn

@@ -1,0 +1,85 @@
+#include "nasdqn/dqn.h"
+
+#include "checks.h"
+#include "float_env.h"
+
+namespace nasdqn {
+
+Status dqn_validate(const DqnConfig& c) {
+  NASDQN_RETURN_IF_ERROR(check_in_range(c.gamma, 0.0f, 1.0f, "dqn.gamma must be finite and in [0, 1]"));
+  if (c.batch_size < 1u || c.batch_size > 4096u) {
+    return make_error(StatusCode::kInvalidArgument, "dqn.batch_size must be in 1..4096");
+  }
+  if (c.replay_capacity < 1u || c.replay_capacity > (1u << 24)) {
+    return make_error(StatusCode::kInvalidArgument, "dqn.replay_capacity must be in 1..16777216");
+  }
+  if (c.learning_starts > c.replay_capacity) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "dqn.learning_starts must be <= dqn.replay_capacity (or no update ever runs)");
+  }
+  if (c.target_sync_steps < 1u) {
+    return make_error(StatusCode::kInvalidArgument, "dqn.target_sync_steps must be >= 1");
+  }
+  NASDQN_RETURN_IF_ERROR(check_positive(c.learning_rate, "dqn.learning_rate must be finite and > 0"));
+  NASDQN_RETURN_IF_ERROR(check_positive(c.grad_clip, "dqn.grad_clip must be finite and > 0"));
+  NASDQN_RETURN_IF_ERROR(check_positive(c.huber_delta, "dqn.huber_delta must be finite and > 0"));
+  NASDQN_RETURN_IF_ERROR(check_in_range(c.epsilon_start, 0.0f, 1.0f, "dqn.epsilon_start must be in [0, 1]"));
+  NASDQN_RETURN_IF_ERROR(check_in_range(c.epsilon_decay, 0.0f, 1.0f, "dqn.epsilon_decay must be in [0, 1]"));
+  NASDQN_RETURN_IF_ERROR(check_in_range(c.epsilon_min, 0.0f, 1.0f, "dqn.epsilon_min must be in [0, 1]"));
+  if (c.epsilon_min > c.epsilon_start) {
+    return make_error(StatusCode::kInvalidArgument, "dqn.epsilon_min must be <= dqn.epsilon_start");
+  }
+  return ok_status();
+}
+
+void dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target,
+                const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
+  const std::uint32_t n = c.batch_size;
+
+  // Gather the minibatch; indices are drawn in batch order.
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const Transition& t = replay_at(replay, replay_sample_index(replay, replay_rng));
+    for (int d = 0; d < kObservationSize; ++d) {
+      ws.states[k * kObservationSize + static_cast<std::uint32_t>(d)] = t.state[d];
+      ws.next_states[k * kObservationSize + static_cast<std::uint32_t>(d)] = t.next_state[d];
+    }
+    ws.rewards[k] = t.reward;
+    ws.actions[k] = t.action;
+    ws.dones[k] = t.done;
+  }
+
+  // Double DQN target: the online network picks a', the target network
+  // evaluates it.
+  mlp_forward(online, ws.next_states, n, ws.scratch_a, ws.scratch_b, ws.q_next_online);
+  mlp_forward(target, ws.next_states, n, ws.scratch_a, ws.scratch_b, ws.q_next_target);
+  mlp_forward_keep(online, ws.states, n, ws.hidden, ws.q);
+
+  // dJ/dQ(s_i, a_i) = -clip(y_i - Q, -delta, delta) / N; zero for the other
+  // actions. N is applied here so the backward pass needs no extra scaling.
+  const float batch_f = static_cast<float>(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const float* q_next = ws.q_next_online + k * kActionCount;
+    const std::uint32_t a_star = argmax_action(q_next);
+    float y = ws.rewards[k];
+    if (ws.dones[k] == 0u) y = y + c.gamma * ws.q_next_target[k * kActionCount + a_star];
+    float err = y - ws.q[k * kActionCount + ws.actions[k]];
+    err = err < -c.huber_delta ? -c.huber_delta : err;
+    err = err > c.huber_delta ? c.huber_delta : err;
+    for (int a = 0; a < kActionCount; ++a) ws.dq[k * kActionCount + static_cast<std::uint32_t>(a)] = 0.0f;
+    ws.dq[k * kActionCount + ws.actions[k]] = -err / batch_f;
+  }
+
+  mlp_backward(online, ws.states, n, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b);
+  mlp_sgd_step(online, ws.grads, c.learning_rate, c.grad_clip);
+}
+
+std::uint32_t dqn_select_action(const MlpView& online, const float* observation, float epsilon,
+                                Rng& explore_rng, float* scratch_a, float* scratch_b,
+                                float* q_out) {
+  const float u = rng_uniform01(explore_rng);
+  if (u < epsilon) return rng_below(explore_rng, static_cast<std::uint32_t>(kActionCount));
+  mlp_forward(online, observation, 1, scratch_a, scratch_b, q_out);
+  return argmax_action(q_out);
+}
+
+}  // namespace nasdqn

@@ -1,0 +1,109 @@
+#include "nasdqn/golden.h"
+
+#include "float_env.h"
+#include "nasdqn/hash.h"
+
+namespace nasdqn {
+
+const char* golden_agent_name(std::uint32_t agent_index) {
+  static const char* const kNames[kGoldenAgentCount] = {"nas", "random", "small", "medium", "large"};
+  return agent_index < kGoldenAgentCount ? kNames[agent_index] : "unknown";
+}
+
+TrainerConfig golden_config(std::uint32_t agent_index) {
+  TrainerConfig c;
+  switch (agent_index) {
+    case 0: c.agent = AgentKind::kNasDqn; break;
+    case 1: c.agent = AgentKind::kRandomNas; break;
+    case 2: c.agent = AgentKind::kFixed; c.fixed_arch = fixed_small(); break;
+    case 3: c.agent = AgentKind::kFixed; c.fixed_arch = fixed_medium(); break;
+    default: c.agent = AgentKind::kFixed; c.fixed_arch = fixed_large(); break;
+  }
+  // Seed 3 makes the learned controller both explore and exploit (two
+  // softmax decisions) and switch three times in its three updates.
+  c.seed = 3;
+  c.total_episodes = kGoldenEpisodes;
+  c.interval_episodes = 3;
+  c.probe_states = 16;
+  c.env.horizon = 40;
+  c.dqn.batch_size = 8;
+  c.dqn.replay_capacity = 400;  // wraps: 9 episodes x 40 steps = 360 pushes, pruned twice
+  c.dqn.learning_starts = 50;
+  c.dqn.target_sync_steps = 25;
+  c.dqn.epsilon_decay = 0.9f;
+  // A faster controller schedule so the learned controller also takes
+  // softmax (non-exploring) decisions within three updates.
+  c.controller.epsilon_decay = 0.5f;
+  c.controller.epsilon_min = 0.1f;
+  return c;
+}
+
+std::size_t golden_storage_bytes() {
+  std::size_t most = 0;
+  for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+    std::size_t bytes = 0;
+    if (trainer_storage_bytes(golden_config(a), &bytes).ok() && bytes > most) most = bytes;
+  }
+  return most;
+}
+
+namespace {
+struct GoldenSink {
+  GoldenAgentResult* result;
+  Hasher episodes;
+  Hasher decisions;
+};
+
+void on_episode(void* context, const EpisodeRecord& r) {
+  GoldenSink& s = *static_cast<GoldenSink*>(context);
+  if (r.episode >= 1u && r.episode <= kGoldenEpisodes) {
+    s.result->returns[r.episode - 1u] = r.episode_return;
+    s.result->arch_per_episode[r.episode - 1u] = r.arch_index;
+  }
+  hash_episode(s.episodes, r);
+}
+
+void on_decision(void* context, const DecisionRecord& r) {
+  GoldenSink& s = *static_cast<GoldenSink*>(context);
+  s.result->decisions += 1u;
+  if (r.switched) s.result->switches += 1u;
+  hash_decision(s.decisions, r);
+}
+}  // namespace
+
+Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
+                        GoldenAgentResult* out) {
+  if (agent_index >= kGoldenAgentCount) {
+    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..4");
+  }
+  Trainer trainer;
+  NASDQN_RETURN_IF_ERROR(trainer_init(&trainer, golden_config(agent_index), storage, storage_bytes));
+  *out = GoldenAgentResult{};
+  GoldenSink gs{out, Hasher{}, Hasher{}};
+  TrainerSink sink;
+  sink.context = &gs;
+  sink.on_episode = on_episode;
+  sink.on_decision = on_decision;
+  trainer_run(trainer, &sink);
+
+  Hasher weights;
+  hash_mlp(weights, trainer.online);
+  hash_mlp(weights, trainer.target);
+  out->episodes_hash = gs.episodes.state;
+  out->decisions_hash = gs.decisions.state;
+  out->weights_hash = weights.state;
+  Hasher all;
+  hash_u64(all, out->episodes_hash);
+  hash_u64(all, out->decisions_hash);
+  hash_u64(all, out->weights_hash);
+  out->hash = all.state;
+  return ok_status();
+}
+
+std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count) {
+  Hasher h;
+  for (std::uint32_t k = 0; k < count; ++k) hash_u64(h, results[k].hash);
+  return h.state;
+}
+
+}  // namespace nasdqn

@@ -1,0 +1,81 @@
+#include "nasdqn/hash.h"
+
+#include <cstring>
+
+#include "float_env.h"
+
+namespace nasdqn {
+
+void hash_u8(Hasher& h, std::uint8_t v) {
+  h.state ^= v;
+  h.state *= 0x100000001B3ull;
+}
+
+void hash_u32(Hasher& h, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) hash_u8(h, static_cast<std::uint8_t>(v >> (8 * k)));
+}
+
+void hash_u64(Hasher& h, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k) hash_u8(h, static_cast<std::uint8_t>(v >> (8 * k)));
+}
+
+void hash_f32(Hasher& h, float v) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  hash_u32(h, bits);
+}
+
+void hash_floats(Hasher& h, const float* values, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) hash_f32(h, values[k]);
+}
+
+void hash_arch(Hasher& h, const ArchConfig& arch) {
+  hash_u32(h, arch.layers);
+  hash_u32(h, arch.units);
+  hash_u8(h, static_cast<std::uint8_t>(arch.activation));
+}
+
+void hash_mlp(Hasher& h, const MlpView& net) {
+  hash_arch(h, net.arch);
+  hash_floats(h, net.params, param_count(net.arch));
+}
+
+void hash_episode(Hasher& h, const EpisodeRecord& r) {
+  hash_u32(h, r.episode);
+  hash_f32(h, r.episode_return);
+  hash_u32(h, r.arch_index);
+  hash_arch(h, r.arch);
+  hash_u32(h, r.steps);
+  hash_u32(h, r.updates);
+  hash_f32(h, r.epsilon);
+}
+
+void hash_decision(Hasher& h, const DecisionRecord& r) {
+  hash_u32(h, r.update);
+  hash_u32(h, r.episode);
+  hash_u32(h, r.previous_index);
+  hash_f32(h, r.interval_score);
+  hash_u32(h, r.interval_episodes);
+  hash_u8(h, r.score_updated ? 1u : 0u);
+  const SampleTrace& s = r.sample;
+  hash_f32(h, s.epsilon);
+  hash_f32(h, s.explore_draw);
+  hash_u8(h, s.explored ? 1u : 0u);
+  hash_f32(h, s.choice_draw);
+  hash_u32(h, s.best_count);
+  for (std::uint32_t k = 0; k < s.best_count && k < kMaxTopK; ++k) {
+    hash_u32(h, s.best_index[k]);
+    hash_f32(h, s.best_score[k]);
+    hash_f32(h, s.best_z[k]);
+    hash_f32(h, s.best_prob[k]);
+  }
+  hash_u32(h, s.chosen);
+  hash_f32(h, r.epsilon_after);
+  hash_u8(h, r.switched ? 1u : 0u);
+  hash_f32(h, r.q_drift_max);
+  hash_f32(h, r.q_drift_mean);
+  hash_u32(h, r.replay_before);
+  hash_u32(h, r.replay_after);
+}
+
+}  // namespace nasdqn

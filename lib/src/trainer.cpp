@@ -1,0 +1,356 @@
+#include "nasdqn/trainer.h"
+
+#include "arena.h"
+#include "checks.h"
+#include "float_env.h"
+
+namespace nasdqn {
+namespace {
+
+SearchSpace effective_space(const TrainerConfig& cfg) {
+  if (cfg.agent != AgentKind::kFixed) return cfg.space;
+  SearchSpace s{};
+  s.configs[0] = cfg.fixed_arch;
+  s.size = 1;
+  return s;
+}
+
+ControllerKind controller_kind(AgentKind agent) {
+  switch (agent) {
+    case AgentKind::kNasDqn: return ControllerKind::kLearned;
+    case AgentKind::kRandomNas: return ControllerKind::kRandom;
+    case AgentKind::kFixed: return ControllerKind::kFixed;
+  }
+  return ControllerKind::kFixed;
+}
+
+// Carves the block (or measures it when arena.base is null). `t` receives the
+// pointers; in the measuring pass they are all null and never used.
+void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Trainer& t,
+           TrainerFootprint& fp) {
+  const std::size_t max_params = max_param_count(space);
+  const std::size_t layers = max_layers(space);
+  const std::size_t width = max_units(space);
+  const std::size_t batch = cfg.dqn.batch_size;
+  const std::size_t probes = cfg.probe_states;
+  fp.max_params = max_params;
+
+  std::size_t mark = arena.used;
+  for (int slot = 0; slot < 2; ++slot) {
+    for (int role = 0; role < 2; ++role) t.slot_params[slot][role] = arena_take<float>(arena, max_params);
+  }
+  fp.networks = arena.used - mark;
+
+  mark = arena.used;
+  t.work.grads = arena_take<float>(arena, max_params);
+  fp.gradients = arena.used - mark;
+
+  mark = arena.used;
+  DqnWorkspace& w = t.work;
+  w.states = arena_take<float>(arena, batch * kObservationSize);
+  w.next_states = arena_take<float>(arena, batch * kObservationSize);
+  w.rewards = arena_take<float>(arena, batch);
+  w.actions = arena_take<std::uint8_t>(arena, batch);
+  w.dones = arena_take<std::uint8_t>(arena, batch);
+  for (std::size_t l = 0; l < layers; ++l) w.hidden[l] = arena_take<float>(arena, batch * width);
+  w.scratch_a = arena_take<float>(arena, batch * width);
+  w.scratch_b = arena_take<float>(arena, batch * width);
+  w.q = arena_take<float>(arena, batch * kActionCount);
+  w.q_next_online = arena_take<float>(arena, batch * kActionCount);
+  w.q_next_target = arena_take<float>(arena, batch * kActionCount);
+  w.dq = arena_take<float>(arena, batch * kActionCount);
+  fp.activations = arena.used - mark;
+
+  mark = arena.used;
+  Transition* slots = arena_take<Transition>(arena, cfg.dqn.replay_capacity);
+  t.replay.slots = slots;
+  fp.replay = arena.used - mark;
+
+  mark = arena.used;
+  t.probe_x = arena_take<float>(arena, probes * kObservationSize);
+  t.probe_q_old = arena_take<float>(arena, probes * kActionCount);
+  t.probe_q_new = arena_take<float>(arena, probes * kActionCount);
+  t.probe_scratch_a = arena_take<float>(arena, probes * width);
+  t.probe_scratch_b = arena_take<float>(arena, probes * width);
+  fp.probes = arena.used - mark;
+
+  fp.total = arena.used;
+}
+
+void copy_params(const float* from, float* to, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) to[k] = from[k];
+}
+
+void copy_block(const MlpView& from, std::size_t lf, const MlpView& to, std::size_t lt) {
+  const std::size_t in_f = layer_inputs(from.arch, lf), out_f = layer_outputs(from.arch, lf);
+  const std::size_t in_t = layer_inputs(to.arch, lt), out_t = layer_outputs(to.arch, lt);
+  const std::size_t rows = in_f < in_t ? in_f : in_t;
+  const std::size_t cols = out_f < out_t ? out_f : out_t;
+  const float* wf = from.params + layer_param_offset(from.arch, lf);
+  float* wt = to.params + layer_param_offset(to.arch, lt);
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 0; j < cols; ++j) wt[i * out_t + j] = wf[i * out_f + j];
+  }
+  const float* bf = wf + in_f * out_f;
+  float* bt = wt + in_t * out_t;
+  for (std::size_t j = 0; j < cols; ++j) bt[j] = bf[j];
+}
+
+// Max and mean |Q_old - Q_new| over the probe states.
+void measure_q_drift(Trainer& t, const MlpView& old_net, const MlpView& new_net,
+                     DecisionRecord& rec) {
+  const std::uint32_t p = t.config.probe_states;
+  mlp_forward(old_net, t.probe_x, p, t.probe_scratch_a, t.probe_scratch_b, t.probe_q_old);
+  mlp_forward(new_net, t.probe_x, p, t.probe_scratch_a, t.probe_scratch_b, t.probe_q_new);
+  float max_drift = 0.0f;
+  float sum = 0.0f;
+  const std::uint32_t count = p * static_cast<std::uint32_t>(kActionCount);
+  for (std::uint32_t k = 0; k < count; ++k) {
+    float d = t.probe_q_new[k] - t.probe_q_old[k];
+    d = d < 0.0f ? -d : d;
+    max_drift = d > max_drift ? d : max_drift;
+    sum = sum + d;
+  }
+  rec.q_drift_max = max_drift;
+  rec.q_drift_mean = sum / static_cast<float>(count);
+}
+
+// Lines 24-28 of Algorithm 1: build Q' and Q'- in the idle pool slot,
+// transfer, copy to the target, swap references, prune D.
+void switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& rec) {
+  const std::uint8_t slot = static_cast<std::uint8_t>(1u - t.active_slot);
+  const MlpView new_online{t.space.configs[new_index], t.slot_params[slot][0]};
+  const MlpView new_target{t.space.configs[new_index], t.slot_params[slot][1]};
+  // Q'- is not drawn from the init stream: line 25 overwrites it with Q'.
+  mlp_init(new_online, t.init_rng);
+  transfer_weights(t.online, new_online);
+  copy_params(new_online.params, new_target.params, param_count(new_online.arch));
+  measure_q_drift(t, t.online, new_online, rec);
+  t.active_slot = slot;
+  t.online = new_online;
+  t.target = new_target;
+  rec.replay_before = t.replay.size;
+  replay_keep_newest(t.replay, t.config.prune_keep_fraction);
+  rec.replay_after = t.replay.size;
+  t.switches += 1u;
+}
+
+}  // namespace
+
+Status trainer_config_validate(const TrainerConfig& c) {
+  if (static_cast<int>(c.agent) > 2) {
+    return make_error(StatusCode::kInvalidArgument, "agent must be nas, random or fixed");
+  }
+  if (c.agent == AgentKind::kFixed) {
+    NASDQN_RETURN_IF_ERROR(arch_validate(c.fixed_arch));
+  } else {
+    NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
+  }
+  if (c.total_episodes < 1u) {
+    return make_error(StatusCode::kInvalidArgument, "total_episodes must be >= 1");
+  }
+  if (c.interval_episodes < 1u) {
+    return make_error(StatusCode::kInvalidArgument, "interval_episodes (M) must be >= 1");
+  }
+  NASDQN_RETURN_IF_ERROR(check_in_range(c.prune_keep_fraction, 0.0f, 1.0f,
+                                        "prune_keep_fraction must be finite and in [0, 1]"));
+  if (c.probe_states < 1u || c.probe_states > kMaxProbeStates) {
+    return make_error(StatusCode::kInvalidArgument, "probe_states must be in 1..1024");
+  }
+  NASDQN_RETURN_IF_ERROR(check_non_negative(c.probe_theta, "probe_theta must be finite and >= 0"));
+  NASDQN_RETURN_IF_ERROR(check_non_negative(c.probe_omega, "probe_omega must be finite and >= 0"));
+  NASDQN_RETURN_IF_ERROR(pendulum_validate(c.env));
+  NASDQN_RETURN_IF_ERROR(dqn_validate(c.dqn));
+  NASDQN_RETURN_IF_ERROR(controller_config_validate(c.controller));
+  return ok_status();
+}
+
+Status trainer_footprint(const TrainerConfig& config, TrainerFootprint* out) {
+  NASDQN_RETURN_IF_ERROR(trainer_config_validate(config));
+  Arena measure;
+  Trainer scratch;  // receives null pointers only
+  TrainerFootprint fp;
+  carve(config, effective_space(config), measure, scratch, fp);
+  *out = fp;
+  return ok_status();
+}
+
+Status trainer_storage_bytes(const TrainerConfig& config, std::size_t* bytes) {
+  TrainerFootprint fp;
+  NASDQN_RETURN_IF_ERROR(trainer_footprint(config, &fp));
+  *bytes = fp.total;
+  return ok_status();
+}
+
+void transfer_weights(const MlpView& from, const MlpView& to) {
+  const std::size_t common = from.arch.layers < to.arch.layers ? from.arch.layers : to.arch.layers;
+  for (std::size_t l = 0; l < common; ++l) copy_block(from, l, to, l);
+  copy_block(from, from.arch.layers, to, to.arch.layers);
+}
+
+Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std::size_t storage_bytes) {
+  TrainerFootprint fp;
+  NASDQN_RETURN_IF_ERROR(trainer_footprint(config, &fp));
+  if (storage == nullptr) {
+    return make_error(StatusCode::kInvalidArgument, "trainer storage is null");
+  }
+  if (reinterpret_cast<std::uintptr_t>(storage) % kStorageAlignment != 0u) {
+    return make_error(StatusCode::kInvalidArgument, "trainer storage must be 64-byte aligned");
+  }
+  if (storage_bytes < fp.total) {
+    return make_error(StatusCode::kBufferTooSmall,
+                      "trainer storage is smaller than trainer_storage_bytes() reports");
+  }
+
+  *t = Trainer{};
+  t->config = config;
+  t->space = effective_space(config);
+  Arena arena;
+  arena.base = static_cast<std::uint8_t*>(storage);
+  arena.capacity = storage_bytes;
+  carve(config, t->space, arena, *t, t->footprint);
+  Transition* slots = t->replay.slots;
+  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, slots, config.dqn.replay_capacity));
+
+  t->env_rng = rng_for_stream(config.seed, RngStream::kEnvironment);
+  t->explore_rng = rng_for_stream(config.seed, RngStream::kExploration);
+  t->replay_rng = rng_for_stream(config.seed, RngStream::kReplay);
+  t->init_rng = rng_for_stream(config.seed, RngStream::kWeightInit);
+  t->controller_rng = rng_for_stream(config.seed, RngStream::kController);
+  Rng probe_rng = rng_for_stream(config.seed, RngStream::kProbe);
+  for (std::uint32_t p = 0; p < config.probe_states; ++p) {
+    PendulumState s;
+    s.theta = rng_uniform(probe_rng, -config.probe_theta, config.probe_theta);
+    s.omega = rng_uniform(probe_rng, -config.probe_omega, config.probe_omega);
+    pendulum_observe(s, t->probe_x + p * kObservationSize);
+  }
+
+  NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, controller_kind(config.agent),
+                                         config.controller, t->space.size, 0));
+
+  // Algorithm 1, lines 1-4: sample c_current, build Q_w and Q_w- (the target
+  // starts as a copy of the online network), empty interval.
+  t->current = controller_sample(t->controller, t->controller_rng, nullptr);
+  t->active_slot = 0;
+  t->online = MlpView{t->space.configs[t->current], t->slot_params[0][0]};
+  t->target = MlpView{t->space.configs[t->current], t->slot_params[0][1]};
+  mlp_init(t->online, t->init_rng);
+  copy_params(t->online.params, t->target.params, param_count(t->online.arch));
+  t->epsilon = config.dqn.epsilon_start;
+  return ok_status();
+}
+
+bool trainer_finished(const Trainer& t) { return t.episodes_done >= t.config.total_episodes; }
+
+void trainer_step(Trainer& t, const TrainerSink* sink) {
+  if (trainer_finished(t)) return;
+  const TrainerConfig& cfg = t.config;
+
+  // Lines 6-7: reset the environment and G at the start of an episode.
+  if (t.episode_step == 0u) {
+    t.env = pendulum_reset(cfg.env, t.env_rng);
+    pendulum_observe(t.env, t.observation);
+    t.episode_return = 0.0f;
+    t.episode_updates = 0;
+  }
+
+  // Line 9: epsilon-greedy action on Q_w(s_t, .).
+  const std::uint32_t action = dqn_select_action(t.online, t.observation, t.epsilon, t.explore_rng,
+                                                 t.work.scratch_a, t.work.scratch_b, t.work.q);
+  // Line 10: execute, observe r_t, s_{t+1}, done.
+  const PendulumStep out = pendulum_step_unchecked(cfg.env, &t.env, action);
+  // Line 11: store the transition.
+  Transition tr;
+  for (int d = 0; d < kObservationSize; ++d) {
+    tr.state[d] = t.observation[d];
+    tr.next_state[d] = out.observation[d];
+  }
+  tr.reward = out.reward;
+  tr.action = static_cast<std::uint8_t>(action);
+  tr.done = (out.done && !cfg.dqn.bootstrap_on_time_limit) ? 1u : 0u;
+  replay_push(t.replay, tr);
+  // Lines 12-13.
+  for (int d = 0; d < kObservationSize; ++d) t.observation[d] = out.observation[d];
+  t.episode_return = t.episode_return + out.reward;
+  t.episode_step += 1u;
+  t.total_steps += 1u;
+  // Line 14: one Double-DQN minibatch update, once D holds learning_starts.
+  if (t.replay.size >= cfg.dqn.learning_starts) {
+    dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
+    t.total_updates += 1u;
+    t.episode_updates += 1u;
+  }
+  if (t.total_steps % cfg.dqn.target_sync_steps == 0u) {
+    copy_params(t.online.params, t.target.params, param_count(t.online.arch));
+  }
+  if (!out.done) return;
+
+  // End of episode. Report it, then decay epsilon-greedy's epsilon.
+  t.episodes_done += 1u;
+  EpisodeRecord er;
+  er.episode = t.episodes_done;
+  er.episode_return = t.episode_return;
+  er.arch_index = t.current;
+  er.arch = trainer_current_arch(t);
+  er.steps = t.episode_step;
+  er.updates = t.episode_updates;
+  er.epsilon = t.epsilon;
+  if (sink != nullptr && sink->on_episode != nullptr) sink->on_episode(sink->context, er);
+  const float decayed = t.epsilon * cfg.dqn.epsilon_decay;
+  t.epsilon = decayed > cfg.dqn.epsilon_min ? decayed : cfg.dqn.epsilon_min;
+  t.episode_step = 0;
+
+  // Lines 16-17: add G to R_interval, ep_interval += 1.
+  t.interval_return_sum = t.interval_return_sum + t.episode_return;
+  t.interval_episodes += 1u;
+  if (t.interval_episodes < cfg.interval_episodes) return;
+
+  // Lines 19-31: the architecture update.
+  t.arch_updates += 1u;
+  DecisionRecord rec;
+  rec.update = t.arch_updates;
+  rec.episode = t.episodes_done;
+  rec.previous_index = t.current;
+  rec.interval_episodes = t.interval_episodes;
+  // Line 20: S(c_current) = mean(R_interval).
+  rec.interval_score = t.interval_return_sum / static_cast<float>(t.interval_episodes);
+  // Line 21: UpdateScore, skipped for Random-NAS.
+  if (cfg.agent != AgentKind::kRandomNas) {
+    controller_update_score(t.controller, t.current, rec.interval_score);
+    rec.score_updated = true;
+  }
+  // Line 22: c_new = SampleArchitecture().
+  const std::uint16_t c_new = controller_sample(t.controller, t.controller_rng, &rec.sample);
+  rec.epsilon_after = t.controller.epsilon;
+  // Lines 23-29: switch when the configuration changes.
+  rec.replay_before = t.replay.size;
+  rec.replay_after = t.replay.size;
+  if (c_new != t.current) {
+    if (sink != nullptr && sink->on_switch_begin != nullptr) sink->on_switch_begin(sink->context);
+    switch_architecture(t, c_new, rec);
+    if (sink != nullptr && sink->on_switch_end != nullptr) sink->on_switch_end(sink->context);
+    rec.switched = true;
+  }
+  // Lines 30-31: c_current = c_new; reset the interval.
+  t.current = c_new;
+  t.interval_return_sum = 0.0f;
+  t.interval_episodes = 0;
+  if (sink != nullptr && sink->on_decision != nullptr) sink->on_decision(sink->context, rec);
+}
+
+void trainer_run_episode(Trainer& t, const TrainerSink* sink) {
+  if (trainer_finished(t)) return;
+  do {
+    trainer_step(t, sink);
+  } while (t.episode_step != 0u);
+}
+
+void trainer_run(Trainer& t, const TrainerSink* sink) {
+  while (!trainer_finished(t)) trainer_step(t, sink);
+}
+
+void trainer_q_values(Trainer& t, const float* observation, float* q_out) {
+  mlp_forward(t.online, observation, 1, t.work.scratch_a, t.work.scratch_b, q_out);
+}
+
+}  // namespace nasdqn

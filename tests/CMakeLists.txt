@@ -1,0 +1,68 @@
+find_package(doctest REQUIRED)
+
+# Test code compares against double-precision references on purpose, so the
+# suites drop -Wconversion/-Wdouble-promotion; lib/ and apps/ keep them.
+add_library(nasdqn_test_warnings INTERFACE)
+target_compile_options(nasdqn_test_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<BOOL:${NASDQN_WERROR}>:-Werror>)
+
+# doctest's main() compiled once and shared by every suite.
+add_library(nasdqn_test_main OBJECT doctest_main.cpp)
+target_link_libraries(nasdqn_test_main PUBLIC doctest::doctest)
+target_compile_features(nasdqn_test_main PUBLIC cxx_std_17)
+
+set(NASDQN_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+
+# nasdqn_add_suite(NAME [LABELS l1 l2 ...] [SOURCES extra.cpp ...])
+# Suites are compiled with -ffp-contract=off too: tests recompute library
+# arithmetic in the same order and compare bits.
+function(nasdqn_add_suite name)
+  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES" ${ARGN})
+  add_executable(test_${name} test_${name}.cpp ${ARG_SOURCES} $<TARGET_OBJECTS:nasdqn_test_main>)
+  target_link_libraries(test_${name} PRIVATE nasdqn::nasdqn doctest::doctest nasdqn_test_warnings)
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(test_${name} PRIVATE -ffp-contract=off)
+  target_compile_definitions(test_${name} PRIVATE NASDQN_GOLDEN_DIR="${NASDQN_GOLDEN_DIR}")
+  add_test(NAME ${name} COMMAND test_${name})
+  set(labels unit ${ARG_LABELS})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_dmath.cpp)
+  nasdqn_add_suite(dmath)
+endif()
+nasdqn_add_suite(rng)
+nasdqn_add_suite(pendulum)
+nasdqn_add_suite(mlp)
+nasdqn_add_suite(replay)
+nasdqn_add_suite(dqn)
+nasdqn_add_suite(trainer)
+nasdqn_add_suite(controller)
+nasdqn_add_suite(transfer)
+nasdqn_add_suite(algorithm1)
+nasdqn_add_suite(golden LABELS golden SOURCES support/golden_text.cpp)
+add_executable(golden_print golden_print.cpp support/golden_text.cpp)
+target_link_libraries(golden_print PRIVATE nasdqn::nasdqn)
+target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+nasdqn_add_suite(learning LABELS slow)
+set_tests_properties(learning PROPERTIES TIMEOUT 1200)
+
+# No allocation after init: global operator new/delete replaced and the C
+# allocator wrapped at link time, counting every call once armed.
+nasdqn_add_suite(no_alloc)
+target_link_options(test_no_alloc PRIVATE
+  -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free)
+
+# lib/ links to nothing that allocates, throws or calls libm transcendentals.
+add_test(NAME symbols COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh $<TARGET_FILE:nasdqn> ${CMAKE_NM})
+set_tests_properties(symbols PROPERTIES LABELS "unit;audit")
+
+# find_package(nasdqn) and add_subdirectory() both work for a user project.
+add_test(NAME consumer_package
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+          -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer_package PROPERTIES LABELS "unit;package")
+
+if(TARGET nasdqn_app_core)
+  add_subdirectory(app)
+endif()

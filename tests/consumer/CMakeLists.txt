@@ -1,0 +1,10 @@
+# A user's project: links nasdqn and trains a few steps.
+cmake_minimum_required(VERSION 3.21)
+project(nasdqn_user LANGUAGES CXX)
+if(CONSUME_MODE STREQUAL "package")
+  find_package(nasdqn 0.1 REQUIRED)
+else()
+  add_subdirectory(${NASDQN_SOURCE_DIR} nasdqn)
+endif()
+add_executable(user_app user_app.cpp)
+target_link_libraries(user_app PRIVATE nasdqn::nasdqn)

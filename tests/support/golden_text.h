@@ -1,0 +1,27 @@
+// The golden scenario's results as text: one line per agent with its hashes
+// and switch count, one line per agent with every episode return as float
+// bits, and the combined hash. tests/golden/golden_scenario.txt holds the
+// reference text; tools/regen-golden rewrites it (a deliberate act whose
+// diff must be explained in the commit).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "nasdqn/golden.h"
+
+namespace nasdqn_test {
+
+struct GoldenRun {
+  nasdqn::GoldenAgentResult agents[nasdqn::kGoldenAgentCount];
+  std::uint64_t combined = 0;
+};
+
+// Runs all five agents; REQUIREs success when called inside a test.
+bool run_golden(GoldenRun* out);
+
+std::string golden_text(const GoldenRun& run);
+
+std::string hex64(std::uint64_t v);
+
+}  // namespace nasdqn_test

@@ -1,0 +1,51 @@
+// The golden test: the fixed scenario must reproduce the stored results to
+// the bit, on every compiler, optimisation level and CPU.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/golden_text.h"
+
+using namespace nasdqn_test;
+
+namespace {
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Splits into lines so a mismatch reports the agent that moved.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) out.push_back(line);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("golden scenario reproduces tests/golden/golden_scenario.txt bit for bit") {
+  static GoldenRun run;
+  REQUIRE(run_golden(&run));
+  const std::string expected = read_file(std::string(NASDQN_GOLDEN_DIR) + "/golden_scenario.txt");
+  REQUIRE_MESSAGE(!expected.empty(), "missing tests/golden/golden_scenario.txt (run tools/regen-golden)");
+  const std::vector<std::string> want = lines_of(expected);
+  const std::vector<std::string> got = lines_of(golden_text(run));
+  REQUIRE(want.size() == got.size());
+  for (std::size_t k = 0; k < want.size(); ++k) CHECK(got[k] == want[k]);
+  MESSAGE("golden: " << hex64(run.combined));
+}
+
+TEST_CASE("the scenario exercises what it must: switches for both NAS agents, none for fixed") {
+  static GoldenRun run;
+  REQUIRE(run_golden(&run));
+  CHECK(run.agents[0].switches >= 2u);
+  CHECK(run.agents[1].switches >= 2u);
+  for (int a = 2; a < 5; ++a) CHECK(run.agents[a].switches == 0u);
+  for (const auto& agent : run.agents) CHECK(agent.decisions == 3u);
+}

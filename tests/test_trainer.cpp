@@ -1,0 +1,162 @@
+// Trainer init: every bad configuration is a clear status, storage needs are
+// exact, and the run phase does what the configuration says.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "nasdqn/golden.h"
+#include "nasdqn/trainer.h"
+#include "support/trainer_fixture.h"
+
+using namespace nasdqn;
+using nasdqn_test::TrainerBox;
+
+namespace {
+Status init_with(const TrainerConfig& c) {
+  std::size_t bytes = 0;
+  const Status s = trainer_storage_bytes(c, &bytes);
+  if (!s.ok()) return s;
+  auto block = nasdqn_test::aligned_block(bytes);
+  auto t = std::make_unique<Trainer>();
+  return trainer_init(t.get(), c, block.get(), bytes);
+}
+}  // namespace
+
+TEST_CASE("every invalid field is rejected at init with a message naming it") {
+  struct Case {
+    const char* what;
+    void (*mutate)(TrainerConfig&);
+    const char* needle;
+  };
+  const Case cases[] = {
+      {"M = 0", [](TrainerConfig& c) { c.interval_episodes = 0; }, "interval_episodes"},
+      {"no episodes", [](TrainerConfig& c) { c.total_episodes = 0; }, "total_episodes"},
+      {"empty space", [](TrainerConfig& c) { c.space.size = 0; }, "search space"},
+      {"duplicate config", [](TrainerConfig& c) { c.space.configs[1] = c.space.configs[0]; }, "twice"},
+      {"k = 0", [](TrainerConfig& c) { c.controller.top_k = 0; }, "top_k"},
+      {"tau <= 0", [](TrainerConfig& c) { c.controller.temperature = 0.0f; }, "temperature"},
+      {"tau NaN", [](TrainerConfig& c) { c.controller.temperature = NAN; }, "temperature"},
+      {"zero replay", [](TrainerConfig& c) { c.dqn.replay_capacity = 0; }, "replay_capacity"},
+      {"huge replay", [](TrainerConfig& c) { c.dqn.replay_capacity = 1u << 25; }, "replay_capacity"},
+      {"lr Inf", [](TrainerConfig& c) { c.dqn.learning_rate = INFINITY; }, "learning_rate"},
+      {"gamma NaN", [](TrainerConfig& c) { c.dqn.gamma = NAN; }, "gamma"},
+      {"bad units", [](TrainerConfig& c) { c.space.configs[0].units = 0; }, "units"},
+      {"too deep", [](TrainerConfig& c) { c.space.configs[0].layers = 9; }, "layers"},
+      {"unknown activation", [](TrainerConfig& c) { c.space.configs[0].activation = static_cast<Activation>(7); }, "activation"},
+      {"prune NaN", [](TrainerConfig& c) { c.prune_keep_fraction = NAN; }, "prune_keep_fraction"},
+      {"prune > 1", [](TrainerConfig& c) { c.prune_keep_fraction = 1.5f; }, "prune_keep_fraction"},
+      {"no probes", [](TrainerConfig& c) { c.probe_states = 0; }, "probe_states"},
+      {"pendulum dt", [](TrainerConfig& c) { c.env.dt = -1.0f; }, "dt"},
+      {"fixed arch", [](TrainerConfig& c) { c.agent = AgentKind::kFixed; c.fixed_arch.units = 5000; }, "units"},
+      {"agent kind", [](TrainerConfig& c) { c.agent = static_cast<AgentKind>(9); }, "agent"},
+  };
+  for (const Case& k : cases) {
+    CAPTURE(k.what);
+    TrainerConfig c;
+    k.mutate(c);
+    const Status s = init_with(c);
+    CHECK(!s.ok());
+    CHECK(std::string(s.message).find(k.needle) != std::string::npos);
+  }
+}
+
+TEST_CASE("storage: too small, misaligned or null is refused; the reported size is exact") {
+  const TrainerConfig c = golden_config(0);
+  std::size_t bytes = 0;
+  REQUIRE(trainer_storage_bytes(c, &bytes).ok());
+  auto block = nasdqn_test::aligned_block(bytes + 128);
+  auto t = std::make_unique<Trainer>();
+  CHECK(trainer_init(t.get(), c, block.get(), bytes - 1).code == StatusCode::kBufferTooSmall);
+  CHECK(trainer_init(t.get(), c, static_cast<char*>(block.get()) + 4, bytes).code == StatusCode::kInvalidArgument);
+  CHECK(trainer_init(t.get(), c, nullptr, bytes).code == StatusCode::kInvalidArgument);
+  CHECK(trainer_init(t.get(), c, block.get(), bytes).ok());
+  CHECK(t->footprint.total == bytes);
+  // Every carved buffer lies inside the block.
+  const char* lo = static_cast<const char*>(block.get());
+  const char* hi = lo + bytes;
+  const char* last = reinterpret_cast<const char*>(t->probe_scratch_b);
+  CHECK(last >= lo);
+  CHECK(last < hi);
+  CHECK(reinterpret_cast<const char*>(t->replay.slots + t->replay.capacity) <= hi);
+}
+
+TEST_CASE("the footprint follows the search space: paper space vs a microcontroller-sized one") {
+  TrainerConfig paper;
+  TrainerFootprint fp;
+  REQUIRE(trainer_footprint(paper, &fp).ok());
+  CHECK(fp.max_params == 50435u);  // 4x128 is the largest configuration
+  CHECK(fp.networks == 4u * ((50435u * 4u + 63u) / 64u * 64u));
+  CHECK(fp.replay == (50000u * sizeof(Transition) + 63u) / 64u * 64u);
+  CHECK(fp.total == fp.networks + fp.gradients + fp.activations + fp.replay + fp.probes);
+
+  TrainerConfig mcu;
+  constexpr std::uint16_t kLayers[] = {1, 2};
+  constexpr std::uint16_t kUnits[] = {8, 16};
+  constexpr Activation kActs[] = {Activation::kRelu, Activation::kTanh};
+  mcu.space = cartesian_search_space(kLayers, 2, kUnits, 2, kActs, 2);
+  mcu.dqn.replay_capacity = 1000;
+  mcu.dqn.batch_size = 16;
+  TrainerFootprint small;
+  REQUIRE(trainer_footprint(mcu, &small).ok());
+  CHECK(small.max_params == param_count(ArchConfig{2, 16, Activation::kRelu}));
+  CHECK(small.total < fp.total / 20);
+}
+
+TEST_CASE("episodes last the horizon, updates start at learning_starts, epsilon decays per episode") {
+  TrainerConfig c = golden_config(2);
+  c.total_episodes = 3;
+  TrainerBox box(c);
+  std::vector<EpisodeRecord> episodes;
+  TrainerSink sink;
+  sink.context = &episodes;
+  sink.on_episode = [](void* ctx, const EpisodeRecord& r) { static_cast<std::vector<EpisodeRecord>*>(ctx)->push_back(r); };
+  trainer_run(*box, &sink);
+  REQUIRE(episodes.size() == 3u);
+  CHECK(box->total_steps == 120u);
+  // learning_starts = 50: the first update runs on the 50th step.
+  CHECK(box->total_updates == 120u - 49u);
+  CHECK(episodes[0].updates == 0u);
+  CHECK(episodes[1].updates == 31u);
+  CHECK(episodes[0].epsilon == 1.0f);
+  CHECK(episodes[1].epsilon == 0.9f);
+  CHECK(episodes[2].epsilon == 0.9f * 0.9f);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(episodes[k].episode == k + 1);
+    CHECK(episodes[k].steps == 40u);
+  }
+  CHECK(trainer_finished(*box));
+  trainer_step(*box, &sink);  // a no-op once finished
+  CHECK(box->total_steps == 120u);
+}
+
+TEST_CASE("same seed, same run; the environment stream is shared across agent kinds") {
+  TrainerConfig a = golden_config(3);
+  a.total_episodes = 2;
+  TrainerBox x(a), y(a);
+  trainer_run(*x, nullptr);
+  trainer_run(*y, nullptr);
+  CHECK(std::memcmp(x->online.params, y->online.params, param_count(x->online.arch) * sizeof(float)) == 0);
+  // Different agents with one seed see the same initial states.
+  TrainerConfig b = golden_config(4);
+  TrainerBox p(a), q(b);
+  trainer_step(*p, nullptr);
+  trainer_step(*q, nullptr);
+  CHECK(p->env_rng.s[0] == q->env_rng.s[0]);
+  CHECK(p->env_rng.s[3] == q->env_rng.s[3]);
+}
+
+TEST_CASE("time-limit bootstrapping is a parameter: the last transition's done flag") {
+  TrainerConfig c = golden_config(2);
+  c.total_episodes = 1;
+  TrainerBox terminal(c);
+  trainer_run(*terminal, nullptr);
+  CHECK(replay_at(terminal->replay, terminal->replay.size - 1).done == 1u);
+  CHECK(replay_at(terminal->replay, 0).done == 0u);
+  c.dqn.bootstrap_on_time_limit = true;
+  TrainerBox truncating(c);
+  trainer_run(*truncating, nullptr);
+  CHECK(replay_at(truncating->replay, truncating->replay.size - 1).done == 0u);
+}
