@@ -1,6 +1,7 @@
 # The nasdqn static library: pure computation, no I/O, no heap after init.
 add_library(nasdqn STATIC
   src/arch.cpp
+  src/checkpoint.cpp
   src/controller.cpp
   src/dmath.cpp
   src/dqn.cpp

@@ -1,0 +1,54 @@
+// Whole-state checkpoints of a trainer, into and out of caller-owned bytes.
+//
+// A checkpoint holds everything that decides the future of a run: the
+// configuration it was made with, the online and target weights, the
+// controller (eps_k, scores, C_best), every PRNG stream, the replay ring's
+// contents in age order, the counters and the environment mid-episode.
+// Restoring it into a trainer initialised with the same configuration and
+// stepping on gives bit-identical results to never having stopped. It can be
+// taken at any step, not only at episode ends.
+//
+// Format (all integers little-endian, floats as their IEEE bit patterns):
+//   magic "NDQNCKPT" | u32 version | u32 reserved (0) | u64 payload length
+//   | payload | u32 CRC-32 (IEEE 802.3, of every byte before it)
+// The payload starts with the full configuration and the stored dimensions
+// (max parameters, replay capacity, search-space size, current parameter
+// count, replay size), then the state. Loading validates the frame, the CRC,
+// the configuration and every value's range first, and only then writes to
+// the trainer: a refused checkpoint leaves the trainer exactly as it was.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "nasdqn/status.h"
+#include "nasdqn/trainer.h"
+
+namespace nasdqn {
+
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+// Bytes a checkpoint of any state of a trainer with `config` can need: the
+// size to reserve once. Fails for an invalid configuration.
+Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes);
+
+// Exact bytes checkpoint_save will write for the trainer's current state.
+std::size_t checkpoint_size(const Trainer& trainer);
+
+// Writes the checkpoint; *written receives its length. kBufferTooSmall (and
+// nothing written) when `capacity` is less than checkpoint_size().
+Status checkpoint_save(const Trainer& trainer, std::uint8_t* out, std::size_t capacity,
+                       std::size_t* written);
+
+// Restores a checkpoint into `trainer`, which must have been initialised
+// (trainer_init) with the configuration the checkpoint was made with.
+Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t size);
+
+// Reads only the configuration stored in a checkpoint (after validating the
+// frame and CRC), e.g. to initialise a trainer to load it into.
+Status checkpoint_read_config(const std::uint8_t* data, std::size_t size, TrainerConfig* config);
+
+// CRC-32 (reflected polynomial 0xEDB88320), as used by zlib and PNG.
+std::uint32_t crc32(const std::uint8_t* data, std::size_t size);
+
+}  // namespace nasdqn

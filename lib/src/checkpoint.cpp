@@ -1,0 +1,420 @@
+#include "nasdqn/checkpoint.h"
+
+#include "bytes.h"
+#include "checks.h"
+#include "float_env.h"
+
+namespace nasdqn {
+namespace {
+
+constexpr std::uint8_t kMagic[8] = {'N', 'D', 'Q', 'N', 'C', 'K', 'P', 'T'};
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8;
+constexpr std::size_t kTransitionBytes = 7 * 4 + 2;
+
+// One description of the field order, used for both directions: WriteIO
+// emits each field, ReadIO fills it. Keeping the order in one place is what
+// makes save -> load -> save byte-identical.
+struct WriteIO {
+  ByteWriter w;
+  void u8(std::uint8_t& v) { w.u8(v); }
+  void u16(std::uint16_t& v) { w.u16(v); }
+  void u32(std::uint32_t& v) { w.u32(v); }
+  void u64(std::uint64_t& v) { w.u64(v); }
+  void f32(float& v) { w.f32(v); }
+  void boolean(bool& v) { w.boolean(v); }
+  void fail() {}
+};
+
+struct ReadIO {
+  ByteReader r;
+  void u8(std::uint8_t& v) { v = r.u8(); }
+  void u16(std::uint16_t& v) { v = r.u16(); }
+  void u32(std::uint32_t& v) { v = r.u32(); }
+  void u64(std::uint64_t& v) { v = r.u64(); }
+  void f32(float& v) { v = r.f32(); }
+  void boolean(bool& v) { v = r.boolean(); }
+  void fail() { r.failed = true; }
+};
+
+template <typename E, typename IO>
+void io_enum(IO& io, E& e) {
+  std::uint8_t v = static_cast<std::uint8_t>(e);
+  io.u8(v);
+  e = static_cast<E>(v);
+}
+
+template <typename IO>
+void io_arch(IO& io, ArchConfig& a) {
+  io.u16(a.layers);
+  io.u16(a.units);
+  io_enum(io, a.activation);
+}
+
+template <typename IO>
+void io_config(IO& io, TrainerConfig& c) {
+  io_enum(io, c.agent);
+  io_arch(io, c.fixed_arch);
+  io.u16(c.space.size);
+  if (c.space.size > kMaxSearchSpace) {
+    io.fail();
+    c.space.size = 0;
+  }
+  for (std::uint16_t k = 0; k < c.space.size; ++k) io_arch(io, c.space.configs[k]);
+  io.u64(c.seed);
+  io.u32(c.total_episodes);
+  io.u32(c.interval_episodes);
+  io.f32(c.prune_keep_fraction);
+  io.u32(c.probe_states);
+  io.f32(c.probe_theta);
+  io.f32(c.probe_omega);
+  PendulumConfig& e = c.env;
+  io.f32(e.gravity); io.f32(e.mass); io.f32(e.length); io.f32(e.dt); io.f32(e.max_speed);
+  io.f32(e.max_torque); io.f32(e.torque_cost); io.u32(e.horizon); io.f32(e.init_theta); io.f32(e.init_omega);
+  DqnConfig& d = c.dqn;
+  io.f32(d.gamma); io.u32(d.batch_size); io.u32(d.replay_capacity); io.u32(d.learning_starts);
+  io.u32(d.target_sync_steps); io.f32(d.learning_rate); io.f32(d.grad_clip); io.f32(d.huber_delta);
+  io.f32(d.epsilon_start); io.f32(d.epsilon_decay); io.f32(d.epsilon_min); io.boolean(d.bootstrap_on_time_limit);
+  ControllerConfig& k = c.controller;
+  io.f32(k.epsilon_start); io.f32(k.epsilon_decay); io.f32(k.epsilon_min); io.f32(k.temperature);
+  io.f32(k.zscore_epsilon); io.u32(k.top_k); io_enum(io, k.score_rule);
+}
+
+template <typename IO>
+void io_rng(IO& io, Rng& r) {
+  for (std::uint32_t& w : r.s) io.u32(w);
+}
+
+// The scalar state. Loops are bounded by the trainer's own (validated)
+// search-space size; the one count read from the data is checked at once.
+template <typename IO>
+void io_state(IO& io, Trainer& t) {
+  io.u16(t.current);
+  Controller& ctl = t.controller;
+  io.f32(ctl.epsilon);
+  io.u32(ctl.score_updates);
+  for (std::uint16_t k = 0; k < ctl.space_size; ++k) {
+    ScoreEntry& s = ctl.scores[k];
+    io.u32(s.evaluations);
+    io.f32(s.latest);
+    io.f32(s.sum);
+    io.f32(s.best);
+  }
+  io.u32(ctl.best_count);
+  if (ctl.best_count > ctl.config.top_k) {
+    io.fail();
+    ctl.best_count = 0;
+  }
+  for (std::uint32_t k = 0; k < ctl.best_count; ++k) {
+    io.u16(ctl.best_index[k]);
+    io.f32(ctl.best_score[k]);
+  }
+  io_rng(io, t.env_rng);
+  io_rng(io, t.explore_rng);
+  io_rng(io, t.replay_rng);
+  io_rng(io, t.init_rng);
+  io_rng(io, t.controller_rng);
+  io.f32(t.env.theta);
+  io.f32(t.env.omega);
+  io.u32(t.env.t);
+  for (float& o : t.observation) io.f32(o);
+  io.f32(t.epsilon);
+  io.u32(t.episodes_done);
+  io.u32(t.episode_step);
+  io.u32(t.episode_updates);
+  io.f32(t.episode_return);
+  io.u64(t.total_steps);
+  io.u64(t.total_updates);
+  io.f32(t.interval_return_sum);
+  io.u32(t.interval_episodes);
+  io.u32(t.arch_updates);
+  io.u32(t.switches);
+}
+
+template <typename IO>
+void io_transition(IO& io, Transition& tr) {
+  for (float& v : tr.state) io.f32(v);
+  for (float& v : tr.next_state) io.f32(v);
+  io.f32(tr.reward);
+  io.u8(tr.action);
+  io.u8(tr.done);
+}
+
+// Stored dimensions: redundant with the configuration, but they let a loader
+// reject a checkpoint of another shape with a precise message, and they
+// frame the variable-length parts.
+struct Dims {
+  std::uint32_t max_params = 0;
+  std::uint32_t replay_capacity = 0;
+  std::uint32_t space_size = 0;
+  std::uint32_t current_params = 0;
+  std::uint32_t replay_size = 0;
+};
+
+template <typename IO>
+void io_dims(IO& io, Dims& d) {
+  io.u32(d.max_params);
+  io.u32(d.replay_capacity);
+  io.u32(d.space_size);
+  io.u32(d.current_params);
+  io.u32(d.replay_size);
+}
+
+Dims dims_of(const Trainer& t) {
+  Dims d;
+  d.max_params = static_cast<std::uint32_t>(t.footprint.max_params);
+  d.replay_capacity = t.replay.capacity;
+  d.space_size = t.space.size;
+  d.current_params = static_cast<std::uint32_t>(param_count(t.online.arch));
+  d.replay_size = t.replay.size;
+  return d;
+}
+
+// Writes the payload (or counts it when w.out is null).
+void write_payload(const Trainer& t, ByteWriter& w) {
+  WriteIO io{w};
+  TrainerConfig config = t.config;
+  io_config(io, config);
+  Dims dims = dims_of(t);
+  io_dims(io, dims);
+  Trainer& mut = const_cast<Trainer&>(t);  // WriteIO only reads through the references
+  io_state(io, mut);
+  const std::size_t n = param_count(t.online.arch);
+  for (std::size_t k = 0; k < n; ++k) io.w.f32(t.online.params[k]);
+  for (std::size_t k = 0; k < n; ++k) io.w.f32(t.target.params[k]);
+  for (std::uint32_t i = 0; i < t.replay.size; ++i) {
+    Transition tr = replay_at(t.replay, i);
+    io_transition(io, tr);
+  }
+  w = io.w;
+}
+
+void put_u32_le(std::uint8_t* p, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) p[k] = static_cast<std::uint8_t>(v >> (8 * k));
+}
+
+std::uint32_t get_u32_le(const std::uint8_t* p) {
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+// Validates magic, version, length and CRC; yields the payload span.
+Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payload) {
+  if (data == nullptr || size < kHeaderBytes + 4) {
+    return make_error(StatusCode::kCorruptData, "checkpoint is truncated (shorter than its header)");
+  }
+  for (int k = 0; k < 8; ++k) {
+    if (data[k] != kMagic[k]) return make_error(StatusCode::kCorruptData, "not a nasdqn checkpoint (bad magic)");
+  }
+  ByteReader h{data + 8, kHeaderBytes - 8, 0, false};
+  const std::uint32_t version = h.u32();
+  const std::uint32_t reserved = h.u32();
+  const std::uint64_t length = h.u64();
+  if (version != kCheckpointVersion) {
+    return make_error(StatusCode::kVersionMismatch, "checkpoint format version is not supported");
+  }
+  if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
+  if (length != size - kHeaderBytes - 4) {
+    return make_error(StatusCode::kCorruptData,
+                      length > size - kHeaderBytes - 4 ? "checkpoint is truncated"
+                                                       : "checkpoint length does not match its header");
+  }
+  const std::uint32_t stored_crc = get_u32_le(data + size - 4);
+  if (crc32(data, size - 4) != stored_crc) {
+    return make_error(StatusCode::kCorruptData, "checkpoint CRC-32 mismatch (corrupted data)");
+  }
+  *payload = ByteReader{data + kHeaderBytes, static_cast<std::size_t>(length), 0, false};
+  return ok_status();
+}
+
+bool bytes_equal(const std::uint8_t* a, const std::uint8_t* b, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    if (a[k] != b[k]) return false;
+  }
+  return true;
+}
+
+// Range checks of the scalar state read from a checkpoint (the CRC guards
+// against accidents, these against a well-formed but impossible state).
+Status validate_state(const Trainer& s, const TrainerConfig& c) {
+  const char* bad = nullptr;
+  if (s.current >= s.space.size) bad = "checkpoint current architecture is outside the search space";
+  else if (!(s.controller.epsilon >= 0.0f && s.controller.epsilon <= 1.0f)) bad = "checkpoint controller epsilon is out of range";
+  else if (!(s.epsilon >= 0.0f && s.epsilon <= 1.0f)) bad = "checkpoint epsilon is out of range";
+  else if (!is_finite(s.env.theta) || !is_finite(s.env.omega) || s.env.omega > c.env.max_speed ||
+           s.env.omega < -c.env.max_speed || s.env.theta > 3.2f || s.env.theta < -3.2f)
+    bad = "checkpoint pendulum state is not a valid state";
+  else if (s.episode_step >= c.env.horizon || (s.episode_step != 0u && s.env.t != s.episode_step) ||
+           s.env.t > c.env.horizon)
+    bad = "checkpoint episode step is out of range";
+  else if (s.episodes_done > c.total_episodes) bad = "checkpoint episode count exceeds the run's total";
+  else if (s.interval_episodes >= c.interval_episodes) bad = "checkpoint interval counter is out of range";
+  else if (s.total_updates > s.total_steps) bad = "checkpoint counts more updates than steps";
+  for (std::uint32_t k = 0; bad == nullptr && k < s.controller.best_count; ++k) {
+    if (s.controller.best_index[k] >= s.space.size) bad = "checkpoint C_best names a configuration outside the space";
+  }
+  for (float o : s.observation) {
+    if (bad == nullptr && !is_finite(o)) bad = "checkpoint observation is not finite";
+  }
+  if (bad != nullptr) return make_error(StatusCode::kCorruptData, bad);
+  return ok_status();
+}
+
+}  // namespace
+
+std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t k = 0; k < size; ++k) {
+    crc ^= data[k];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
+  TrainerFootprint fp;
+  NASDQN_RETURN_IF_ERROR(trainer_footprint(config, &fp));
+  // Upper bound: the configuration, the dims, a full controller, the largest
+  // network twice and a full ring.
+  Trainer probe;
+  probe.config = config;
+  probe.controller.space_size = config.agent == AgentKind::kFixed ? 1 : config.space.size;
+  probe.controller.config = config.controller;
+  probe.controller.best_count = config.controller.top_k;
+  ByteWriter w;
+  {
+    WriteIO io{w};
+    TrainerConfig c = config;
+    io_config(io, c);
+    Dims d;
+    io_dims(io, d);
+    io_state(io, probe);
+    w = io.w;
+  }
+  *bytes = kHeaderBytes + w.pos + 2u * fp.max_params * 4u +
+           static_cast<std::size_t>(config.dqn.replay_capacity) * kTransitionBytes + 4u;
+  return ok_status();
+}
+
+std::size_t checkpoint_size(const Trainer& t) {
+  ByteWriter w;
+  write_payload(t, w);
+  return kHeaderBytes + w.pos + 4u;
+}
+
+Status checkpoint_save(const Trainer& t, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
+  const std::size_t total = checkpoint_size(t);
+  if (out == nullptr || capacity < total) {
+    return make_error(StatusCode::kBufferTooSmall, "checkpoint buffer is smaller than checkpoint_size()");
+  }
+  ByteWriter w{out, 0};
+  w.bytes(kMagic, 8);
+  w.u32(kCheckpointVersion);
+  w.u32(0);
+  w.u64(static_cast<std::uint64_t>(total - kHeaderBytes - 4u));
+  write_payload(t, w);
+  put_u32_le(out + w.pos, crc32(out, w.pos));
+  *written = w.pos + 4u;
+  return ok_status();
+}
+
+Status checkpoint_read_config(const std::uint8_t* data, std::size_t size, TrainerConfig* config) {
+  ByteReader payload;
+  NASDQN_RETURN_IF_ERROR(open_frame(data, size, &payload));
+  ReadIO io{payload};
+  TrainerConfig c;
+  io_config(io, c);
+  if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint configuration is truncated");
+  NASDQN_RETURN_IF_ERROR(trainer_config_validate(c));
+  *config = c;
+  return ok_status();
+}
+
+Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t size) {
+  if (trainer.online.params == nullptr) {
+    return make_error(StatusCode::kFailedPrecondition, "trainer is not initialised (call trainer_init first)");
+  }
+  ByteReader payload;
+  NASDQN_RETURN_IF_ERROR(open_frame(data, size, &payload));
+
+  // 1. The configuration must be the trainer's, byte for byte.
+  ReadIO io{payload};
+  const std::size_t config_start = io.r.pos;
+  TrainerConfig stored;
+  io_config(io, stored);
+  if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint configuration is truncated");
+  const std::size_t config_len = io.r.pos - config_start;
+  std::uint8_t mine[1024];
+  ByteWriter mw{nullptr, 0};
+  {
+    WriteIO count{mw};
+    TrainerConfig c = trainer.config;
+    io_config(count, c);
+    mw = count.w;
+  }
+  if (mw.pos != config_len || mw.pos > sizeof mine) {
+    return make_error(StatusCode::kInvalidArgument, "checkpoint was made with another configuration (search space differs)");
+  }
+  {
+    WriteIO fill{ByteWriter{mine, 0}};
+    TrainerConfig c = trainer.config;
+    io_config(fill, c);
+  }
+  if (!bytes_equal(mine, payload.data + config_start, config_len)) {
+    return make_error(StatusCode::kInvalidArgument, "checkpoint was made with another configuration or seed");
+  }
+
+  // 2. Dimensions.
+  Dims dims;
+  io_dims(io, dims);
+  const Dims have = dims_of(trainer);
+  if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint dimensions are truncated");
+  if (dims.max_params != have.max_params || dims.replay_capacity != have.replay_capacity ||
+      dims.space_size != have.space_size) {
+    return make_error(StatusCode::kInvalidArgument, "checkpoint dimensions differ from the trainer's");
+  }
+  if (dims.replay_size > dims.replay_capacity) {
+    return make_error(StatusCode::kCorruptData, "checkpoint replay size exceeds its capacity");
+  }
+
+  // 3. Scalar state into a staged copy; the trainer is not touched yet.
+  Trainer staged = trainer;
+  io_state(io, staged);
+  if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint state is truncated or malformed");
+  NASDQN_RETURN_IF_ERROR(validate_state(staged, trainer.config));
+  const ArchConfig arch = staged.space.configs[staged.current];
+  if (param_count(arch) != dims.current_params) {
+    return make_error(StatusCode::kCorruptData, "checkpoint weight count does not match its architecture");
+  }
+
+  // 4. Variable-length parts: weights, then the ring; exact length, and
+  // every transition's action and flag in range.
+  const std::size_t weights_at = io.r.pos;
+  if (!io.r.skip(2u * param_count(arch) * 4u)) return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
+  const std::size_t replay_at_pos = io.r.pos;
+  for (std::uint32_t i = 0; i < dims.replay_size; ++i) {
+    Transition tr;
+    io_transition(io, tr);
+    if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint replay contents are truncated");
+    if (tr.action >= kActionCount || tr.done > 1u) {
+      return make_error(StatusCode::kCorruptData, "checkpoint replay holds an invalid transition");
+    }
+  }
+  if (io.r.pos != io.r.size) return make_error(StatusCode::kCorruptData, "checkpoint has trailing bytes");
+
+  // 5. Everything checked: apply. The online network goes to pool slot 0.
+  ByteReader w{payload.data, payload.size, weights_at, false};
+  staged.active_slot = 0;
+  staged.online = MlpView{arch, staged.slot_params[0][0]};
+  staged.target = MlpView{arch, staged.slot_params[0][1]};
+  const std::size_t n = param_count(arch);
+  for (std::size_t k = 0; k < n; ++k) staged.online.params[k] = w.f32();
+  for (std::size_t k = 0; k < n; ++k) staged.target.params[k] = w.f32();
+  ReadIO ring{ByteReader{payload.data, payload.size, replay_at_pos, false}};
+  for (std::uint32_t i = 0; i < dims.replay_size; ++i) io_transition(ring, staged.replay.slots[i]);
+  staged.replay.size = dims.replay_size;
+  staged.replay.head = dims.replay_size == staged.replay.capacity ? 0u : dims.replay_size;
+  trainer = staged;
+  return ok_status();
+}
+
+}  // namespace nasdqn

@@ -1,0 +1,196 @@
+// Whole-state checkpoints: resume equivalence bit for bit, byte-identical
+// round trips, and every damaged checkpoint refused without touching the
+// trainer.
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "nasdqn/checkpoint.h"
+#include "nasdqn/golden.h"
+#include "nasdqn/hash.h"
+#include "support/trainer_fixture.h"
+
+using namespace nasdqn;
+using nasdqn_test::TrainerBox;
+
+namespace {
+struct Recorder {
+  Hasher episodes, decisions;
+  std::uint32_t decision_count = 0;
+};
+
+TrainerSink recording_sink(Recorder& r) {
+  TrainerSink s;
+  s.context = &r;
+  s.on_episode = [](void* c, const EpisodeRecord& e) { hash_episode(static_cast<Recorder*>(c)->episodes, e); };
+  s.on_decision = [](void* c, const DecisionRecord& d) {
+    Recorder& rec = *static_cast<Recorder*>(c);
+    hash_decision(rec.decisions, d);
+    rec.decision_count += 1;
+  };
+  return s;
+}
+
+std::vector<std::uint8_t> save(const Trainer& t) {
+  std::vector<std::uint8_t> bytes(checkpoint_size(t));
+  std::size_t written = 0;
+  REQUIRE(checkpoint_save(t, bytes.data(), bytes.size(), &written).ok());
+  REQUIRE(written == bytes.size());
+  return bytes;
+}
+
+std::uint64_t weights_hash(const Trainer& t) {
+  Hasher h;
+  hash_mlp(h, t.online);
+  hash_mlp(h, t.target);
+  return h.state;
+}
+
+// A configuration small enough for exhaustive corruption tests.
+TrainerConfig tiny(AgentKind agent) {
+  TrainerConfig c = golden_config(0);
+  c.agent = agent;
+  c.fixed_arch = ArchConfig{1, 4, Activation::kTanh};
+  constexpr std::uint16_t kLayers[] = {1, 2};
+  constexpr std::uint16_t kUnits[] = {3, 5};
+  constexpr Activation kActs[] = {Activation::kRelu, Activation::kTanh};
+  c.space = cartesian_search_space(kLayers, 2, kUnits, 2, kActs, 2);
+  c.env.horizon = 10;
+  c.dqn.replay_capacity = 24;
+  c.dqn.learning_starts = 8;
+  c.dqn.batch_size = 4;
+  c.dqn.target_sync_steps = 7;
+  c.interval_episodes = 2;
+  c.total_episodes = 8;
+  c.probe_states = 2;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("resume equivalence: K steps + save + load into a fresh trainer + N-K steps == N steps straight") {
+  for (std::uint32_t agent = 0; agent < kGoldenAgentCount; ++agent) {
+    const TrainerConfig c = golden_config(agent);
+    const std::uint64_t total = static_cast<std::uint64_t>(c.total_episodes) * c.env.horizon;
+
+    TrainerBox straight(c);
+    Recorder ref;
+    const TrainerSink ref_sink = recording_sink(ref);
+    trainer_run(*straight, &ref_sink);
+
+    // K: mid-episode early, right after the first architecture update (end
+    // of episode 3), mid-episode after the ring has wrapped and been pruned,
+    // and one step before the end.
+    const std::uint64_t ks[] = {17, 3 * 40, 3 * 40 + 1, 8 * 40 + 13, total - 1};
+    for (std::uint64_t k : ks) {
+      CAPTURE(agent);
+      CAPTURE(k);
+      TrainerBox first(c);
+      Recorder rec;
+      const TrainerSink sink = recording_sink(rec);
+      for (std::uint64_t s = 0; s < k; ++s) trainer_step(*first, &sink);
+      const std::vector<std::uint8_t> bytes = save(*first);
+
+      TrainerBox second(c);
+      REQUIRE(checkpoint_load(*second, bytes.data(), bytes.size()).ok());
+      CHECK(save(*second) == bytes);  // save -> load -> save: identical bytes
+      trainer_run(*second, &sink);
+      CHECK(rec.episodes.state == ref.episodes.state);
+      CHECK(rec.decisions.state == ref.decisions.state);
+      CHECK(rec.decision_count == ref.decision_count);
+      CHECK(weights_hash(*second) == weights_hash(*straight));
+      CHECK(second->total_steps == straight->total_steps);
+    }
+  }
+}
+
+TEST_CASE("the reported capacity bounds every checkpoint of a run") {
+  for (std::uint32_t agent = 0; agent < kGoldenAgentCount; ++agent) {
+    const TrainerConfig c = golden_config(agent);
+    std::size_t capacity = 0;
+    REQUIRE(checkpoint_capacity(c, &capacity).ok());
+    TrainerBox t(c);
+    while (!trainer_finished(*t)) {
+      trainer_run_episode(*t, nullptr);
+      CHECK(checkpoint_size(*t) <= capacity);
+    }
+  }
+  std::vector<std::uint8_t> small(16);
+  TrainerBox t(golden_config(2));
+  std::size_t written = 0;
+  CHECK(checkpoint_save(*t, small.data(), small.size(), &written).code == StatusCode::kBufferTooSmall);
+}
+
+TEST_CASE("every strict prefix and every single-bit flip is refused, and the trainer is left as it was") {
+  for (AgentKind kind : {AgentKind::kNasDqn, AgentKind::kFixed}) {
+    const TrainerConfig c = tiny(kind);
+    TrainerBox source(c);
+    for (int s = 0; s < 37; ++s) trainer_step(*source, nullptr);  // mid-episode, after updates began
+    const std::vector<std::uint8_t> good = save(*source);
+
+    TrainerBox target(c);
+    for (int s = 0; s < 5; ++s) trainer_step(*target, nullptr);
+    const std::vector<std::uint8_t> before = save(*target);
+
+    std::size_t refused_prefixes = 0;
+    for (std::size_t n = 0; n < good.size(); ++n) {
+      refused_prefixes += checkpoint_load(*target, good.data(), n).ok() ? 0u : 1u;
+    }
+    CHECK(refused_prefixes == good.size());
+
+    std::size_t accepted_flips = 0;
+    std::vector<std::uint8_t> bad = good;
+    for (std::size_t byte = 0; byte < good.size(); ++byte) {
+      for (int bit = 0; bit < 8; ++bit) {
+        bad[byte] = static_cast<std::uint8_t>(good[byte] ^ (1u << bit));
+        accepted_flips += checkpoint_load(*target, bad.data(), bad.size()).ok() ? 1u : 0u;
+        bad[byte] = good[byte];
+      }
+    }
+    CHECK(accepted_flips == 0u);  // CRC-32 detects every single-bit error
+    CHECK(save(*target) == before);
+    CHECK(checkpoint_load(*target, good.data(), good.size()).ok());
+    CHECK(save(*target) == good);
+  }
+}
+
+TEST_CASE("wrong magic, version, configuration or dimensions are refused with a clear status") {
+  const TrainerConfig c = tiny(AgentKind::kNasDqn);
+  TrainerBox t(c);
+  trainer_run_episode(*t, nullptr);
+  const std::vector<std::uint8_t> good = save(*t);
+  const std::vector<std::uint8_t> before = save(*t);
+
+  std::vector<std::uint8_t> bad = good;
+  bad[0] = 'X';
+  CHECK(checkpoint_load(*t, bad.data(), bad.size()).code == StatusCode::kCorruptData);
+
+  // A version bump with a valid CRC: refused as another version.
+  bad = good;
+  bad[8] = 2;
+  const std::uint32_t crc = crc32(bad.data(), bad.size() - 4);
+  for (int k = 0; k < 4; ++k) bad[bad.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+  CHECK(checkpoint_load(*t, bad.data(), bad.size()).code == StatusCode::kVersionMismatch);
+
+  // Another seed, or another replay capacity: refused by the configuration check.
+  TrainerConfig other_seed = c;
+  other_seed.seed = 99;
+  TrainerBox o(other_seed);
+  const Status s1 = checkpoint_load(*o, good.data(), good.size());
+  CHECK(s1.code == StatusCode::kInvalidArgument);
+  TrainerConfig other_capacity = c;
+  other_capacity.dqn.replay_capacity = 30;
+  TrainerBox p(other_capacity);
+  CHECK(!checkpoint_load(*p, good.data(), good.size()).ok());
+  CHECK(save(*t) == before);
+
+  TrainerConfig read_back;
+  REQUIRE(checkpoint_read_config(good.data(), good.size(), &read_back).ok());
+  CHECK(read_back.seed == c.seed);
+  CHECK(read_back.space.size == c.space.size);
+}
+
+TEST_CASE("crc32 known answer") {
+  const char* text = "123456789";
+  CHECK(crc32(reinterpret_cast<const std::uint8_t*>(text), 9) == 0xCBF43926u);
+}
