@@ -67,3 +67,8 @@ set_tests_properties(consumer_package PROPERTIES LABELS "unit;package")
 if(TARGET nasdqn_app_core)
   add_subdirectory(app)
 endif()
+
+# Cross-target and flag-audit checks (issue #6).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cross/CMakeLists.txt)
+  add_subdirectory(cross)
+endif()

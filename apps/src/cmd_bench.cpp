@@ -1,0 +1,116 @@
+// `nasdqn bench`: single-thread training throughput for the 9 ReLU shapes.
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "host/host.h"
+#include "text_parse.h"
+
+namespace nasdqn_app {
+namespace {
+
+struct BenchRow {
+  nasdqn::ArchConfig arch;
+  std::size_t weights = 0;
+  double steps_per_s = 0;
+  double gflop_per_s = 0;
+  double peak_rss_mb = 0;
+};
+
+// Steps a fixed-architecture trainer for `seconds` after a warm-up that
+// fills the replay ring past learning_starts, so every timed step runs one
+// minibatch update.
+BenchRow bench_shape(const nasdqn::ArchConfig& arch, double seconds) {
+  nasdqn::TrainerConfig c;
+  c.agent = nasdqn::AgentKind::kFixed;
+  c.fixed_arch = arch;
+  c.total_episodes = 1000000;
+  c.dqn.learning_starts = c.dqn.batch_size;
+  std::size_t bytes = 0;
+  BenchRow row;
+  row.arch = arch;
+  row.weights = nasdqn::param_count(arch);
+  if (!nasdqn::trainer_storage_bytes(c, &bytes).ok()) return row;
+  std::unique_ptr<void, decltype(&std::free)> block(std::aligned_alloc(64, (bytes + 63) / 64 * 64), &std::free);
+  auto t = std::make_unique<nasdqn::Trainer>();
+  if (!nasdqn::trainer_init(t.get(), c, block.get(), bytes).ok()) return row;
+  for (int k = 0; k < 200; ++k) nasdqn::trainer_step(*t, nullptr);
+  const double start = nasdqn_host::monotonic_seconds();
+  std::uint64_t steps = 0;
+  double now = start;
+  do {
+    for (int k = 0; k < 50; ++k) nasdqn::trainer_step(*t, nullptr);
+    steps += 50;
+    now = nasdqn_host::monotonic_seconds();
+  } while (now - start < seconds);
+  row.steps_per_s = static_cast<double>(steps) / (now - start);
+  // 10 x batch x weights per step: three batched forwards and one backward.
+  row.gflop_per_s = row.steps_per_s * 10.0 * c.dqn.batch_size * static_cast<double>(row.weights) / 1e9;
+  row.peak_rss_mb = nasdqn_host::peak_rss_mib();
+  return row;
+}
+
+}  // namespace
+
+int cmd_bench(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  double seconds = 2.0;
+  bool json = false;
+  while (!args.done()) {
+    std::string v;
+    bool missing = false;
+    if (args.peek() == "--help" || args.peek() == "-h") {
+      std::fputs(
+          "usage: nasdqn bench [--seconds S] [--json]\n"
+          "\n"
+          "Single-thread training throughput for each of the 9 ReLU network shapes\n"
+          "(L in {2,3,4} x U in {32,64,128}), batch 64, one update per environment step:\n"
+          "steps/s, weight GFLOP/s (10 x batch x weights per step) and peak RSS.\n"
+          "  --seconds S   timed seconds per shape (default 2)\n"
+          "  --json        a JSON list instead of the markdown table\n",
+          stdout);
+      return kExitOk;
+    }
+    if (args.option("--seconds", &v, &missing)) {
+      float s = 0;
+      if (missing || !parse_f32(v, &s) || !(s > 0.0f) || s > 3600.0f) {
+        return usage_error("bench", "--seconds takes a number of seconds in (0, 3600], got '" + v + "'");
+      }
+      seconds = s;
+    } else if (args.flag("--json")) {
+      json = true;
+    } else {
+      return usage_error("bench", "unknown option '" + args.peek() + "'");
+    }
+  }
+  std::vector<BenchRow> rows;
+  for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
+    for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
+      rows.push_back(bench_shape(nasdqn::ArchConfig{layers, units, nasdqn::Activation::kRelu}, seconds));
+    }
+  }
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const BenchRow& r = rows[k];
+      std::printf("  {\"layers\": %u, \"units\": %u, \"weights\": %zu, \"steps_per_s\": %.1f, \"gflop_per_s\": %.3f, "
+                  "\"peak_rss_mb\": %.1f}%s\n",
+                  r.arch.layers, r.arch.units, r.weights, r.steps_per_s, r.gflop_per_s, r.peak_rss_mb,
+                  k + 1 < rows.size() ? "," : "");
+    }
+    std::printf("]\n");
+  } else {
+    std::printf("| shape | weights | steps/s | weight GFLOP/s | peak RSS MiB |\n|---|---:|---:|---:|---:|\n");
+    for (const BenchRow& r : rows) {
+      std::printf("| %ux%u | %zu | %.0f | %.2f | %.1f |\n", r.arch.layers, r.arch.units, r.weights, r.steps_per_s,
+                  r.gflop_per_s, r.peak_rss_mb);
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,35 @@
+// Every library hyperparameter by name, for `--set name=value` and for
+// DIR/config.json. One table, so the CLI, the config file and --help can
+// never disagree about what exists.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nasdqn/trainer.h"
+
+namespace nasdqn_app {
+
+struct ParamInfo {
+  std::string name;   // e.g. "dqn.gamma"
+  std::string help;   // one line, with the default
+};
+
+// All settable names, in a stable order.
+std::vector<ParamInfo> list_params();
+
+// Sets one parameter from text. false (and *error) for an unknown name or a
+// malformed value; range checks are the library's (trainer_config_validate).
+bool set_param(nasdqn::TrainerConfig& config, const std::string& name, const std::string& value,
+               std::string* error);
+
+// "name=value" form of --set.
+bool apply_set_arg(nasdqn::TrainerConfig& config, const std::string& arg, std::string* error);
+
+// The current value of a parameter as text (exact float round trip).
+std::string get_param(const nasdqn::TrainerConfig& config, const std::string& name);
+
+// All parameters as "name": value JSON members (no braces), one per line.
+std::string params_json_members(const nasdqn::TrainerConfig& config, const std::string& indent);
+
+}  // namespace nasdqn_app

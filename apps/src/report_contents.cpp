@@ -1,0 +1,107 @@
+#include "report_contents.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "report_agents.h"
+#include "report_format.h"
+
+namespace nasdqn_app {
+namespace {
+
+void note_run_files(const RunData& run, std::vector<std::string>* warnings) {
+  const std::string stem = run.agent + "-seed" + std::to_string(run.seed);
+  for (const std::string& w : run.warnings) warnings->push_back(w);
+  if (!run.has_episodes) warnings->push_back(stem + ": no episodes file; the run has no return metrics");
+  // Only the agents that change architecture write decisions that matter.
+  if (!run.has_decisions && (run.agent == "nas" || run.agent == "random")) {
+    warnings->push_back(stem + ": no decisions file; no architecture updates are shown");
+  }
+  if (!run.has_run_json) {
+    warnings->push_back(stem + ": no run.json; train_seconds and switch_seconds are unknown");
+    return;
+  }
+  const RunSummaryFile& s = run.summary;
+  if (s.has_finished && !s.finished) {
+    warnings->push_back(stem + ": run not finished (" + fmt_num(s.episodes_done) + " of " +
+                        fmt_num(s.episodes_planned) + " episodes); its metrics cover what was run");
+  }
+  if (run.has_episodes && std::isfinite(s.episodes_done) &&
+      s.episodes_done != static_cast<double>(run.returns.size())) {
+    warnings->push_back(stem + ": run.json says " + fmt_num(s.episodes_done) + " episodes done, the episodes file has " +
+                        std::to_string(run.returns.size()));
+  }
+}
+
+}  // namespace
+
+ReportContents assemble_report(std::vector<RunData> runs,
+                               std::vector<std::pair<std::string, std::string>> params,
+                               const ReportOptions& options) {
+  ReportContents r;
+  r.options = options;
+  std::stable_sort(runs.begin(), runs.end(), [](const RunData& a, const RunData& b) {
+    if (a.agent != b.agent) return agent_before(a.agent, b.agent);
+    return a.seed < b.seed;
+  });
+  r.runs = std::move(runs);
+  r.params = std::move(params);
+  for (const RunData& run : r.runs) {
+    r.run_metrics.push_back(compute_run_metrics(run, options.metrics));
+    note_run_files(run, &r.warnings);
+  }
+  r.agents = summarise_agents(r.run_metrics, options.bootstrap);
+  r.claims = judge_claims(r.agents, options.claims);
+  return r;
+}
+
+std::vector<MetricColumn> summary_metrics(const ReportOptions& o) {
+  const std::string w = std::to_string(o.metrics.final_window);
+  const std::string rw = std::to_string(o.metrics.rolling_window);
+  return {
+      {"final_mean", "final_mean: mean return over the last " + w + " episodes", &AgentSummary::final_mean},
+      {"final_std", "final_std: std of returns over the last " + w + " episodes (lower = more stable)",
+       &AgentSummary::final_std},
+      {"peak", "peak: best single-episode return", &AgentSummary::peak},
+      {"episodes_to_threshold",
+       "episodes_to_threshold: first episode whose " + rw + "-episode mean exceeds " + fmt_num(o.metrics.threshold) +
+           " (runs that reached it only)",
+       &AgentSummary::episodes_to_threshold},
+      {"train_seconds", "train_seconds: wall time of the training loop (s)", &AgentSummary::train_seconds},
+      {"switch_seconds", "switch_seconds: wall time spent on architecture switches (s)", &AgentSummary::switch_seconds},
+  };
+}
+
+std::vector<std::string> method_notes(const ReportOptions& o) {
+  const std::string w = std::to_string(o.metrics.final_window);
+  const std::string rw = std::to_string(o.metrics.rolling_window);
+  const double tail = (1.0 - o.bootstrap.confidence) / 2.0;
+  return {
+      "Per run, final_mean and final_std are the mean and the POPULATION standard deviation (divisor n) of the "
+      "returns of the last " + w + " episodes, or of all episodes when a run has fewer; peak is the largest "
+      "single-episode return.",
+      "Across runs (seeds), the value after \u00b1 is the SAMPLE standard deviation (divisor n-1); it is n/a with a "
+      "single run.",
+      "The " + fmt_percent(o.bootstrap.confidence) + " CI is a percentile bootstrap of the mean: " +
+      std::to_string(o.bootstrap.resamples) + " resamples of the runs with replacement (indices from the library's "
+      "PRNG, nasdqn::rng_from_seed with a fixed seed per agent and metric, so the interval is the same every time), "
+      "then the " + fmt_percent(tail) + " and " + fmt_percent(1.0 - tail) + " quantiles of the resampled means "
+      "(linear interpolation between order statistics). It is n/a with fewer than 2 runs, and with 3 runs it is "
+      "simply their minimum to maximum (a resample of one value three times has probability 1/27 > 2.5%), so "
+      "with few seeds read it as the spread of the runs, not as a precise interval.",
+      "IQM is the interquartile mean: the mean of the middle 50% of the sorted values, where each value owns one "
+      "unit of rank and the two values straddling the 25% and 75% ranks count by the part of their unit inside the "
+      "middle half (n = 3: weights 1/4, 1, 1/4; n = 5: 0, 3/4, 1, 3/4, 0; n = 4k: the lowest and highest k dropped).",
+      "episodes_to_threshold is the first episode e whose mean return over episodes e-" +
+      std::to_string(o.metrics.rolling_window - 1) + "..e exceeds " + fmt_num(o.metrics.threshold) +
+      " (strictly); it is empty for a run that never got there or has fewer than " + rw + " episodes. Each agent "
+      "shows how many runs reached it, and its statistics are over those runs only; claim (b) explains how runs "
+      "that never reached it enter the speed-up.",
+      "P(NAS-DQN beats X) is the fraction of (NAS-DQN run, X run) pairs in which the NAS-DQN run has the higher "
+      "final_mean; ties count 1/2.",
+      "train_seconds and switch_seconds come from each run's run.json and are empty when that file is missing. Wall "
+      "times depend on the machine and its load; compare them only between runs made together.",
+  };
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,102 @@
+#include "report_json.h"
+
+#include "json_mini.h"
+
+namespace nasdqn_app {
+namespace {
+
+std::string q(const std::string& s) { return json_string_literal(s); }
+std::string num(double v) { return json_number_literal(v); }
+
+std::string metric_json(const MetricSummary& m) {
+  std::string values = "[";
+  for (std::size_t i = 0; i < m.values.size(); ++i) values += (i > 0 ? ", " : "") + num(m.values[i]);
+  values += "]";
+  return "{\"n\": " + std::to_string(m.n) + ", \"mean\": " + num(m.mean) + ", \"std\": " + num(m.std) +
+         ", \"ci95\": [" + num(m.ci_lo) + ", " + num(m.ci_hi) + "], \"iqm\": " + num(m.iqm) + ", \"min\": " +
+         num(m.min) + ", \"max\": " + num(m.max) + ", \"values\": " + values + "}";
+}
+
+std::string string_array(const std::vector<std::string>& items, const std::string& indent) {
+  if (items.empty()) return "[]";
+  std::string out = "[\n";
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out += indent + "  " + q(items[i]) + (i + 1 < items.size() ? ",\n" : "\n");
+  }
+  return out + indent + "]";
+}
+
+}  // namespace
+
+std::string summary_json(const ReportContents& r) {
+  const ReportOptions& o = r.options;
+  std::string out = "{\n";
+  out += "  \"parameters\": {\"final_window\": " + std::to_string(o.metrics.final_window) +
+         ", \"rolling_window\": " + std::to_string(o.metrics.rolling_window) + ", \"threshold\": " +
+         num(o.metrics.threshold) + ", \"bootstrap_resamples\": " + std::to_string(o.bootstrap.resamples) +
+         ", \"confidence\": " + num(o.bootstrap.confidence) + "},\n";
+  out += "  \"conventions\": {\n";
+  out += "    \"run_final_std\": \"population (divisor n) over the final window\",\n";
+  out += "    \"std\": \"sample standard deviation across runs (divisor n-1); null with one run\",\n";
+  out += "    \"ci95\": \"percentile bootstrap of the mean, resampling runs; null with fewer than 2 runs\",\n";
+  out += "    \"iqm\": \"interquartile mean with fractional weights for the boundary values\",\n";
+  out += "    \"episodes_to_threshold\": \"statistics over the runs that reached the threshold only; see reached\",\n";
+  out += "    \"notes\": " + string_array(method_notes(o), "    ") + "\n";
+  out += "  },\n";
+
+  out += "  \"config\": {";
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    out += std::string(i > 0 ? ", " : "") + q(r.params[i].first) + ": " + q(r.params[i].second);
+  }
+  out += "},\n";
+
+  out += "  \"agents\": [";
+  for (std::size_t i = 0; i < r.agents.size(); ++i) {
+    const AgentSummary& a = r.agents[i];
+    std::string seeds;
+    for (std::size_t k = 0; k < a.seeds.size(); ++k) seeds += (k > 0 ? ", " : "") + std::to_string(a.seeds[k]);
+    out += std::string(i > 0 ? "," : "") + "\n    {\"agent\": " + q(a.agent) + ", \"label\": " + q(a.label) +
+           ", \"seeds\": [" + seeds + "], \"runs_with_episodes\": " + std::to_string(a.runs_with_episodes) +
+           ", \"reached_threshold\": " + std::to_string(a.reached) + ",\n     \"p_nas_beats\": " +
+           num(a.p_nas_beats) + ",\n     \"metrics\": {";
+    const std::vector<MetricColumn> metrics = summary_metrics(o);
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      out += std::string(k > 0 ? "," : "") + "\n       " + q(metrics[k].key) + ": " + metric_json(a.*metrics[k].member);
+    }
+    out += ",\n       \"switch_fraction\": " + metric_json(a.switch_fraction);
+    out += "}}";
+  }
+  out += "\n  ],\n";
+
+  out += "  \"claims\": [";
+  for (std::size_t i = 0; i < r.claims.size(); ++i) {
+    const ClaimResult& c = r.claims[i];
+    out += std::string(i > 0 ? "," : "") + "\n    {\"id\": " + q(c.id) + ", \"claim\": " + q(c.claim) +
+           ", \"verdict\": " + q(verdict_text(c.verdict)) + ", \"qualifier\": " + q(c.qualifier) +
+           ",\n     \"evidence\": " + q(c.evidence) + ",\n     \"rule\": " + q(c.rule) + ",\n     \"line\": " +
+           q(claim_line(c)) + "}";
+  }
+  out += "\n  ],\n";
+
+  out += "  \"runs\": [";
+  for (std::size_t i = 0; i < r.run_metrics.size(); ++i) {
+    const RunMetrics& m = r.run_metrics[i];
+    const RunData& run = r.runs[i];
+    out += std::string(i > 0 ? "," : "") + "\n    {\"agent\": " + q(m.agent) + ", \"seed\": " +
+           std::to_string(m.seed) + ", \"episodes\": " + std::to_string(m.episodes) + ", \"final_mean\": " +
+           num(m.final_mean) + ", \"final_std\": " + num(m.final_std) + ", \"peak\": " + num(m.peak) +
+           ", \"episodes_to_threshold\": " +
+           (m.episodes_to_threshold ? std::to_string(*m.episodes_to_threshold) : std::string("null")) +
+           ", \"train_seconds\": " + num(m.train_seconds) + ", \"switch_seconds\": " + num(m.switch_seconds) +
+           ", \"updates\": " + (run.has_decisions ? std::to_string(m.updates) : std::string("null")) +
+           ", \"switches\": " + (run.has_decisions ? std::to_string(m.switches) : std::string("null")) +
+           ", \"files\": {\"episodes\": " + (run.has_episodes ? "true" : "false") + ", \"decisions\": " +
+           (run.has_decisions ? "true" : "false") + ", \"run_json\": " + (run.has_run_json ? "true" : "false") + "}}";
+  }
+  out += "\n  ],\n";
+  out += "  \"warnings\": " + string_array(r.warnings, "  ") + "\n";
+  out += "}\n";
+  return out;
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,60 @@
+// The files one run writes under DIR/runs/, shared by the writer (the run
+// loop) and the readers (report, resume). Changing a format here changes it
+// for both sides at once.
+//
+// DIR/runs/<agent>-seed<K>.csv — one row per episode:
+//   episode,return,layers,units,activation,epsilon,steps,wall_ms
+//   episode 1-based; return and epsilon printed with %.9g (exact float
+//   round trip); activation is relu|tanh|leaky_relu; wall_ms is the
+//   episode's own wall time in milliseconds (%.3f).
+//
+// DIR/runs/<agent>-seed<K>-decisions.csv — one row per architecture update:
+//   update,episode,previous,interval_score,score_updated,epsilon_k,
+//   explore_draw,explored,choice_draw,best_configs,best_scores,best_z,
+//   best_probs,chosen,switched,epsilon_after,q_drift_max,q_drift_mean,
+//   replay_before,replay_after
+//   previous/chosen and best_configs entries are architecture names such as
+//   3x64-relu (see nasdqn::arch_name); list fields are ';'-separated (empty
+//   when C_best is empty); booleans are 0/1; floats %.9g.
+//
+// DIR/runs/<agent>-seed<K>-run.json — one flat JSON object per run:
+//   {"agent": "nas", "seed": 1, "episodes_planned": 2000,
+//    "episodes_done": 2000, "interval": 200, "finished": true,
+//    "train_seconds": 812.5, "switch_seconds": 0.0123, "switches": 7,
+//    "total_steps": 400000, "total_updates": 399001}
+//   train_seconds: wall time of the training loop; switch_seconds: the part
+//   spent building, transferring and pruning on switches.
+//
+// DIR/config.json — flat JSON object of every parameter used
+//   ("dqn.gamma": 0.99, ..., "agents": "nas,random,small,medium,large",
+//   "seeds": "1,2,3").
+#pragma once
+
+#include <string>
+
+namespace nasdqn_app {
+
+constexpr const char* kEpisodeCsvHeader = "episode,return,layers,units,activation,epsilon,steps,wall_ms";
+constexpr const char* kDecisionCsvHeader =
+    "update,episode,previous,interval_score,score_updated,epsilon_k,explore_draw,explored,"
+    "choice_draw,best_configs,best_scores,best_z,best_probs,chosen,switched,epsilon_after,"
+    "q_drift_max,q_drift_mean,replay_before,replay_after";
+
+// The agents of the paper's protocol, in report order.
+constexpr const char* kPaperAgents[] = {"nas", "random", "small", "medium", "large"};
+
+// "nas-seed3"
+inline std::string run_stem(const std::string& agent, unsigned seed) {
+  return agent + "-seed" + std::to_string(seed);
+}
+inline std::string episodes_csv_path(const std::string& dir, const std::string& stem) {
+  return dir + "/runs/" + stem + ".csv";
+}
+inline std::string decisions_csv_path(const std::string& dir, const std::string& stem) {
+  return dir + "/runs/" + stem + "-decisions.csv";
+}
+inline std::string run_json_path(const std::string& dir, const std::string& stem) {
+  return dir + "/runs/" + stem + "-run.json";
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,333 @@
+#include "run_one.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "agents.h"
+#include "host/host.h"
+#include "json_mini.h"
+#include "nasdqn/checkpoint.h"
+#include "run_files.h"
+#include "text_parse.h"
+
+namespace nasdqn_app {
+namespace {
+
+struct FreeDeleter {
+  void operator()(void* p) const { std::free(p); }
+};
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f != nullptr) std::fclose(f);
+  }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+std::string list_join(const float* v, std::uint32_t n) {
+  std::string s;
+  for (std::uint32_t k = 0; k < n; ++k) s += (k ? ";" : "") + format_float(v[k]);
+  return s;
+}
+
+// Everything the sink callbacks need, with per-episode timing.
+struct RunSink {
+  const nasdqn::Trainer* trainer = nullptr;
+  std::FILE* episodes = nullptr;
+  std::FILE* decisions = nullptr;
+  RunProgress* progress = nullptr;
+  double episode_started = 0;
+  double switch_started = 0;
+  double switch_seconds = 0;
+  std::uint32_t switches = 0;
+};
+
+void on_episode(void* ctx, const nasdqn::EpisodeRecord& r) {
+  RunSink& s = *static_cast<RunSink*>(ctx);
+  const double now = nasdqn_host::monotonic_seconds();
+  const double wall_ms = (now - s.episode_started) * 1000.0;
+  s.episode_started = now;
+  std::fprintf(s.episodes, "%u,%s,%u,%u,%s,%s,%u,%.3f\n", r.episode, format_float(r.episode_return).c_str(),
+               r.arch.layers, r.arch.units, nasdqn::activation_name(r.arch.activation),
+               format_float(r.epsilon).c_str(), r.steps, wall_ms);
+  std::fflush(s.episodes);
+  if (s.progress != nullptr) {
+    s.progress->episodes_done.store(r.episode);
+    s.progress->steps_done.store(s.trainer->total_steps);
+  }
+}
+
+void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
+  RunSink& s = *static_cast<RunSink*>(ctx);
+  const nasdqn::SearchSpace& space = s.trainer->space;
+  const nasdqn::SampleTrace& t = r.sample;
+  std::string names;
+  for (std::uint32_t k = 0; k < t.best_count; ++k) names += (k ? ";" : "") + arch_label(space.configs[t.best_index[k]]);
+  std::fprintf(s.decisions, "%u,%u,%s,%s,%d,%s,%s,%d,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s,%u,%u\n", r.update, r.episode,
+               arch_label(space.configs[r.previous_index]).c_str(), format_float(r.interval_score).c_str(),
+               r.score_updated ? 1 : 0, format_float(t.epsilon).c_str(), format_float(t.explore_draw).c_str(),
+               t.explored ? 1 : 0, format_float(t.choice_draw).c_str(), names.c_str(),
+               list_join(t.best_score, t.best_count).c_str(), list_join(t.best_z, t.best_count).c_str(),
+               list_join(t.best_prob, t.best_count).c_str(), arch_label(space.configs[t.chosen]).c_str(),
+               r.switched ? 1 : 0, format_float(r.epsilon_after).c_str(), format_float(r.q_drift_max).c_str(),
+               format_float(r.q_drift_mean).c_str(), r.replay_before, r.replay_after);
+  std::fflush(s.decisions);
+  if (s.progress != nullptr) s.progress->arch_index.store(t.chosen);
+}
+
+void on_switch_begin(void* ctx) {
+  static_cast<RunSink*>(ctx)->switch_started = nasdqn_host::monotonic_seconds();
+}
+
+void on_switch_end(void* ctx) {
+  RunSink& s = *static_cast<RunSink*>(ctx);
+  s.switch_seconds += nasdqn_host::monotonic_seconds() - s.switch_started;
+  s.switches += 1;
+}
+
+File open_for_write(const std::string& path, const char* header, std::string* error) {
+  File f(std::fopen(path.c_str(), "w"));
+  if (!f) {
+    *error = "cannot write " + path;
+    return f;
+  }
+  std::fprintf(f.get(), "%s\n", header);
+  return f;
+}
+
+std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunResult& r) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "{\"agent\": \"%s\", \"seed\": %llu, \"episodes_planned\": %u, \"episodes_done\": %u, "
+                "\"interval\": %u, \"finished\": %s, \"train_seconds\": %.6f, \"switch_seconds\": %.6f, "
+                "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu}\n",
+                spec.agent.c_str(), static_cast<unsigned long long>(spec.seed), spec.config.total_episodes,
+                t.episodes_done, spec.config.interval_episodes, nasdqn::trainer_finished(t) ? "true" : "false",
+                r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),
+                static_cast<unsigned long long>(t.total_updates));
+  return buf;
+}
+
+}  // namespace
+
+bool run_outputs_exist(const std::string& out_dir, const std::string& agent, std::uint64_t seed) {
+  const std::string stem = run_stem(agent, static_cast<unsigned>(seed));
+  return nasdqn_host::path_exists(episodes_csv_path(out_dir, stem)) ||
+         nasdqn_host::path_exists(decisions_csv_path(out_dir, stem)) ||
+         nasdqn_host::path_exists(run_json_path(out_dir, stem)) ||
+         nasdqn_host::path_exists(checkpoint_path(out_dir, agent, seed));
+}
+
+std::string checkpoint_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed) {
+  return out_dir + "/checkpoints/" + run_stem(agent, static_cast<unsigned>(seed)) + ".ckpt";
+}
+
+namespace {
+
+// A trainer with its storage block: the one host allocation of a run.
+struct OwnedTrainer {
+  std::unique_ptr<void, FreeDeleter> storage;
+  std::unique_ptr<nasdqn::Trainer> trainer;
+};
+
+bool make_trainer(const nasdqn::TrainerConfig& config, OwnedTrainer* out, std::string* error) {
+  std::size_t bytes = 0;
+  nasdqn::Status s = nasdqn::trainer_storage_bytes(config, &bytes);
+  if (s.ok()) {
+    out->storage.reset(std::aligned_alloc(nasdqn::kStorageAlignment, (bytes + 63) / 64 * 64));
+    out->trainer = std::make_unique<nasdqn::Trainer>();
+    s = nasdqn::trainer_init(out->trainer.get(), config, out->storage.get(), bytes);
+  }
+  if (!s.ok()) *error = s.message;
+  return s.ok();
+}
+
+// Reads a run's JSON: whether it finished, and the seconds spent so far.
+bool run_json_says_finished(const std::string& path, double* train_seconds, double* switch_seconds = nullptr) {
+  std::string text;
+  if (!nasdqn_host::read_file(path, &text)) return false;
+  JsonValue v;
+  std::string error;
+  if (!parse_json(text, &v, &error)) return false;
+  json_member_number(v, "train_seconds", train_seconds);
+  if (switch_seconds != nullptr) json_member_number(v, "switch_seconds", switch_seconds);
+  const JsonValue* finished = json_member(v, "finished");
+  return finished != nullptr && finished->kind == JsonKind::kBool && finished->boolean;
+}
+
+// Loads the run's checkpoint into `t` (initialised with the spec's config).
+bool load_checkpoint(const std::string& path, nasdqn::Trainer& t, std::string* error) {
+  std::string bytes;
+  if (!nasdqn_host::read_file(path, &bytes)) {
+    *error = "cannot read checkpoint " + path;
+    return false;
+  }
+  const nasdqn::Status s =
+      nasdqn::checkpoint_load(t, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  if (!s.ok()) {
+    *error = "checkpoint " + path + " refused: " + s.message;
+    return false;
+  }
+  return true;
+}
+
+bool save_checkpoint(const std::string& path, const nasdqn::Trainer& t, std::string* error) {
+  std::string bytes(nasdqn::checkpoint_size(t), '\0');
+  std::size_t written = 0;
+  const nasdqn::Status s =
+      nasdqn::checkpoint_save(t, reinterpret_cast<std::uint8_t*>(&bytes[0]), bytes.size(), &written);
+  if (!s.ok()) {
+    *error = s.message;
+    return false;
+  }
+  return nasdqn_host::write_file_atomic(path, bytes, error);
+}
+
+// Keeps the header and the first `rows` data rows of a CSV (rows written
+// after the checkpoint are recomputed on resume), rewritten atomically.
+bool truncate_csv(const std::string& path, std::uint32_t rows, std::string* error) {
+  std::string text;
+  if (!nasdqn_host::read_file(path, &text)) {
+    *error = "cannot read " + path + " to resume it";
+    return false;
+  }
+  std::size_t pos = 0;
+  for (std::uint32_t line = 0; line < rows + 1u; ++line) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) {
+      *error = path + " has fewer rows than its checkpoint; cannot resume";
+      return false;
+    }
+    pos = nl + 1;
+  }
+  return nasdqn_host::write_file_atomic(path, text.substr(0, pos), error);
+}
+
+}  // namespace
+
+bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error) {
+  const std::string stem = run_stem(spec.agent, static_cast<unsigned>(spec.seed));
+  double ignored = 0;
+  if (run_json_says_finished(run_json_path(spec.out_dir, stem), &ignored)) {
+    *kind = ResumeKind::kFinished;
+    return true;
+  }
+  const std::string ckpt = checkpoint_path(spec.out_dir, spec.agent, spec.seed);
+  if (!nasdqn_host::path_exists(ckpt)) {
+    *kind = ResumeKind::kFromStart;
+    return true;
+  }
+  OwnedTrainer probe;
+  if (!make_trainer(spec.config, &probe, error)) return false;
+  if (!load_checkpoint(ckpt, *probe.trainer, error)) return false;
+  *kind = ResumeKind::kFromCheckpoint;
+  return true;
+}
+
+RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
+  RunResult result;
+  std::string error;
+  const std::string stem = run_stem(spec.agent, static_cast<unsigned>(spec.seed));
+  const std::string ckpt = checkpoint_path(spec.out_dir, spec.agent, spec.seed);
+  double previous_seconds = 0, previous_switch_seconds = 0;
+  ResumeKind kind = ResumeKind::kFromStart;
+  if (spec.resume) {
+    if (!check_resumable(spec, &kind, &result.error)) return result;
+    if (kind == ResumeKind::kFinished) {
+      result.ok = true;
+      result.skipped = true;
+      if (progress != nullptr) progress->finished.store(true);
+      return result;
+    }
+    if (kind == ResumeKind::kFromCheckpoint) {
+      run_json_says_finished(run_json_path(spec.out_dir, stem), &previous_seconds, &previous_switch_seconds);
+    }
+  }
+
+  OwnedTrainer owned;
+  if (!make_trainer(spec.config, &owned, &result.error)) return result;
+  nasdqn::Trainer& trainer = *owned.trainer;
+  if (!nasdqn_host::make_dirs(spec.out_dir + "/runs", &error) ||
+      !nasdqn_host::make_dirs(spec.out_dir + "/checkpoints", &error)) {
+    result.error = error;
+    return result;
+  }
+
+  File episodes, decisions;
+  if (kind == ResumeKind::kFromCheckpoint) {
+    if (!load_checkpoint(ckpt, trainer, &result.error)) return result;
+    if (!truncate_csv(episodes_csv_path(spec.out_dir, stem), trainer.episodes_done, &result.error) ||
+        !truncate_csv(decisions_csv_path(spec.out_dir, stem), trainer.arch_updates, &result.error)) {
+      return result;
+    }
+    episodes.reset(std::fopen(episodes_csv_path(spec.out_dir, stem).c_str(), "a"));
+    decisions.reset(std::fopen(decisions_csv_path(spec.out_dir, stem).c_str(), "a"));
+    if (!episodes || !decisions) {
+      result.error = "cannot append to the run files of " + stem;
+      return result;
+    }
+  } else {
+    episodes = open_for_write(episodes_csv_path(spec.out_dir, stem), kEpisodeCsvHeader, &error);
+    decisions = open_for_write(decisions_csv_path(spec.out_dir, stem), kDecisionCsvHeader, &error);
+    if (!episodes || !decisions) {
+      result.error = error;
+      return result;
+    }
+  }
+
+  RunSink rs;
+  rs.trainer = &trainer;
+  rs.episodes = episodes.get();
+  rs.decisions = decisions.get();
+  rs.progress = progress;
+  nasdqn::TrainerSink sink;
+  sink.context = &rs;
+  sink.on_episode = on_episode;
+  sink.on_decision = on_decision;
+  sink.on_switch_begin = on_switch_begin;
+  sink.on_switch_end = on_switch_end;
+
+  if (progress != nullptr) {
+    progress->episodes_total.store(spec.config.total_episodes);
+    progress->episodes_done.store(trainer.episodes_done);
+    progress->arch_index.store(trainer.current);
+    progress->space = trainer.space;
+    progress->started_at.store(nasdqn_host::monotonic_seconds());
+  }
+  const double started = nasdqn_host::monotonic_seconds();
+  rs.episode_started = started;
+  // Step by step so that a stop request is honoured within one step.
+  while (!nasdqn::trainer_finished(trainer)) {
+    if (nasdqn_host::stop_requested()) {
+      result.interrupted = true;
+      break;
+    }
+    const std::uint32_t before = trainer.episodes_done;
+    nasdqn::trainer_step(trainer, &sink);
+    if (spec.checkpoint_every > 0 && trainer.episodes_done != before &&
+        trainer.episodes_done % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
+      if (!save_checkpoint(ckpt, trainer, &error)) {
+        result.error = error;
+        return result;
+      }
+    }
+  }
+  result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
+  result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
+  result.switches = trainer.switches;
+  result.episodes_done = trainer.episodes_done;
+  std::fflush(episodes.get());
+  std::fflush(decisions.get());
+  // The final state is checkpointed too: an interrupted run resumes from
+  // here, a finished one keeps its final networks on disk.
+  if (!save_checkpoint(ckpt, trainer, &error) ||
+      !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem), run_json(spec, trainer, result), &error)) {
+    result.error = error;
+    return result;
+  }
+  if (progress != nullptr) progress->finished.store(true);
+  result.ok = true;
+  return result;
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,66 @@
+// One training run (one agent, one seed) from start to finish: the trainer,
+// its storage, and the files it writes under DIR/runs/.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "nasdqn/trainer.h"
+
+namespace nasdqn_app {
+
+struct RunSpec {
+  std::string agent;           // nas, random, small, medium, large
+  std::uint64_t seed = 1;
+  nasdqn::TrainerConfig config;  // agent and seed already applied
+  std::string out_dir;
+  // Write DIR/checkpoints/<stem>.ckpt every this many episodes (0: only on
+  // interruption). Checkpoints are written atomically.
+  std::uint32_t checkpoint_every = 50;
+  // Continue from the run's checkpoint (see check_resumable) instead of
+  // starting over; a finished run is skipped.
+  bool resume = false;
+};
+
+// Live figures of a run, read by the progress display from another thread.
+struct RunProgress {
+  std::atomic<std::uint32_t> episodes_done{0};
+  std::atomic<std::uint32_t> episodes_total{0};
+  std::atomic<std::uint64_t> steps_done{0};
+  std::atomic<std::uint32_t> arch_index{0};
+  std::atomic<double> started_at{0.0};  // monotonic seconds; 0 = not started
+  std::atomic<bool> finished{false};
+  std::string label;                    // "nas seed 1", set before start
+  nasdqn::SearchSpace space;            // to name arch_index
+};
+
+struct RunResult {
+  bool ok = false;
+  bool skipped = false;      // resume found the run already finished
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM
+  std::string error;
+  double train_seconds = 0;
+  double switch_seconds = 0;
+  std::uint32_t switches = 0;
+  std::uint32_t episodes_done = 0;
+};
+
+// Runs `spec` to the end (or until a stop is requested), writing the
+// episodes CSV, the decisions CSV and the run JSON (see run_files.h).
+RunResult execute_run(const RunSpec& spec, RunProgress* progress);
+
+// The files a run would write; used to refuse overwriting without --force.
+bool run_outputs_exist(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
+
+// DIR/checkpoints/<agent>-seed<K>.ckpt
+std::string checkpoint_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
+
+// What resuming a run would do, checked before anything is written.
+enum class ResumeKind { kFinished, kFromCheckpoint, kFromStart };
+// Validates the run's checkpoint (frame, CRC, configuration equal to the
+// spec's) without writing anything. false with *error naming the file and
+// the reason when the checkpoint is refused.
+bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error);
+
+}  // namespace nasdqn_app

@@ -1,0 +1,303 @@
+#include "run_reader.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "json_mini.h"
+#include "run_files.h"
+
+namespace nasdqn_app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A damaged file should not bury the report in thousands of identical lines.
+constexpr std::size_t kMaxWarningsPerFile = 5;
+
+bool slurp(const std::string& path, std::string* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  *out = ss.str();
+  return true;
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = line.find(sep, start);
+    if (at == std::string::npos) {
+      out.push_back(line.substr(start));
+      return out;
+    }
+    out.push_back(line.substr(start, at - start));
+    start = at + 1;
+  }
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines = split(text, '\n');
+  for (std::string& l : lines) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+  }
+  return lines;
+}
+
+bool to_double(const std::string& text, double* out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return false;
+  *out = v;
+  return true;
+}
+
+bool to_unsigned(const std::string& text, unsigned* out) {
+  if (text.empty() || text.size() > 9) return false;
+  unsigned v = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10u + static_cast<unsigned>(c - '0');
+  }
+  *out = v;
+  return true;
+}
+
+int column(const std::vector<std::string>& header, const char* name) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+const std::string& field(const std::vector<std::string>& row, int index) {
+  static const std::string kEmpty;
+  return index < 0 ? kEmpty : row[static_cast<std::size_t>(index)];
+}
+
+struct WarningSink {
+  std::vector<std::string>* out;
+  std::string file;
+  std::size_t count = 0;
+
+  void add(std::size_t line, const std::string& what) {
+    ++count;
+    if (count <= kMaxWarningsPerFile) {
+      out->push_back(file + " line " + std::to_string(line) + ": " + what);
+    }
+  }
+  void finish() {
+    if (count > kMaxWarningsPerFile) {
+      out->push_back(file + ": " + std::to_string(count - kMaxWarningsPerFile) + " more lines skipped");
+    }
+  }
+};
+
+void read_episodes(const std::string& path, const std::string& file_name, RunData* run) {
+  std::string text;
+  if (!slurp(path, &text)) return;
+  const std::vector<std::string> lines = lines_of(text);
+  const std::vector<std::string> header = split(lines[0], ',');
+  const int c_return = column(header, "return");
+  if (c_return < 0) {
+    run->warnings.push_back(file_name + ": no 'return' column in the header; episodes ignored");
+    return;
+  }
+  run->has_episodes = true;
+  const int c_layers = column(header, "layers");
+  const int c_units = column(header, "units");
+  const int c_activation = column(header, "activation");
+  WarningSink warn{&run->warnings, file_name};
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (lines[i].empty()) continue;
+    const std::vector<std::string> row = split(lines[i], ',');
+    double ret = 0.0;
+    if (row.size() != header.size()) {
+      warn.add(i + 1, "expected " + std::to_string(header.size()) + " fields, found " +
+                          std::to_string(row.size()) + "; skipped");
+      continue;
+    }
+    if (!to_double(field(row, c_return), &ret)) {
+      warn.add(i + 1, "return is not a number; skipped");
+      continue;
+    }
+    run->returns.push_back(ret);
+    run->arch.push_back(c_layers < 0 || c_units < 0 || c_activation < 0
+                            ? std::string()
+                            : run_arch_name(field(row, c_layers), field(row, c_units),
+                                            field(row, c_activation)));
+  }
+  warn.finish();
+}
+
+bool to_flag(const std::string& text) { return text == "1" || text == "true"; }
+
+void read_decisions(const std::string& path, const std::string& file_name, RunData* run) {
+  std::string text;
+  if (!slurp(path, &text)) return;
+  run->has_decisions = true;
+  const std::vector<std::string> lines = lines_of(text);
+  const std::vector<std::string> header = split(lines[0], ',');
+  const int c_update = column(header, "update");
+  const int c_episode = column(header, "episode");
+  const int c_previous = column(header, "previous");
+  const int c_chosen = column(header, "chosen");
+  const int c_explored = column(header, "explored");
+  const int c_switched = column(header, "switched");
+  if (c_episode < 0) {
+    run->warnings.push_back(file_name + ": no 'episode' column in the header; decisions ignored");
+    run->has_decisions = false;
+    return;
+  }
+  WarningSink warn{&run->warnings, file_name};
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (lines[i].empty()) continue;
+    const std::vector<std::string> row = split(lines[i], ',');
+    if (row.size() != header.size()) {
+      warn.add(i + 1, "expected " + std::to_string(header.size()) + " fields, found " +
+                          std::to_string(row.size()) + "; skipped");
+      continue;
+    }
+    DecisionRow d;
+    if (!to_unsigned(field(row, c_episode), &d.episode)) {
+      warn.add(i + 1, "episode is not a whole number; skipped");
+      continue;
+    }
+    if (c_update >= 0 && !to_unsigned(field(row, c_update), &d.update)) d.update = 0;
+    d.previous = field(row, c_previous);
+    d.chosen = field(row, c_chosen);
+    d.explored = to_flag(field(row, c_explored));
+    d.switched = to_flag(field(row, c_switched));
+    run->decisions.push_back(d);
+  }
+  warn.finish();
+}
+
+void read_run_json(const std::string& path, const std::string& file_name, RunData* run) {
+  std::string text;
+  if (!slurp(path, &text)) return;
+  JsonValue v;
+  std::string error;
+  if (!parse_json(text, &v, &error) || v.kind != JsonKind::kObject) {
+    run->warnings.push_back(file_name + ": not a JSON object (" + (error.empty() ? "wrong type" : error) +
+                            "); ignored");
+    return;
+  }
+  run->has_run_json = true;
+  RunSummaryFile& s = run->summary;
+  json_member_number(v, "episodes_planned", &s.episodes_planned);
+  json_member_number(v, "episodes_done", &s.episodes_done);
+  json_member_number(v, "train_seconds", &s.train_seconds);
+  json_member_number(v, "switch_seconds", &s.switch_seconds);
+  json_member_number(v, "switches", &s.switches);
+  if (const JsonValue* f = json_member(v, "finished"); f != nullptr && f->kind == JsonKind::kBool) {
+    s.finished = f->boolean;
+    s.has_finished = true;
+  }
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+bool parse_run_file_name(const std::string& file_name, std::string* agent, unsigned* seed,
+                         RunFileKind* kind) {
+  std::string stem;
+  RunFileKind k = RunFileKind::kEpisodes;
+  if (ends_with(file_name, "-decisions.csv")) {
+    stem = file_name.substr(0, file_name.size() - 14);
+    k = RunFileKind::kDecisions;
+  } else if (ends_with(file_name, "-run.json")) {
+    stem = file_name.substr(0, file_name.size() - 9);
+    k = RunFileKind::kRunJson;
+  } else if (ends_with(file_name, ".csv")) {
+    stem = file_name.substr(0, file_name.size() - 4);
+  } else {
+    return false;
+  }
+  const std::size_t at = stem.rfind("-seed");
+  if (at == std::string::npos || at == 0) return false;
+  unsigned s = 0;
+  // Only the canonical spelling run_stem() writes: "seed01" would name a
+  // file read_run() could never open.
+  if (!to_unsigned(stem.substr(at + 5), &s) || stem.substr(at + 5) != std::to_string(s)) return false;
+  *agent = stem.substr(0, at);
+  *seed = s;
+  *kind = k;
+  return true;
+}
+
+std::string run_arch_name(const std::string& layers, const std::string& units,
+                          const std::string& activation) {
+  const std::string act = activation == "leaky_relu" ? std::string("lrelu") : activation;
+  return layers + "x" + units + "-" + act;
+}
+
+RunData read_run(const std::string& dir, const std::string& agent, unsigned seed) {
+  RunData run;
+  run.agent = agent;
+  run.seed = seed;
+  const std::string stem = run_stem(agent, seed);
+  read_episodes(episodes_csv_path(dir, stem), stem + ".csv", &run);
+  read_decisions(decisions_csv_path(dir, stem), stem + "-decisions.csv", &run);
+  read_run_json(run_json_path(dir, stem), stem + "-run.json", &run);
+  return run;
+}
+
+bool read_runs(const std::string& dir, std::vector<RunData>* runs, std::string* error) {
+  const fs::path runs_dir = fs::path(dir) / "runs";
+  std::error_code ec;
+  fs::directory_iterator it(runs_dir, ec);
+  if (ec) {
+    if (error != nullptr) *error = "cannot list " + runs_dir.string() + ": " + ec.message();
+    return false;
+  }
+  // A map gives the (agent, seed) order and merges the three files of a run.
+  std::map<std::pair<std::string, unsigned>, bool> found;
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    if (!it->is_regular_file(ec)) continue;
+    std::string agent;
+    unsigned seed = 0;
+    RunFileKind kind = RunFileKind::kEpisodes;
+    if (parse_run_file_name(it->path().filename().string(), &agent, &seed, &kind)) {
+      found[{agent, seed}] = true;
+    }
+  }
+  if (ec) {
+    if (error != nullptr) *error = "cannot list " + runs_dir.string() + ": " + ec.message();
+    return false;
+  }
+  runs->clear();
+  for (const auto& entry : found) runs->push_back(read_run(dir, entry.first.first, entry.first.second));
+  return true;
+}
+
+bool read_config_params(const std::string& dir, std::vector<std::pair<std::string, std::string>>* params,
+                        std::string* error) {
+  params->clear();
+  std::string text;
+  if (!slurp(dir + "/config.json", &text)) return true;
+  JsonValue v;
+  std::string why;
+  if (!parse_json(text, &v, &why)) {
+    if (error != nullptr) *error = "config.json: " + why;
+    return false;
+  }
+  if (v.kind != JsonKind::kObject) {
+    if (error != nullptr) *error = "config.json: not a JSON object";
+    return false;
+  }
+  for (const auto& m : v.members) params->emplace_back(m.first, json_display_text(m.second));
+  return true;
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,22 @@
+// Strict parsing of command-line text: a number is the whole string or an
+// error, never a silent prefix.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace nasdqn_app {
+
+bool parse_u64(const std::string& text, std::uint64_t* out);
+bool parse_u32(const std::string& text, std::uint32_t* out);
+bool parse_f32(const std::string& text, float* out);  // finite or not: caller validates
+bool parse_bool(const std::string& text, bool* out);  // true/false/1/0/yes/no/on/off
+
+// Splits on ',' ; an empty item makes the list malformed.
+bool split_list(const std::string& text, std::vector<std::string>* out);
+
+// %.9g: the shortest form that round-trips every float.
+std::string format_float(float v);
+
+}  // namespace nasdqn_app

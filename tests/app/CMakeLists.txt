@@ -1,0 +1,16 @@
+# Suites for the host app's code (apps/src via nasdqn_app_core). Each
+# tests/app/test_*.cpp is one suite; the fixtures under tests/app/data are
+# reachable through NASDQN_APP_TEST_DATA.
+file(GLOB NASDQN_APP_SUITES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${NASDQN_APP_SUITES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(app_${name} ${src} $<TARGET_OBJECTS:nasdqn_test_main>)
+  target_link_libraries(app_${name} PRIVATE nasdqn_app_core doctest::doctest nasdqn_test_warnings)
+  target_compile_definitions(app_${name} PRIVATE
+    NASDQN_APP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    NASDQN_APP_BINARY="$<TARGET_FILE:nasdqn_cli>"
+    NASDQN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(app_${name} nasdqn_cli)
+  add_test(NAME app_${name} COMMAND app_${name})
+  set_tests_properties(app_${name} PROPERTIES LABELS "unit;app")
+endforeach()

@@ -1,0 +1,229 @@
+// The `nasdqn` command line: every bad-input case is one line, exit 2 and
+// nothing written; simulate prints the plant's steps; runs are reproducible;
+// an interrupted run resumes to exactly the uninterrupted result.
+#include <doctest/doctest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "cli_harness.h"
+
+using namespace nasdqn_app_test;
+namespace fs = std::filesystem;
+
+namespace {
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+// A tiny but complete experiment: short horizon, small replay.
+const char* const kTiny =
+    "--episodes 6 --interval 2 --set env.horizon=30 --set dqn.learning_starts=40 "
+    "--set dqn.batch_size=8 --set dqn.replay_capacity=200";
+}  // namespace
+
+TEST_CASE("bad input: one line naming the problem, exit code 2, nothing written") {
+  const std::string dir = scratch_dir("bad_input");
+  const std::string out = dir + "/out";
+  const char* const cases[] = {
+      "frobnicate",
+      "run --agents nas,bogus --out out",
+      "run --episodes 0 --out out",
+      "run --episodes -3 --out out",
+      "run --episodes 12x --out out",
+      "run --seeds 0 --out out",
+      "run --seeds 1,,2 --out out",
+      "run --seeds 1,1 --out out",
+      "run --jobs 0 --out out",
+      "run --interval 0 --out out",
+      "run --set dqn.nonsense=3 --out out",
+      "run --set dqn.gamma=abc --out out",
+      "run --set dqn.gamma=1.5 --out out",
+      "run --set dqn.replay_capacity=0 --out out",
+      "run --agents --out out",
+      "run --whatever --out out",
+      "train --agent nas --out out",
+      "train --seed 1 --out out",
+      "train --agent nas --seed 1",
+      "simulate --theta0 0 --omega0 0 --actions 0,3",
+      "simulate --theta0 x --omega0 0 --actions 0",
+      "simulate --theta0 0 --omega0 0",
+      "bench --seconds -1",
+      "report",
+      "selftest extra",
+  };
+  for (const char* args : cases) {
+    CAPTURE(args);
+    const Outcome o = run_cli(args, dir);
+    CHECK(o.exit_code == 2);
+    CHECK(lines(o.err) == 1);
+    CHECK(o.err.rfind("nasdqn", 0) == 0);
+    CHECK(!fs::exists(out));
+  }
+  // An unwritable output directory.
+  fs::create_directories(dir + "/locked");
+  fs::permissions(dir + "/locked", fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() != 0) {  // root ignores permissions
+    const Outcome o = run_cli("run --agents small --seeds 1 --out locked/x", dir);
+    CHECK(o.exit_code == 2);
+    CHECK(lines(o.err) == 1);
+  }
+  fs::permissions(dir + "/locked", fs::perms::owner_all);
+  const Outcome file_as_dir = run_cli("run --agents small --seeds 1 --out .stdout", dir);
+  CHECK(file_as_dir.exit_code == 2);
+}
+
+TEST_CASE("--help works on every subcommand") {
+  for (const char* cmd : {"run", "train", "report", "simulate", "selftest", "bench", "footprint", "params"}) {
+    CAPTURE(cmd);
+    const Outcome o = run_cli(std::string(cmd) + " --help");
+    CHECK(o.exit_code == 0);
+    CHECK(o.out.find("usage") != std::string::npos);
+  }
+  CHECK(run_cli("--help").exit_code == 0);
+}
+
+TEST_CASE("simulate prints the state before each action, then the final state") {
+  const Outcome o = run_cli("simulate --theta0 0.1 --omega0 0 --actions 2,1,0");
+  REQUIRE(o.exit_code == 0);
+  std::stringstream ss(o.out);
+  std::string header, row;
+  std::getline(ss, header);
+  CHECK(header == "t,theta,omega,action,reward");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(ss, row)) {
+    std::vector<double> v;
+    std::stringstream fields(row);
+    std::string f;
+    while (std::getline(fields, f, ',')) v.push_back(f.empty() ? NAN : std::stod(f));
+    rows.push_back(v);
+  }
+  REQUIRE(rows.size() == 4u);
+  // By hand, in double: omega1 = (9.8 sin 0.1 + 2) * 0.02, theta1 = 0.1 + omega1 * 0.02, ...
+  double theta = 0.1, omega = 0;
+  const int actions[] = {2, 1, 0};
+  for (int t = 0; t < 3; ++t) {
+    CHECK(rows[t][0] == t);
+    CHECK(rows[t][1] == doctest::Approx(theta).epsilon(1e-6));
+    CHECK(rows[t][2] == doctest::Approx(omega).epsilon(1e-5));
+    CHECK(rows[t][3] == actions[t]);
+    const double tau = (actions[t] - 1) * 2.0;
+    CHECK(rows[t][4] == doctest::Approx(std::cos(theta) - 0.001 * tau * tau).epsilon(1e-6));
+    omega = omega + (9.8 * std::sin(theta) + tau) * 0.02;
+    theta = theta + omega * 0.02;
+  }
+  CHECK(rows[3][1] == doctest::Approx(theta).epsilon(1e-6));
+  CHECK(std::isnan(rows[3][3]));
+}
+
+TEST_CASE("selftest prints the golden hash and passes") {
+  const Outcome o = run_cli("selftest");
+  CHECK(o.exit_code == 0);
+  CHECK(o.out.rfind("golden: ", 0) == 0);
+  CHECK(o.out.size() == std::string("golden: ").size() + 16 + 1);
+}
+
+TEST_CASE("two runs with the same arguments give identical CSVs apart from wall_ms") {
+  const std::string dir = scratch_dir("repeat");
+  const std::string args = std::string("run --agents nas,small --seeds 2 ") + kTiny + " --jobs 2 --out ";
+  REQUIRE(run_cli(args + "a", dir).exit_code == 0);
+  REQUIRE(run_cli(args + "b", dir).exit_code == 0);
+  for (const char* stem : {"nas-seed1", "nas-seed2", "small-seed1", "small-seed2"}) {
+    CAPTURE(stem);
+    const std::string a = slurp(dir + "/a/runs/" + stem + ".csv");
+    REQUIRE(lines(a) == 7);
+    CHECK(without_last_column(a) == without_last_column(slurp(dir + "/b/runs/" + stem + ".csv")));
+    CHECK(slurp(dir + "/a/runs/" + stem + "-decisions.csv") == slurp(dir + "/b/runs/" + stem + "-decisions.csv"));
+  }
+  CHECK(fs::exists(dir + "/a/report.html"));
+  CHECK(fs::exists(dir + "/a/config.json"));
+  // Re-running into a directory with runs is refused without --force.
+  const Outcome again = run_cli(args + "a", dir);
+  CHECK(again.exit_code == 2);
+  CHECK(run_cli(args + "a --force", dir).exit_code == 0);
+}
+
+TEST_CASE("SIGINT mid-run, then --resume: the runs equal an uninterrupted run") {
+  const std::string dir = scratch_dir("resume");
+  const std::string tiny = "--episodes 40 --interval 5 --set env.horizon=50 --set dqn.learning_starts=60 "
+                           "--set dqn.batch_size=32 --set dqn.replay_capacity=600 --checkpoint-every 3";
+  const std::string args = "run --agents nas,large --seeds 1 " + tiny + " --jobs 2 --out ";
+  REQUIRE(run_cli(args + "straight", dir).exit_code == 0);
+
+  // Start the same run in the background and interrupt it once it is under way.
+  const std::string cmd = "cd '" + dir + "' && exec '" + std::string(NASDQN_APP_BINARY) + "' " + args +
+                          "cut >cut.out 2>cut.err </dev/null";
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::string csv = dir + "/cut/runs/large-seed1.csv";
+  for (int k = 0; k < 600 && lines(slurp(csv)) < 8; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  const std::string err = slurp(dir + "/cut.err");
+  CHECK(err.find("--resume") != std::string::npos);
+  CHECK(lines(slurp(csv)) < 41);  // really interrupted
+
+  const Outcome resumed = run_cli("run --resume --out cut", dir);
+  CHECK(resumed.exit_code == 0);
+  for (const char* stem : {"nas-seed1", "large-seed1"}) {
+    CAPTURE(stem);
+    const std::string a = slurp(dir + "/straight/runs/" + stem + ".csv");
+    CHECK(lines(a) == 41);
+    CHECK(without_last_column(a) == without_last_column(slurp(dir + "/cut/runs/" + stem + ".csv")));
+    CHECK(slurp(dir + "/straight/runs/" + stem + "-decisions.csv") ==
+          slurp(dir + "/cut/runs/" + stem + "-decisions.csv"));
+  }
+  // Resuming a finished experiment changes nothing.
+  const std::string before = slurp(dir + "/cut/runs/nas-seed1.csv");
+  CHECK(run_cli("run --resume --out cut", dir).exit_code == 0);
+  CHECK(slurp(dir + "/cut/runs/nas-seed1.csv") == before);
+}
+
+TEST_CASE("a corrupt checkpoint is refused on resume, naming the file, and nothing is overwritten") {
+  const std::string dir = scratch_dir("corrupt");
+  const std::string args = std::string("run --agents small --seeds 1 ") + kTiny + " --out x";
+  REQUIRE(run_cli(args, dir).exit_code == 0);
+  // Mark the run unfinished and damage its checkpoint.
+  const std::string json = dir + "/x/runs/small-seed1-run.json";
+  std::string text = slurp(json);
+  text.replace(text.find("\"finished\": true"), 16, "\"finished\": false");
+  std::ofstream(json) << text;
+  const std::string ckpt = dir + "/x/checkpoints/small-seed1.ckpt";
+  std::string bytes = slurp(ckpt);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+  std::ofstream(ckpt, std::ios::binary) << bytes;
+  const std::string csv_before = slurp(dir + "/x/runs/small-seed1.csv");
+  const Outcome o = run_cli("run --resume --out x", dir);
+  CHECK(o.exit_code == 2);
+  CHECK(o.err.find("small-seed1.ckpt") != std::string::npos);
+  CHECK(o.err.find("CRC") != std::string::npos);
+  CHECK(slurp(dir + "/x/runs/small-seed1.csv") == csv_before);
+  CHECK(slurp(ckpt) == bytes);
+}
+
+TEST_CASE("train: one run per invocation; jobs of one sweep share a directory") {
+  const std::string dir = scratch_dir("train");
+  const std::string common = std::string(" ") + kTiny + " --out sweep";
+  REQUIRE(run_cli("train --agent nas --seed 4" + common, dir).exit_code == 0);
+  REQUIRE(run_cli("train --agent small --seed 4" + common, dir).exit_code == 0);
+  CHECK(fs::exists(dir + "/sweep/runs/nas-seed4.csv"));
+  CHECK(fs::exists(dir + "/sweep/runs/small-seed4.csv"));
+  // Different parameters into the same directory are refused.
+  CHECK(run_cli("train --agent random --seed 4 --episodes 7 --out sweep", dir).exit_code == 2);
+  CHECK(run_cli("report sweep", dir).exit_code == 0);
+  CHECK(fs::exists(dir + "/sweep/summary.csv"));
+}
