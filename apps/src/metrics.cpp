@@ -1,5 +1,6 @@
 #include "metrics.h"
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 
@@ -32,7 +33,10 @@ FinalReturnStats final_return_stats(const std::vector<double>& returns, std::siz
 double peak_return(const std::vector<double>& returns) {
   if (returns.empty()) return kNaN;
   double peak = returns[0];
-  for (const double r : returns) peak = r > peak ? r : peak;
+  for (const double r : returns) {
+    if (std::isnan(r)) return kNaN;  // a diverged run has no meaningful peak
+    peak = r > peak ? r : peak;
+  }
   return peak;
 }
 

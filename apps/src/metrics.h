@@ -33,7 +33,8 @@ struct FinalReturnStats {
 FinalReturnStats final_return_stats(const std::vector<double>& returns,
                                     std::size_t window = kFinalWindow);
 
-// Largest single-episode return; NaN without episodes.
+// Largest single-episode return; NaN without episodes or when any return
+// is NaN.
 double peak_return(const std::vector<double>& returns);
 
 // The first episode e (1-based) whose full trailing window e-window+1..e has

@@ -33,6 +33,18 @@ std::string missing_qualifier(const std::vector<std::string>& missing, const cha
   return std::string(missing.size() == 1 ? "agent " : "agents ") + names + " " + why;
 }
 
+// Splits the agents a claim lacks into those never run and those whose runs
+// hold no value for it (no episodes yet, say), so the qualifier does not
+// call a run that exists "not run".
+std::string lacking_qualifier(const std::vector<AgentSummary>& agents, const std::vector<std::string>& lacking,
+                              const char* empty_why) {
+  std::vector<std::string> absent, empty;
+  for (const std::string& name : lacking) (find_agent(agents, name) == nullptr ? absent : empty).push_back(name);
+  const std::string a = missing_qualifier(absent, "not run");
+  const std::string e = missing_qualifier(empty, empty_why);
+  return a.empty() ? e : e.empty() ? a : a + "; " + e;
+}
+
 // The shared decision for one comparison of NAS-DQN with one other agent.
 Outcome judge_pair(bool better_mean, double p_better, std::size_t n_nas, std::size_t n_other,
                    const ClaimRules& rules, std::string* note) {
@@ -108,7 +120,7 @@ ClaimResult judge_metric_claim(const std::vector<AgentSummary>& agents, const Cl
     evidence += "; " + o->label + " " + fmt_num(mo.mean) + " (" + runs_text(mo.n) + "), P(NAS-DQN " +
                 (higher_is_better ? "higher" : "lower") + ") " + fmt_prob(p) + ": " + outcome_text(out) + note;
   }
-  r.verdict = combine(outcomes, missing_qualifier(missing, "not run"), &r.qualifier);
+  r.verdict = combine(outcomes, lacking_qualifier(agents, missing, "without usable runs"), &r.qualifier);
   r.evidence = evidence + ".";
   r.rule = pair_rule(rules, higher_is_better ? "higher" : "lower");
   return r;
@@ -182,7 +194,7 @@ ClaimResult judge_speed(const std::vector<AgentSummary>& agents, const ClaimRule
                 fmt_num(target) + "\u00d7 claimed, >= " + fmt_ratio(need) + " needed): " + verdict_word + note;
     outcomes.push_back(out);
   }
-  r.verdict = combine(outcomes, missing_qualifier(missing, "not run"), &r.qualifier);
+  r.verdict = combine(outcomes, lacking_qualifier(agents, missing, "without usable runs"), &r.qualifier);
   if (r.verdict == Verdict::kInconclusive && r.qualifier == "differences within seed noise") {
     r.qualifier = "censored or too few runs";
   }

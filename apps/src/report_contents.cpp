@@ -12,13 +12,13 @@ namespace {
 void note_run_files(const RunData& run, std::vector<std::string>* warnings) {
   const std::string stem = run.agent + "-seed" + std::to_string(run.seed);
   for (const std::string& w : run.warnings) warnings->push_back(w);
-  if (!run.has_episodes) warnings->push_back(stem + ": no episodes file; the run has no return metrics");
+  if (!run.has_episodes) warnings->push_back(stem + ": no usable episodes file; the run has no return metrics");
   // Only the agents that change architecture write decisions that matter.
   if (!run.has_decisions && (run.agent == "nas" || run.agent == "random")) {
     warnings->push_back(stem + ": no decisions file; no architecture updates are shown");
   }
   if (!run.has_run_json) {
-    warnings->push_back(stem + ": no run.json; train_seconds and switch_seconds are unknown");
+    warnings->push_back(stem + ": no usable run.json; train_seconds and switch_seconds are unknown");
     return;
   }
   const RunSummaryFile& s = run.summary;

@@ -1,6 +1,7 @@
 #include "run_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +115,7 @@ void read_episodes(const std::string& path, const std::string& file_name, RunDat
   const int c_units = column(header, "units");
   const int c_activation = column(header, "activation");
   WarningSink warn{&run->warnings, file_name};
+  std::size_t non_finite = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const std::vector<std::string> row = split(lines[i], ',');
@@ -127,6 +129,10 @@ void read_episodes(const std::string& path, const std::string& file_name, RunDat
       warn.add(i + 1, "return is not a number; skipped");
       continue;
     }
+    // Kept, not skipped: dropping the row would shift every later episode.
+    // A diverged run's metrics then come out as NaN (empty) rather than as
+    // a flattering number computed around the hole.
+    if (!std::isfinite(ret)) ++non_finite;
     run->returns.push_back(ret);
     run->arch.push_back(c_layers < 0 || c_units < 0 || c_activation < 0
                             ? std::string()
@@ -134,6 +140,10 @@ void read_episodes(const std::string& path, const std::string& file_name, RunDat
                                             field(row, c_activation)));
   }
   warn.finish();
+  if (non_finite > 0) {
+    run->warnings.push_back(file_name + ": " + std::to_string(non_finite) +
+                            " non-finite returns (nan/inf); metrics over them are empty");
+  }
 }
 
 bool to_flag(const std::string& text) { return text == "1" || text == "true"; }

@@ -46,6 +46,11 @@ Ticks nice_ticks(double lo, double hi, int target) {
     hi = 1.0;
   }
   if (hi < lo) std::swap(lo, hi);
+  // Values that differ only by rounding (a rolling mean of a constant) are
+  // one value: a range of a few ulps would ask for 10^16 ticks.
+  if (hi - lo <= 1e-9 * std::max(std::fabs(lo), std::fabs(hi))) {
+    lo = hi = (lo + hi) / 2.0;
+  }
   if (hi == lo) {
     const double pad = lo == 0.0 ? 1.0 : std::fabs(lo) * 0.1;
     lo -= pad;
@@ -62,7 +67,16 @@ Ticks nice_ticks(double lo, double hi, int target) {
   const double last = std::ceil(hi / t.step - 1e-9);
   t.lo = first * t.step;
   t.hi = last * t.step;
-  for (double k = first; k <= last + 0.5; k += 1.0) t.values.push_back(k * t.step);
+  // Counted, not stepped by k += 1.0, so no input can make this loop stall;
+  // the cap only matters for non-finite ranges, which get no ticks.
+  const double count = last - first;
+  if (!(count >= 0.0 && count <= 1000.0)) {
+    t.lo = lo;
+    t.hi = hi;
+    t.step = hi - lo;
+    return t;
+  }
+  for (int k = 0; k <= static_cast<int>(count); ++k) t.values.push_back((first + k) * t.step);
   return t;
 }
 

@@ -119,3 +119,11 @@ TEST_CASE("count_names counts only the listed names, in list order") {
   CHECK(c[1] == 2);
   CHECK(c[2] == 0);
 }
+
+TEST_CASE("a NaN return makes the metrics over it NaN instead of skipping it") {
+  std::vector<double> r(150, 100.0);
+  r[120] = std::nan("");
+  CHECK(std::isnan(peak_return(r)));
+  CHECK(std::isnan(final_return_stats(r).mean));
+  CHECK(final_return_stats(r, 20).mean == 100.0);  // window 131..150 does not hold it
+}
