@@ -17,7 +17,9 @@ const char* const kHelp =
     "  selftest   run the golden scenario and compare its hash with the stored one\n"
     "  bench      single-thread training throughput of the 9 ReLU shapes\n"
     "  footprint  memory the trainer needs for a configuration\n"
-    "  params     every parameter settable with --set name=value\n";
+    "  params     every parameter settable with --set name=value\n"
+    "  export     a finished run's final policy as a blob or a C++ header\n"
+    "  evaluate   greedy rollouts of a policy blob: mean/std/min/max return\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
   if (command == "bench") return cmd_bench(argc, argv, 2);
   if (command == "footprint") return cmd_footprint(argc, argv, 2);
   if (command == "params") return cmd_params(argc, argv, 2);
+  if (command == "export") return cmd_export(argc, argv, 2);
+  if (command == "evaluate") return cmd_evaluate(argc, argv, 2);
   std::fprintf(stderr, "nasdqn: unknown command '%s' (see nasdqn --help)\n", command.c_str());
   return kExitUsage;
 }

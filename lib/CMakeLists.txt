@@ -1,15 +1,19 @@
 # The nasdqn static library: pure computation, no I/O, no heap after init.
 add_library(nasdqn STATIC
   src/arch.cpp
+  src/c_api.cpp
   src/checkpoint.cpp
   src/controller.cpp
   src/dmath.cpp
   src/dqn.cpp
   src/golden.cpp
   src/hash.cpp
+  src/kernels_fast.cpp
   src/kernels_ref.cpp
+  src/mcu_profile.cpp
   src/mlp.cpp
   src/pendulum.cpp
+  src/policy.cpp
   src/replay.cpp
   src/rng.cpp
   src/search_space.cpp

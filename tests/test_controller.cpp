@@ -180,3 +180,26 @@ TEST_CASE("controller config errors") {
   CHECK(!controller_init(&ctl, ControllerKind::kLearned, ControllerConfig{}, 0, 0).ok());
   CHECK(!controller_init(&ctl, ControllerKind::kFixed, ControllerConfig{}, 3, 5).ok());
 }
+
+TEST_CASE("a non-finite score never enters C_best") {
+  Controller ctl = learned();
+  controller_update_score(ctl, 2, NAN);
+  CHECK(ctl.best_count == 0u);
+  controller_update_score(ctl, 5, 12.0f);
+  controller_update_score(ctl, 7, NAN);
+  REQUIRE(ctl.best_count == 1u);
+  CHECK(ctl.best_index[0] == 5);
+  CHECK(ctl.score_updates == 3u);
+}
+
+TEST_CASE("the trace shows the softmax over C_best even when the draw explores") {
+  Controller ctl = learned();  // eps 1 -> 0.95 after one update: almost surely explores
+  controller_update_score(ctl, 4, 10.0f);
+  controller_update_score(ctl, 9, 20.0f);
+  Rng rng = rng_from_seed(3);
+  SampleTrace tr;
+  (void)controller_sample(ctl, rng, &tr);
+  REQUIRE(tr.best_count == 2u);
+  CHECK(tr.best_prob[0] + tr.best_prob[1] == doctest::Approx(1.0f));
+  CHECK(tr.best_prob[0] > tr.best_prob[1]);  // config 9 (score 20) is first and likelier
+}

@@ -27,7 +27,7 @@ struct Work {
   std::vector<float> f;
   std::vector<std::uint8_t> u8;
   DqnWorkspace ws;
-  explicit Work(std::uint32_t batch) : f(batch * 40 + 64), u8(batch * 2) {
+  explicit Work(std::uint32_t batch) : f(batch * 40 + 96), u8(batch * 2) {
     float* at = f.data();
     auto take = [&at](std::size_t n) { float* p = at; at += n; return p; };
     ws.states = take(batch * 3);
@@ -43,6 +43,7 @@ struct Work {
     ws.q_next_target = take(batch * 3);
     ws.dq = take(batch * 3);
     ws.grads = take(16);
+    ws.transpose = take(16);
   }
 };
 

@@ -113,7 +113,7 @@ TEST_CASE("batched forward equals an independent loop in the documented order, b
     mlp_forward(MlpView{a, p.data()}, x.data(), batch, sa.data(), sb.data(), q.data());
     std::vector<float> h0(batch * 17), h1(batch * 17), h2(batch * 17), qk(batch * 3);
     float* hidden[] = {h0.data(), h1.data(), h2.data()};
-    mlp_forward_keep(MlpView{a, p.data()}, x.data(), batch, hidden, qk.data());
+    mlp_forward_keep(MlpView{a, p.data()}, x.data(), batch, hidden, qk.data(), sa.data());
     for (std::uint32_t n = 0; n < batch; ++n) {
       std::vector<float> in(x.begin() + n * 3, x.begin() + n * 3 + 3), out;
       for (std::size_t l = 0; l <= a.layers; ++l) {
@@ -159,7 +159,7 @@ TEST_CASE("backprop matches central finite differences for every activation and 
       std::vector<float> hbuf(layers * batch * 6), q(batch * 3);
       float* hidden[8];
       for (std::uint16_t l = 0; l < layers; ++l) hidden[l] = hbuf.data() + l * batch * 6;
-      mlp_forward_keep(MlpView{a, p.data()}, x.data(), batch, hidden, q.data());
+      mlp_forward_keep(MlpView{a, p.data()}, x.data(), batch, hidden, q.data(), nullptr);
       double y[batch];
       const double offsets[batch] = {0.3, -0.4, 2.5, -3.0};
       for (std::uint32_t n = 0; n < batch; ++n) y[n] = q[n * 3 + static_cast<std::uint32_t>(actions[n])] + offsets[n];
@@ -171,8 +171,8 @@ TEST_CASE("backprop matches central finite differences for every activation and 
         e = e > 1 ? 1 : (e < -1 ? -1 : e);
         dq[idx] = static_cast<float>(-e) / static_cast<float>(batch);
       }
-      std::vector<float> grads(np), da(batch * 6), db(batch * 6);
-      mlp_backward(MlpView{a, p.data()}, x.data(), batch, hidden, dq.data(), grads.data(), da.data(), db.data());
+      std::vector<float> grads(np), da(batch * 6), db(batch * 6), wt(np);
+      mlp_backward(MlpView{a, p.data()}, x.data(), batch, hidden, dq.data(), grads.data(), da.data(), db.data(), wt.data());
 
       std::vector<double> pd(p.begin(), p.end());
       const double h = 1e-6;

@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "bench_act.h"
 #include "cli_common.h"
 #include "commands.h"
 #include "host/host.h"
+#include "peak_flops.h"
 #include "text_parse.h"
 
 namespace nasdqn_app {
@@ -60,6 +62,7 @@ int cmd_bench(int argc, char** argv, int first) {
   Args args(argc, argv, first);
   double seconds = 2.0;
   bool json = false;
+  bool act = false;
   while (!args.done()) {
     std::string v;
     bool missing = false;
@@ -69,9 +72,12 @@ int cmd_bench(int argc, char** argv, int first) {
           "\n"
           "Single-thread training throughput for each of the 9 ReLU network shapes\n"
           "(L in {2,3,4} x U in {32,64,128}), batch 64, one update per environment step:\n"
-          "steps/s, weight GFLOP/s (10 x batch x weights per step) and peak RSS.\n"
+          "steps/s, weight GFLOP/s (10 x batch x weights per step), its share of the core's\n"
+          "measured peak (separate multiplies and adds at the build's vector width), peak RSS.\n"
           "  --seconds S   timed seconds per shape (default 2)\n"
-          "  --json        a JSON list instead of the markdown table\n",
+          "  --json        a JSON list instead of the markdown table\n"
+          "  --act         instead: nanoseconds per nasdqn::policy_act call (one greedy\n"
+          "                action, batch-1 forward pass) for the same 9 shapes\n",
           stdout);
       return kExitOk;
     }
@@ -83,10 +89,14 @@ int cmd_bench(int argc, char** argv, int first) {
       seconds = s;
     } else if (args.flag("--json")) {
       json = true;
+    } else if (args.flag("--act")) {
+      act = true;
     } else {
       return usage_error("bench", "unknown option '" + args.peek() + "'");
     }
   }
+  if (act) return bench_act(seconds, json);
+  const PeakResult peak = measure_peak_flops(seconds < 1.0 ? 1.0 : seconds);
   std::vector<BenchRow> rows;
   for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
     for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
@@ -98,16 +108,19 @@ int cmd_bench(int argc, char** argv, int first) {
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const BenchRow& r = rows[k];
       std::printf("  {\"layers\": %u, \"units\": %u, \"weights\": %zu, \"steps_per_s\": %.1f, \"gflop_per_s\": %.3f, "
-                  "\"peak_rss_mb\": %.1f}%s\n",
-                  r.arch.layers, r.arch.units, r.weights, r.steps_per_s, r.gflop_per_s, r.peak_rss_mb,
-                  k + 1 < rows.size() ? "," : "");
+                  "\"peak_gflop_per_s\": %.3f, \"peak_pct\": %.1f, \"peak_rss_mb\": %.1f}%s\n",
+                  r.arch.layers, r.arch.units, r.weights, r.steps_per_s, r.gflop_per_s, peak.gflop_per_s,
+                  100.0 * r.gflop_per_s / peak.gflop_per_s, r.peak_rss_mb, k + 1 < rows.size() ? "," : "");
     }
     std::printf("]\n");
   } else {
-    std::printf("| shape | weights | steps/s | weight GFLOP/s | peak RSS MiB |\n|---|---:|---:|---:|---:|\n");
+    std::printf("Measured peak: %.1f GFLOP/s (separate mul + add, %zu floats per vector, one thread)\n\n",
+                peak.gflop_per_s, peak.lanes);
+    std::printf("| shape | weights | steps/s | weight GFLOP/s | %% of peak | peak RSS MiB |\n"
+                "|---|---:|---:|---:|---:|---:|\n");
     for (const BenchRow& r : rows) {
-      std::printf("| %ux%u | %zu | %.0f | %.2f | %.1f |\n", r.arch.layers, r.arch.units, r.weights, r.steps_per_s,
-                  r.gflop_per_s, r.peak_rss_mb);
+      std::printf("| %ux%u | %zu | %.0f | %.2f | %.1f | %.1f |\n", r.arch.layers, r.arch.units, r.weights,
+                  r.steps_per_s, r.gflop_per_s, 100.0 * r.gflop_per_s / peak.gflop_per_s, r.peak_rss_mb);
     }
   }
   return kExitOk;

@@ -12,5 +12,7 @@ int cmd_selftest(int argc, char** argv, int first);
 int cmd_bench(int argc, char** argv, int first);
 int cmd_footprint(int argc, char** argv, int first);
 int cmd_params(int argc, char** argv, int first);
+int cmd_export(int argc, char** argv, int first);
+int cmd_evaluate(int argc, char** argv, int first);
 
 }  // namespace nasdqn_app

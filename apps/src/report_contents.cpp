@@ -69,6 +69,9 @@ std::vector<MetricColumn> summary_metrics(const ReportOptions& o) {
        &AgentSummary::episodes_to_threshold},
       {"train_seconds", "train_seconds: wall time of the training loop (s)", &AgentSummary::train_seconds},
       {"switch_seconds", "switch_seconds: wall time spent on architecture switches (s)", &AgentSummary::switch_seconds},
+      {"greedy_mean",
+       "greedy_mean: mean return of the final policy acting greedily, 100 episodes from the fixed evaluation seed",
+       &AgentSummary::greedy_mean},
   };
 }
 
@@ -101,6 +104,11 @@ std::vector<std::string> method_notes(const ReportOptions& o) {
       "final_mean; ties count 1/2.",
       "train_seconds and switch_seconds come from each run's run.json and are empty when that file is missing. Wall "
       "times depend on the machine and its load; compare them only between runs made together.",
+      "greedy_mean (and greedy_std per run) is the final online network of a finished run acting greedily "
+      "(epsilon = 0) for 100 episodes of the run's pendulum, whose initial states come from the library's "
+      "evaluation stream of the fixed seed 1: every run faces the same 100 states, none of them a training "
+      "state. It is recorded in run.json when the run finishes (nasdqn evaluate --policy gives the same numbers) "
+      "and is empty for unfinished runs.",
   };
 }
 

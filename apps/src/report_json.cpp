@@ -90,6 +90,7 @@ std::string summary_json(const ReportContents& r) {
            ", \"train_seconds\": " + num(m.train_seconds) + ", \"switch_seconds\": " + num(m.switch_seconds) +
            ", \"updates\": " + (run.has_decisions ? std::to_string(m.updates) : std::string("null")) +
            ", \"switches\": " + (run.has_decisions ? std::to_string(m.switches) : std::string("null")) +
+           ", \"greedy_mean\": " + num(m.greedy_mean) + ", \"greedy_std\": " + num(m.greedy_std) +
            ", \"files\": {\"episodes\": " + (run.has_episodes ? "true" : "false") + ", \"decisions\": " +
            (run.has_decisions ? "true" : "false") + ", \"run_json\": " + (run.has_run_json ? "true" : "false") + "}}";
   }

@@ -39,6 +39,8 @@ RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) 
   m.episodes_to_threshold = episodes_to_threshold(run.returns, config.rolling_window, config.threshold);
   m.train_seconds = run.summary.train_seconds;
   m.switch_seconds = run.summary.switch_seconds;
+  m.greedy_mean = run.summary.greedy_mean;
+  m.greedy_std = run.summary.greedy_std;
   m.updates = run.decisions.size();
   for (const DecisionRow& d : run.decisions) m.switches += d.switched ? 1u : 0u;
   return m;
@@ -112,6 +114,8 @@ std::vector<AgentSummary> summarise_agents(const std::vector<RunMetrics>& runs,
                                                                                 : kNaN;
                                                  }),
                                          seeded(bootstrap, agent, "switch_fraction"));
+    a.greedy_mean = summarise_metric(collect(mine, [](const RunMetrics& r) { return r.greedy_mean; }),
+                                     seeded(bootstrap, agent, "greedy_mean"));
     for (const RunMetrics* r : with_episodes) {
       if (r->episodes_to_threshold) {
         a.ett_censored.push_back(static_cast<double>(*r->episodes_to_threshold));

@@ -29,6 +29,8 @@ struct RunMetrics {
   double switch_seconds = 0.0;
   std::size_t updates = 0;       // rows of the decisions file
   std::size_t switches = 0;      // of which switched
+  double greedy_mean = 0.0;      // final policy, greedy, from run.json (NaN if absent)
+  double greedy_std = 0.0;
 };
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config);
@@ -63,6 +65,7 @@ struct AgentSummary {
   MetricSummary train_seconds;
   MetricSummary switch_seconds;
   MetricSummary switch_fraction;       // switch_seconds / train_seconds per run that has both
+  MetricSummary greedy_mean;           // greedy evaluation of each run's final policy
   // Episodes-to-threshold with the runs that never reached it counted at
   // (episodes run + 1): a lower bound on when they would have, so means of
   // these are bounds, flagged by `censored` (used by claim (b)).

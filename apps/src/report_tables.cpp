@@ -32,7 +32,7 @@ std::string summary_csv(const ReportContents& report) {
   for (const RunMetrics& m : report.run_metrics) {
     out += csv_field(m.agent) + "," + std::to_string(m.seed) + "," + csv_number(m.final_mean) + "," +
            csv_number(m.final_std) + "," + csv_number(m.peak) + "," + optional_count(m.episodes_to_threshold) + "," +
-           csv_number(m.train_seconds) + "," + csv_number(m.switch_seconds) + "\n";
+           csv_number(m.train_seconds) + "," + csv_number(m.switch_seconds) + "," + csv_number(m.greedy_mean) + "\n";
   }
   return out;
 }
@@ -56,7 +56,7 @@ std::vector<std::vector<std::string>> metric_table_rows(const ReportContents& re
 
 std::vector<std::string> run_table_header() {
   return {"agent", "seed", "episodes", "final_mean", "final_std", "peak", "episodes_to_threshold", "train_seconds",
-          "switch_seconds", "updates", "switches"};
+          "switch_seconds", "updates", "switches", "greedy_mean", "greedy_std"};
 }
 
 std::vector<std::vector<std::string>> run_table_rows(const ReportContents& report) {
@@ -69,7 +69,8 @@ std::vector<std::vector<std::string>> run_table_rows(const ReportContents& repor
                     m.episodes_to_threshold ? std::to_string(*m.episodes_to_threshold) : std::string("never"),
                     fmt_num(m.train_seconds), fmt_num(m.switch_seconds),
                     run.has_decisions ? std::to_string(m.updates) : std::string("n/a"),
-                    run.has_decisions ? std::to_string(m.switches) : std::string("n/a")});
+                    run.has_decisions ? std::to_string(m.switches) : std::string("n/a"), fmt_num(m.greedy_mean),
+                    fmt_num(m.greedy_std)});
   }
   return rows;
 }

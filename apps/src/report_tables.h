@@ -10,7 +10,7 @@
 namespace nasdqn_app {
 
 constexpr const char* kSummaryCsvHeader =
-    "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds";
+    "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean";
 
 std::string summary_csv(const ReportContents& report);
 

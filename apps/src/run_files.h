@@ -21,9 +21,20 @@
 //   {"agent": "nas", "seed": 1, "episodes_planned": 2000,
 //    "episodes_done": 2000, "interval": 200, "finished": true,
 //    "train_seconds": 812.5, "switch_seconds": 0.0123, "switches": 7,
-//    "total_steps": 400000, "total_updates": 399001}
+//    "total_steps": 400000, "total_updates": 399001,
+//    "greedy_mean": 187.25, "greedy_std": 3.5}
 //   train_seconds: wall time of the training loop; switch_seconds: the part
-//   spent building, transferring and pruning on switches.
+//   spent building, transferring and pruning on switches. greedy_mean and
+//   greedy_std (%.9g; finished runs only): the final policy's greedy
+//   evaluation, nasdqn::policy_evaluate over nasdqn::kEvaluationEpisodes
+//   (100) episodes of the run's own pendulum configuration, initial states
+//   from rng_for_stream(nasdqn::kEvaluationSeed = 1, kEvaluation): the same
+//   states for every run; mean and population std of the returns.
+//
+// DIR/policies/<agent>-seed<K>.policy — the final online network of a
+//   finished run as a policy blob (format in nasdqn/policy.h), written
+//   atomically with the final checkpoint; `nasdqn export` and
+//   `nasdqn evaluate` read it.
 //
 // DIR/config.json — flat JSON object of every parameter used
 //   ("dqn.gamma": 0.99, ..., "agents": "nas,random,small,medium,large",
@@ -55,6 +66,9 @@ inline std::string decisions_csv_path(const std::string& dir, const std::string&
 }
 inline std::string run_json_path(const std::string& dir, const std::string& stem) {
   return dir + "/runs/" + stem + "-run.json";
+}
+inline std::string policy_path(const std::string& dir, const std::string& stem) {
+  return dir + "/policies/" + stem + ".policy";
 }
 
 }  // namespace nasdqn_app

@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 #include "agents.h"
 #include "host/host.h"
 #include "json_mini.h"
 #include "nasdqn/checkpoint.h"
+#include "nasdqn/policy.h"
 #include "run_files.h"
 #include "text_parse.h"
 
@@ -95,17 +97,50 @@ File open_for_write(const std::string& path, const char* header, std::string* er
   return f;
 }
 
-std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunResult& r) {
+// `greedy` (finished runs only, else null) adds greedy_mean and greedy_std.
+std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunResult& r,
+                     const nasdqn::ReturnStats* greedy) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "{\"agent\": \"%s\", \"seed\": %llu, \"episodes_planned\": %u, \"episodes_done\": %u, "
                 "\"interval\": %u, \"finished\": %s, \"train_seconds\": %.6f, \"switch_seconds\": %.6f, "
-                "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu}\n",
+                "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu",
                 spec.agent.c_str(), static_cast<unsigned long long>(spec.seed), spec.config.total_episodes,
                 t.episodes_done, spec.config.interval_episodes, nasdqn::trainer_finished(t) ? "true" : "false",
                 r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),
                 static_cast<unsigned long long>(t.total_updates));
-  return buf;
+  std::string json = buf;
+  if (greedy != nullptr) {
+    json += ", \"greedy_mean\": " + format_float(greedy->mean) +
+            ", \"greedy_std\": " + format_float(nasdqn::return_stats_std(*greedy));
+  }
+  return json + "}\n";
+}
+
+// The final online network as DIR/policies/<stem>.policy (written
+// atomically), and its greedy evaluation for run.json: the policy is
+// loaded back from the blob just written, so the numbers are those of the
+// file `nasdqn evaluate` reads.
+bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
+                       nasdqn::ReturnStats* greedy, std::string* error) {
+  std::string blob(nasdqn::policy_blob_size(t.online.arch), '\0');
+  std::size_t written = 0;
+  nasdqn::Status s =
+      nasdqn::policy_blob_save(t.online, reinterpret_cast<std::uint8_t*>(&blob[0]), blob.size(), &written);
+  std::vector<float> storage(nasdqn::policy_storage_bytes(t.online.arch) / sizeof(float));
+  nasdqn::Policy policy;
+  if (s.ok()) {
+    s = nasdqn::policy_init_from_blob(&policy, reinterpret_cast<const std::uint8_t*>(blob.data()), blob.size(),
+                                      storage.data(), storage.size() * sizeof(float));
+  }
+  nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
+  if (s.ok()) s = nasdqn::policy_evaluate(policy, spec.config.env, rng, nasdqn::kEvaluationEpisodes, greedy);
+  if (!s.ok()) {
+    *error = "final policy of " + stem + ": " + s.message;
+    return false;
+  }
+  return nasdqn_host::make_dirs(spec.out_dir + "/policies", error) &&
+         nasdqn_host::write_file_atomic(policy_path(spec.out_dir, stem), blob, error);
 }
 
 }  // namespace
@@ -320,8 +355,12 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   std::fflush(decisions.get());
   // The final state is checkpointed too: an interrupted run resumes from
   // here, a finished one keeps its final networks on disk.
+  nasdqn::ReturnStats greedy;
+  const bool finished = nasdqn::trainer_finished(trainer);
   if (!save_checkpoint(ckpt, trainer, &error) ||
-      !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem), run_json(spec, trainer, result), &error)) {
+      (finished && !save_final_policy(spec, stem, trainer, &greedy, &error)) ||
+      !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
+                                      run_json(spec, trainer, result, finished ? &greedy : nullptr), &error)) {
     result.error = error;
     return result;
   }

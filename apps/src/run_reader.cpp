@@ -206,6 +206,8 @@ void read_run_json(const std::string& path, const std::string& file_name, RunDat
   json_member_number(v, "train_seconds", &s.train_seconds);
   json_member_number(v, "switch_seconds", &s.switch_seconds);
   json_member_number(v, "switches", &s.switches);
+  json_member_number(v, "greedy_mean", &s.greedy_mean);
+  json_member_number(v, "greedy_std", &s.greedy_std);
   if (const JsonValue* f = json_member(v, "finished"); f != nullptr && f->kind == JsonKind::kBool) {
     s.finished = f->boolean;
     s.has_finished = true;

@@ -33,6 +33,8 @@ struct RunSummaryFile {
   double train_seconds = kMissing;
   double switch_seconds = kMissing;
   double switches = kMissing;
+  double greedy_mean = kMissing;  // final policy's greedy evaluation (finished runs)
+  double greedy_std = kMissing;
   bool finished = false;
   bool has_finished = false;
 };

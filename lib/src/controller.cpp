@@ -61,7 +61,7 @@ float controller_rule_score(const Controller& ctl, std::uint16_t index) {
 namespace {
 
 // Rebuilds C_best as the top_k evaluated configurations, best first, ties to
-// the lower index. A selection over at most 64 entries: cheap, and exactly
+// the lower index, non-finite scores left out. A selection over at most 64 entries: cheap, and exactly
 // reproducible (no sort whose tie order depends on the library).
 void rebuild_best(Controller& ctl) {
   bool taken[kMaxSearchSpace] = {};
@@ -72,6 +72,9 @@ void rebuild_best(Controller& ctl) {
     for (std::uint16_t k = 0; k < ctl.space_size; ++k) {
       if (taken[k] || ctl.scores[k].evaluations == 0u) continue;
       const float s = controller_rule_score(ctl, k);
+      // A non-finite score (a diverged network's NaN return) never enters
+      // C_best: it would poison the z-scores of every other entry.
+      if (!is_finite(s)) continue;
       if (pick < 0 || s > pick_score) {
         pick = k;
         pick_score = s;
@@ -85,7 +88,8 @@ void rebuild_best(Controller& ctl) {
   }
 }
 
-std::uint16_t sample_softmax(const Controller& ctl, Rng& rng, SampleTrace& tr) {
+// z-scores and softmax probabilities of C_best (written into the trace).
+void softmax_of_best(const Controller& ctl, SampleTrace& tr) {
   const std::uint32_t n = ctl.best_count;
   const float count = static_cast<float>(n);
   float sum = 0.0f;
@@ -111,8 +115,11 @@ std::uint16_t sample_softmax(const Controller& ctl, Rng& rng, SampleTrace& tr) {
     weight_sum = weight_sum + weights[k];
   }
   for (std::uint32_t k = 0; k < n; ++k) tr.best_prob[k] = weights[k] / weight_sum;
+}
 
-  // Roulette over the cumulative probabilities in C_best order.
+// Roulette over the cumulative probabilities in C_best order.
+std::uint16_t sample_softmax(const Controller& ctl, Rng& rng, SampleTrace& tr) {
+  const std::uint32_t n = ctl.best_count;
   const float v = rng_uniform01(rng);
   tr.choice_draw = v;
   float cumulative = 0.0f;
@@ -146,6 +153,9 @@ std::uint16_t controller_sample(Controller& ctl, Rng& rng, SampleTrace* trace) {
       chosen = static_cast<std::uint16_t>(rng_below(rng, ctl.space_size));
       break;
     case ControllerKind::kLearned: {
+      // P over C_best is computed (and recorded) even when this draw then
+      // explores: the decision record shows what exploiting would have done.
+      if (ctl.best_count > 0u) softmax_of_best(ctl, tr);
       tr.explore_draw = rng_uniform01(rng);
       if (ctl.best_count == 0u || tr.explore_draw < ctl.epsilon) {
         tr.explored = true;

@@ -39,13 +39,13 @@
 #if defined(__FAST_MATH__)
 #error "dmath.cpp must not be compiled with -ffast-math (it relies on exact IEEE semantics)"
 #endif
-#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
-#error "dmath.cpp needs FLT_EVAL_METHOD == 0 (float expressions evaluated in float, e.g. SSE not x87)"
+#if defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD == 1 || FLT_EVAL_METHOD == 2)
+#error "dmath.cpp needs float expressions evaluated in float (FLT_EVAL_METHOD 0), e.g. SSE not x87"
 #endif
 #if defined(__clang__)
-// Belt and braces: the build passes -ffp-contract=off; this keeps clang from
-// contracting even if a user builds the file with other flags. (GCC has no
-// equivalent pragma; it relies on the command-line flag.)
+// Belt and braces: the build passes -ffp-contract=off; this also keeps clang
+// from contracting under its default -ffp-contract=on (clang's =fast ignores
+// pragmas). GCC has no such pragma and relies on the command-line flag.
 #pragma clang fp contract(off)
 #endif
 
@@ -248,12 +248,12 @@ struct Reduced {
 //   * x - p1 is exact: k >= 1 and x is within a factor of 2 of p1 (Sterbenz).
 //   * (x - p1) - e1 is exact: both are multiples of 2^-24 (|x| > 0.78 so
 //     ulp(x) >= 2^-24; k*A is a multiple of ulp(A) = 2^-23) and the result
-//     |x - k*A| < 0.79 + k*|B| < 1 fits in 24 bits at that spacing.
+//     |x - k*A| < 0.8 + k*|B| < 1 fits in 24 bits at that spacing.
 //   * t - p2 is done as a TwoSum (exact), then the tiny remaining terms
 //     (e2 and k*C, both < 2^-32) are added to its low part. If t and p2
 //     nearly cancel, the TwoSum low part is 0 (Sterbenz) and only those
-//     tiny terms carry error, so r keeps ~45 good bits even when it is
-//     2^-28.
+//     tiny terms carry error (~2^-55 absolute, plus k * 2^-76 from the
+//     constant), so r is good to ~2^-27 relative even at |r| = 2^-27.8.
 Reduced reduce_cody_waite(float x) {
   const float kf = round_small(x * kTwoOverPi);
   const float p1 = kf * kPio2A;
@@ -311,8 +311,9 @@ inline std::uint64_t mul_hi64(std::uint64_t a, std::uint64_t b) {
 //   (x*2/pi) mod 4 = (m*F mod 2^96) * 2^-94 + (error < 2^-70).
 //   The top 2 bits are the quadrant, the next 64 the fraction f; rounding to
 //   the nearest quadrant makes f signed in [-1/2, 1/2), and r = f * pi/2.
-//   Even the floats closest to a multiple of pi/2 (|r| ~ 2^-30) keep > 30
-//   significant bits of r.
+//   The float closest to a multiple of pi/2 above 2^17 has |r| = 2^-29.2
+//   (x = 7.72918e28, found by exhaustive scan), and even there f keeps
+//   34 significant bits.
 Reduced reduce_payne_hanek(float x) {
   const std::uint32_t ix = to_bits(x);
   const std::uint32_t m = (ix & 0x007FFFFFu) | 0x00800000u;
@@ -455,7 +456,7 @@ float expm1(float x) {
     return scale_pow2(1.0f + qk, k);
   }
   if (k < -24) {
-    // x in [-18, -16.6): the result is -1 + 2^k(1+q) with 2^k(1+q) < 2^-24.
+    // x in [-18, -16.98): the result is -1 + 2^k(1+q), 2^k(1+q) < 2^-24.
     return (1.0f + q) * pow2i(k) - 1.0f;
   }
   // e^x - 1 = 2^k * (q + (1 - 2^-k)). For |k| <= 24, 1 - 2^-k is exact

@@ -52,7 +52,7 @@ void dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target
   // evaluates it.
   mlp_forward(online, ws.next_states, n, ws.scratch_a, ws.scratch_b, ws.q_next_online);
   mlp_forward(target, ws.next_states, n, ws.scratch_a, ws.scratch_b, ws.q_next_target);
-  mlp_forward_keep(online, ws.states, n, ws.hidden, ws.q);
+  mlp_forward_keep(online, ws.states, n, ws.hidden, ws.q, ws.scratch_a);
 
   // dJ/dQ(s_i, a_i) = -clip(y_i - Q, -delta, delta) / N; zero for the other
   // actions. N is applied here so the backward pass needs no extra scaling.
@@ -69,7 +69,7 @@ void dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target
     ws.dq[k * kActionCount + ws.actions[k]] = -err / batch_f;
   }
 
-  mlp_backward(online, ws.states, n, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b);
+  mlp_backward(online, ws.states, n, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b, ws.transpose);
   mlp_sgd_step(online, ws.grads, c.learning_rate, c.grad_clip);
 }
 

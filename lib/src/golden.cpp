@@ -1,6 +1,7 @@
 #include "nasdqn/golden.h"
 
 #include "float_env.h"
+#include "golden_run.h"
 #include "nasdqn/hash.h"
 
 namespace nasdqn {
@@ -71,13 +72,10 @@ void on_decision(void* context, const DecisionRecord& r) {
 }
 }  // namespace
 
-Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
-                        GoldenAgentResult* out) {
-  if (agent_index >= kGoldenAgentCount) {
-    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..4");
-  }
+Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t storage_bytes,
+                         GoldenAgentResult* out) {
   Trainer trainer;
-  NASDQN_RETURN_IF_ERROR(trainer_init(&trainer, golden_config(agent_index), storage, storage_bytes));
+  NASDQN_RETURN_IF_ERROR(trainer_init(&trainer, config, storage, storage_bytes));
   *out = GoldenAgentResult{};
   GoldenSink gs{out, Hasher{}, Hasher{}};
   TrainerSink sink;
@@ -98,6 +96,14 @@ Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t st
   hash_u64(all, out->weights_hash);
   out->hash = all.state;
   return ok_status();
+}
+
+Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
+                        GoldenAgentResult* out) {
+  if (agent_index >= kGoldenAgentCount) {
+    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..4");
+  }
+  return golden_run_config(golden_config(agent_index), storage, storage_bytes, out);
 }
 
 std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count) {

@@ -1,7 +1,9 @@
 // The numeric kernels of the MLP, with their summation orders fixed here.
 //
-// These definitions *are* the library's arithmetic: every faster kernel must
-// produce the same bits (tests/test_kernels.cpp compares them). Each output
+// The reference kernels (namespace ref, kernels_ref.cpp) *are* the library's
+// arithmetic; the kernels the library runs (namespace kernels,
+// kernels_fast.cpp) must produce the same bits, and tests/test_kernels.cpp
+// compares them on random shapes. Each output
 // is one chain of float operations in the order written below; kernels may
 // vectorise across independent outputs, never reassociate a chain.
 //
@@ -25,6 +27,9 @@
 namespace nasdqn {
 namespace kernels {
 
+// The plain reference loops: the judge of every faster kernel.
+namespace ref {
+
 void dense_forward(const float* __restrict w, const float* __restrict b,
                    const float* __restrict x, float* __restrict z, std::size_t batch,
                    std::size_t n_in, std::size_t n_out);
@@ -39,6 +44,30 @@ void dense_backprop(const float* __restrict w, const float* __restrict d,
                     const float* __restrict h_prev, Activation act,
                     float* __restrict e_prev, std::size_t batch, std::size_t n_in,
                     std::size_t n_out);
+
+void sgd_clipped(float* __restrict params, const float* __restrict grads,
+                 std::size_t count, float learning_rate, float clip);
+
+}  // namespace ref
+
+// The kernels the library runs: register-blocked, bit-identical to ref.
+// `scratch` (batch * n_in floats, or null) lets a narrow layer (the 3
+// Q-values) run its lanes over samples instead of outputs.
+void dense_forward(const float* __restrict w, const float* __restrict b,
+                   const float* __restrict x, float* __restrict z, std::size_t batch,
+                   std::size_t n_in, std::size_t n_out, float* __restrict scratch);
+
+void activate(Activation act, float* z, std::size_t count);
+
+void dense_grad(const float* __restrict x, const float* __restrict d,
+                float* __restrict gw, float* __restrict gb, std::size_t batch,
+                std::size_t n_in, std::size_t n_out);
+
+// `wt` is scratch of n_in * n_out floats (the transposed weights).
+void dense_backprop(const float* __restrict w, const float* __restrict d,
+                    const float* __restrict h_prev, Activation act,
+                    float* __restrict e_prev, float* __restrict wt, std::size_t batch,
+                    std::size_t n_in, std::size_t n_out);
 
 void sgd_clipped(float* __restrict params, const float* __restrict grads,
                  std::size_t count, float learning_rate, float clip);

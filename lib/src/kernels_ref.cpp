@@ -8,6 +8,7 @@
 
 namespace nasdqn {
 namespace kernels {
+namespace ref {
 
 void dense_forward(const float* __restrict w, const float* __restrict b,
                    const float* __restrict x, float* __restrict z, std::size_t batch,
@@ -93,5 +94,6 @@ void sgd_clipped(float* __restrict params, const float* __restrict grads,
   }
 }
 
+}  // namespace ref
 }  // namespace kernels
 }  // namespace nasdqn

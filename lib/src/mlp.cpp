@@ -27,7 +27,7 @@ void mlp_init(const MlpView& net, Rng& init_rng) {
 }
 
 void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
-                      float* const* hidden, float* q) {
+                      float* const* hidden, float* q, float* scratch) {
   const ArchConfig& a = net.arch;
   const float* in = x;
   for (std::size_t l = 0; l <= a.layers; ++l) {
@@ -36,7 +36,7 @@ void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
     const std::size_t n_out = layer_outputs(a, l);
     const bool is_output = l == a.layers;
     float* out = is_output ? q : hidden[l];
-    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out);
+    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out, scratch);
     if (!is_output) kernels::activate(a.activation, out, batch * n_out);
     in = out;
   }
@@ -52,7 +52,10 @@ void mlp_forward(const MlpView& net, const float* x, std::uint32_t batch, float*
     const std::size_t n_out = layer_outputs(a, l);
     const bool is_output = l == a.layers;
     float* out = is_output ? q : (l % 2 == 0 ? scratch_a : scratch_b);
-    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out);
+    // The ping-pong buffer not holding this layer's input is free: the one
+    // this layer would write if it were hidden.
+    float* spare = (l % 2 == 0) ? scratch_a : scratch_b;
+    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out, l == 0 ? nullptr : spare);
     if (!is_output) kernels::activate(a.activation, out, batch * n_out);
     in = out;
   }
@@ -60,7 +63,7 @@ void mlp_forward(const MlpView& net, const float* x, std::uint32_t batch, float*
 
 void mlp_backward(const MlpView& net, const float* x, std::uint32_t batch,
                   const float* const* hidden, const float* dq, float* grads, float* delta_a,
-                  float* delta_b) {
+                  float* delta_b, float* transpose) {
   const ArchConfig& a = net.arch;
   const float* delta = dq;
   for (std::size_t l = a.layers + 1u; l-- > 0;) {
@@ -73,7 +76,7 @@ void mlp_backward(const MlpView& net, const float* x, std::uint32_t batch,
     if (l == 0) break;
     // The error of the layer below: eps(l-1) = (W eps(l)) (.) act'(z(l-1)).
     float* e_prev = (l % 2 == 0) ? delta_a : delta_b;
-    kernels::dense_backprop(w, delta, hidden[l - 1], a.activation, e_prev, batch, n_in, n_out);
+    kernels::dense_backprop(w, delta, hidden[l - 1], a.activation, e_prev, transpose, batch, n_in, n_out);
     delta = e_prev;
   }
 }

@@ -43,6 +43,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Tra
 
   mark = arena.used;
   t.work.grads = arena_take<float>(arena, max_params);
+  t.work.transpose = arena_take<float>(arena, max_layer_weights(space));
   fp.gradients = arena.used - mark;
 
   mark = arena.used;

@@ -14,3 +14,17 @@ foreach(src ${NASDQN_APP_SUITES})
   add_test(NAME app_${name} COMMAND app_${name})
   set_tests_properties(app_${name} PROPERTIES LABELS "unit;app")
 endforeach()
+
+# test_export compiles the C++ header `nasdqn export --format header`
+# generates, at test time, with this build's compiler and flags, links it
+# with this build's libnasdqn.a, and runs the controller example.
+if(TARGET app_test_export)
+  target_compile_definitions(app_test_export PRIVATE
+    NASDQN_CXX="${CMAKE_CXX_COMPILER}"
+    NASDQN_CXX_FLAGS="${CMAKE_CXX_FLAGS}"
+    NASDQN_LD_FLAGS="${CMAKE_EXE_LINKER_FLAGS}"
+    NASDQN_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/lib/include"
+    NASDQN_LIBRARY="$<TARGET_FILE:nasdqn>"
+    NASDQN_CONTROLLER_EXAMPLE="$<TARGET_FILE:nasdqn_controller_example>")
+  add_dependencies(app_test_export nasdqn_controller_example)
+endif()

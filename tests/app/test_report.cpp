@@ -76,13 +76,17 @@ void write_decision(const fs::path& dir, const std::string& agent, unsigned seed
   write_text(decisions_csv_path(dir.string(), run_stem(agent, seed)), std::string(kDecisionCsvHeader) + "\n" + row);
 }
 
-void write_run_json(const fs::path& dir, const std::string& agent, unsigned seed, double train, double sw) {
+// `greedy` > 0 adds the final policy's greedy evaluation (mean, std 2.5).
+void write_run_json(const fs::path& dir, const std::string& agent, unsigned seed, double train, double sw,
+                    double greedy = 0.0) {
+  char greedy_text[96] = "";
+  if (greedy > 0.0) std::snprintf(greedy_text, sizeof greedy_text, ", \"greedy_mean\": %.9g, \"greedy_std\": 2.5", greedy);
   char text[512];
   std::snprintf(text, sizeof text,
                 "{\"agent\": \"%s\", \"seed\": %u, \"episodes_planned\": 120, \"episodes_done\": 120, "
                 "\"interval\": 60, \"finished\": true, \"train_seconds\": %.9g, \"switch_seconds\": %.9g, "
-                "\"switches\": 1, \"total_steps\": 24000, \"total_updates\": 23000}\n",
-                agent.c_str(), seed, train, sw);
+                "\"switches\": 1, \"total_steps\": 24000, \"total_updates\": 23000%s}\n",
+                agent.c_str(), seed, train, sw, greedy_text);
   write_text(run_json_path(dir.string(), run_stem(agent, seed)), text);
 }
 
@@ -106,7 +110,7 @@ fs::path make_fixture(const std::string& name) {
   write_episodes(dir, "small", 2, small2, "121,10");
   write_decision(dir, "nas", 1, 60, "2x32-relu", "3x64-tanh");
   write_decision(dir, "nas", 2, 60, "4x128-lrelu", "4x128-lrelu");
-  write_run_json(dir, "nas", 1, 10.5, 0.25);
+  write_run_json(dir, "nas", 1, 10.5, 0.25, 187.5);
   write_run_json(dir, "nas", 2, 12.0, 0.5);
   write_run_json(dir, "small", 1, 8.0, 0.0);
   write_text(dir / "config.json",
@@ -348,10 +352,11 @@ TEST_CASE("build_report writes every output with the expected numbers") {
   SUBCASE("summary.csv: header and hand-computed rows") {
     const std::vector<std::string> lines = split(read_text(dir / "summary.csv"), '\n');
     REQUIRE(lines.size() == 6);  // header, 4 runs, final newline
-    CHECK(lines[0] == "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds");
+    CHECK(lines[0] ==
+          "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean");
     CHECK(lines[5].empty());
     const std::vector<std::string> nas1 = split(lines[1], ',');
-    REQUIRE(nas1.size() == 8);
+    REQUIRE(nas1.size() == 9);
     CHECK(nas1[0] == "nas");
     CHECK(nas1[1] == "1");
     CHECK(std::stod(nas1[2]) == doctest::Approx(141.0));  // mean of 2*(21..120)
@@ -360,9 +365,10 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     CHECK(nas1[5] == "100");  // 2*(51..100) averages 151
     CHECK(nas1[6] == "10.5");
     CHECK(nas1[7] == "0.25");
-    CHECK(lines[2] == "nas,2,200,0,200,50,12,0.5");
-    CHECK(lines[3] == "small,1,100,0,100,,8,0");
-    CHECK(lines[4] == "small,2,100,10,110,,,");  // no run.json: times empty
+    CHECK(nas1[8] == "187.5");  // greedy_mean from run.json
+    CHECK(lines[2] == "nas,2,200,0,200,50,12,0.5,");  // no greedy evaluation recorded: empty
+    CHECK(lines[3] == "small,1,100,0,100,,8,0,");
+    CHECK(lines[4] == "small,2,100,10,110,,,,");  // no run.json: times empty
   }
 
   SUBCASE("summary.json is valid JSON with the per-agent numbers") {
@@ -384,6 +390,13 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     CHECK(ci->items[1].number <= 200.0);
     CHECK(ci->items[0].number <= 170.5);
     CHECK(ci->items[1].number >= 170.5);
+    const JsonValue* greedy = json_member(*json_member(nas, "metrics"), "greedy_mean");
+    REQUIRE(greedy != nullptr);
+    CHECK(json_member(*greedy, "n")->number == 1.0);
+    CHECK(json_member(*greedy, "mean")->number == 187.5);
+    const JsonValue& run0 = json_member(v, "runs")->items[0];
+    CHECK(json_member(run0, "greedy_std")->number == 2.5);
+    CHECK(json_member(json_member(v, "runs")->items[1], "greedy_mean")->kind == JsonKind::kNull);
     const JsonValue& small = agents->items[1];
     CHECK(json_member(small, "p_nas_beats")->number == 1.0);
     CHECK(json_member(small, "reached_threshold")->number == 0.0);
@@ -479,7 +492,7 @@ TEST_CASE("odd agent names are escaped everywhere and runs with one file still c
   REQUIRE(parse_json(read_text(dir / "summary.json"), &v, &error));
   CHECK(json_member(v, "agents")->items.size() == 2);
   const std::string csv = read_text(dir / "summary.csv");
-  CHECK(contains(csv, "nas,3,,,,,5,0.1"));
+  CHECK(contains(csv, "nas,3,,,,,5,0.1,"));
   CHECK(contains(csv, "\"a<b&\"\"c'\",1,"));
 }
 

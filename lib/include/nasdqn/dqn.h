@@ -54,6 +54,7 @@ struct DqnWorkspace {
   float* q_next_target = nullptr; // batch * 3
   float* dq = nullptr;            // batch * 3, dJ/dQ
   float* grads = nullptr;         // max_params
+  float* transpose = nullptr;     // largest layer's n_in*n_out: transposed weights in backprop
 };
 
 // One minibatch update of `online` (target is read only).

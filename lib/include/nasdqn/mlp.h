@@ -33,9 +33,10 @@ void mlp_init(const MlpView& net, Rng& init_rng);
 float mlp_init_stddev(const ArchConfig& arch, std::size_t index);
 
 // Batched forward pass keeping every hidden layer's output for backprop:
-// hidden[l] receives batch*units floats (l = 0..L-1), q receives batch*3.
+// hidden[l] receives batch*units floats (l = 0..L-1), q receives batch*3;
+// scratch holds batch*units floats (or is null: same results, slower).
 void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
-                      float* const* hidden, float* q);
+                      float* const* hidden, float* q, float* scratch);
 
 // Batched forward pass through two scratch buffers of batch*units floats.
 void mlp_forward(const MlpView& net, const float* x, std::uint32_t batch,
@@ -43,10 +44,11 @@ void mlp_forward(const MlpView& net, const float* x, std::uint32_t batch,
 
 // Backpropagation (section 2.2.3): from dJ/dQ (batch*3, already divided by
 // the batch size) and the outputs kept by mlp_forward_keep, writes dJ/dw in
-// the parameter layout. delta_a/delta_b are scratch of batch*units floats.
+// the parameter layout. delta_a/delta_b are scratch of batch*units floats,
+// transpose scratch of the largest layer's n_in*n_out floats.
 void mlp_backward(const MlpView& net, const float* x, std::uint32_t batch,
                   const float* const* hidden, const float* dq, float* grads,
-                  float* delta_a, float* delta_b);
+                  float* delta_a, float* delta_b, float* transpose);
 
 // w <- w - alpha * clip(g, -C, C), element-wise.
 void mlp_sgd_step(const MlpView& net, const float* grads, float learning_rate,

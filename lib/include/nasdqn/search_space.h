@@ -61,6 +61,17 @@ constexpr std::size_t max_param_count(const SearchSpace& s) {
   for (std::size_t k = 0; k < s.size; ++k) m = param_count(s.configs[k]) > m ? param_count(s.configs[k]) : m;
   return m;
 }
+// Largest single weight matrix (n_in x n_out) of any layer in the space.
+constexpr std::size_t max_layer_weights(const SearchSpace& s) {
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < s.size; ++k) {
+    for (std::size_t l = 0; l <= s.configs[k].layers; ++l) {
+      const std::size_t n = layer_inputs(s.configs[k], l) * layer_outputs(s.configs[k], l);
+      m = n > m ? n : m;
+    }
+  }
+  return m;
+}
 constexpr std::uint16_t max_layers(const SearchSpace& s) {
   std::uint16_t m = 0;
   for (std::size_t k = 0; k < s.size; ++k) m = s.configs[k].layers > m ? s.configs[k].layers : m;

@@ -56,7 +56,7 @@ Status trainer_config_validate(const TrainerConfig& config);
 // up to the arena's 64-byte alignment). `total` is what trainer_init needs.
 struct TrainerFootprint {
   std::size_t networks = 0;     // 2 slots x (online + target) at max size
-  std::size_t gradients = 0;    // one gradient buffer at max size
+  std::size_t gradients = 0;    // gradient + transposed-weight buffers at max size
   std::size_t activations = 0;  // batch activations, deltas, minibatch
   std::size_t replay = 0;       // replay ring
   std::size_t probes = 0;       // probe states and their scratch

@@ -1,0 +1,214 @@
+/* nasdqn.h: the C interface of nasdqn, for C99 firmware (and C++).
+ *
+ * The same library as the C++ headers, behind opaque handles that live in
+ * memory the caller provides: ask for the storage size, hand over a block
+ * of that many bytes (a static array; any alignment, the sizes include the
+ * padding to align it internally), get a handle back. Nothing here
+ * allocates, throws or prints. Every function returns a status code
+ * (enum nasdqn_status_code, as int); nasdqn_status_message() names it.
+ *
+ *   Inference: a greedy policy over a trained network, from a policy blob
+ *   (the parameters are copied into the storage) or from parameters kept in
+ *   flash (only scratch is needed). Acting is one forward pass of the
+ *   training code, so its Q-values are the trainer's bit for bit.
+ *
+ *   On-device training: a minimal configuration (agent, seed, episodes,
+ *   interval, horizon, replay, batch, learning start, probes and the search
+ *   space as three lists), two presets (the paper's setup and the
+ *   microcontroller profile of nasdqn/mcu_profile.h), then step.
+ *
+ * Example (error handling elided):
+ *
+ *   static unsigned char storage[8192];
+ *   nasdqn_policy* policy;
+ *   size_t need;
+ *   nasdqn_policy_blob_info(blob, blob_size, NULL, &need);   // need <= sizeof storage
+ *   nasdqn_policy_init_blob(storage, sizeof storage, blob, blob_size, &policy);
+ *   uint32_t action;
+ *   nasdqn_policy_act(policy, observation, &action, NULL);
+ */
+#ifndef NASDQN_NASDQN_H
+#define NASDQN_NASDQN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The values of nasdqn::StatusCode (nasdqn/status.h). */
+enum nasdqn_status_code {
+  NASDQN_OK = 0,
+  NASDQN_INVALID_ARGUMENT = 1,   /* a value out of its documented range, or a NULL pointer */
+  NASDQN_NON_FINITE = 2,         /* NaN or Inf where a finite number is required */
+  NASDQN_CAPACITY_EXCEEDED = 3,  /* a request larger than a fixed capacity */
+  NASDQN_BUFFER_TOO_SMALL = 4,   /* caller-provided storage is smaller than required */
+  NASDQN_CORRUPT_DATA = 5,       /* a blob failed validation */
+  NASDQN_VERSION_MISMATCH = 6,   /* a blob of another format version */
+  NASDQN_FAILED_PRECONDITION = 7 /* e.g. stepping a trainer that has finished */
+};
+
+/* A static description of a status code ("ok", "invalid argument: ...");
+ * never NULL, also for unknown codes. */
+const char* nasdqn_status_message(int code);
+
+/* --- architectures ------------------------------------------------------ */
+
+enum nasdqn_activation { NASDQN_RELU = 0, NASDQN_TANH = 1, NASDQN_LEAKY_RELU = 2 };
+
+/* L hidden layers (1..8) of U units (1..1024) with one activation, between
+ * the 3 observations and the 3 actions' Q-values. */
+typedef struct nasdqn_arch {
+  uint16_t layers;
+  uint16_t units;
+  uint8_t activation; /* enum nasdqn_activation */
+} nasdqn_arch;
+
+/* Floats of a network's parameters (the layout of nasdqn/mlp.h). */
+int nasdqn_param_count(const nasdqn_arch* arch, size_t* count);
+
+/* --- inference ---------------------------------------------------------- */
+
+typedef struct nasdqn_policy nasdqn_policy;
+
+/* Greedy evaluation: mean, population std, min and max of the episode
+ * returns (nasdqn::policy_evaluate). */
+typedef struct nasdqn_eval_result {
+  uint32_t episodes;
+  float mean;
+  float std;
+  float min;
+  float max;
+} nasdqn_eval_result;
+
+/* Storage for nasdqn_policy_init_blob of a network of this architecture
+ * (handle + parameters + 2 x units floats of scratch + alignment padding). */
+int nasdqn_policy_storage_bytes(const nasdqn_arch* arch, size_t* bytes);
+
+/* Storage for nasdqn_policy_init_flash (handle + scratch + padding). */
+int nasdqn_policy_flash_storage_bytes(const nasdqn_arch* arch, size_t* bytes);
+
+/* Validates a policy blob completely (format in nasdqn/policy.h) and
+ * reports its architecture and the storage nasdqn_policy_init_blob needs.
+ * Either output may be NULL. */
+int nasdqn_policy_blob_info(const uint8_t* blob, size_t blob_size, nasdqn_arch* arch, size_t* storage_bytes);
+
+/* A policy with its own copy of the blob's parameters. On failure *out is
+ * left as it was. */
+int nasdqn_policy_init_blob(void* storage, size_t storage_bytes, const uint8_t* blob, size_t blob_size,
+                            nasdqn_policy** out);
+
+/* A policy over `param_count` parameters the caller keeps (flash, a
+ * generated header); they must stay valid and unchanged while the policy is
+ * used. Only scratch comes from `storage`. */
+int nasdqn_policy_init_flash(void* storage, size_t storage_bytes, const nasdqn_arch* arch, const float* params,
+                             size_t param_count, nasdqn_policy** out);
+
+/* The greedy action (argmax Q, ties to the lowest index) for one observation
+ * (cos theta, sin theta, omega); q_out (3 floats) may be NULL. Fails only
+ * for NULL arguments. */
+int nasdqn_policy_act(nasdqn_policy* policy, const float* observation, uint32_t* action, float* q_out);
+
+/* The policy's architecture. */
+int nasdqn_policy_arch(const nasdqn_policy* policy, nasdqn_arch* arch);
+
+/* Writes the policy's network as a blob. With out == NULL or a capacity
+ * too small, returns NASDQN_BUFFER_TOO_SMALL and sets *written to the size
+ * needed. */
+int nasdqn_policy_to_blob(const nasdqn_policy* policy, uint8_t* out, size_t capacity, size_t* written);
+
+/* `episodes` greedy rollouts on the default pendulum (horizon 200), initial
+ * states from the evaluation stream of `seed` (nasdqn::policy_evaluate;
+ * `nasdqn evaluate` uses seed 1). */
+int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episodes, nasdqn_eval_result* out);
+
+/* --- on-device training ------------------------------------------------- */
+
+enum nasdqn_agent { NASDQN_AGENT_NAS = 0, NASDQN_AGENT_RANDOM = 1, NASDQN_AGENT_FIXED = 2 };
+
+#define NASDQN_MAX_LIST 8
+
+/* Every other hyperparameter (gamma, learning rate, epsilon schedules, the
+ * controller, the pendulum's physics) keeps the paper's default of the C++
+ * structs. The search space is the Cartesian product of the three lists,
+ * nested layers, then units, then activations (index order of
+ * nasdqn::cartesian_search_space), at most 64 configurations;
+ * NASDQN_AGENT_FIXED trains layers[0] x units[0] x activations[0]. */
+typedef struct nasdqn_trainer_config {
+  uint32_t agent;             /* enum nasdqn_agent */
+  uint64_t seed;              /* master seed of every random stream */
+  uint32_t total_episodes;    /* N_total, >= 1 */
+  uint32_t interval_episodes; /* M, episodes between architecture updates, >= 1 */
+  uint32_t horizon;           /* steps per episode, >= 1 */
+  uint32_t replay_capacity;   /* transitions, 1..2^24 */
+  uint32_t batch_size;        /* minibatch, 1..4096 */
+  uint32_t learning_starts;   /* updates begin once the ring holds this many, <= replay_capacity */
+  uint32_t probe_states;      /* Q-drift probes, 1..1024 */
+  uint32_t layer_count;       /* 1..NASDQN_MAX_LIST entries of layers */
+  uint16_t layers[NASDQN_MAX_LIST];
+  uint32_t unit_count;        /* 1..NASDQN_MAX_LIST entries of units */
+  uint16_t units[NASDQN_MAX_LIST];
+  uint32_t activation_count;  /* 1..3 entries of activations */
+  uint8_t activations[3];
+} nasdqn_trainer_config;
+
+/* The paper's setup: L {2,3,4} x U {32,64,128} x {relu, tanh, leaky_relu},
+ * 2000 episodes, M = 200, horizon 200, replay 50,000, batch 64, learning
+ * from 1,000 transitions, 64 probes. For NASDQN_AGENT_FIXED the space is the
+ * paper's medium baseline 3x64-relu alone. About 2.9 MB of storage. */
+int nasdqn_trainer_config_paper(nasdqn_trainer_config* config, uint32_t agent);
+
+/* The microcontroller profile (nasdqn/mcu_profile.h): L {1,2} x U {8,16,32}
+ * x the 3 activations, replay 1,500, batch 32, learning from 256
+ * transitions, 16 probes, otherwise as the paper; FIXED trains 2x16-relu.
+ * About 98 KB of storage. */
+int nasdqn_trainer_config_mcu(nasdqn_trainer_config* config, uint32_t agent);
+
+/* Validates a configuration; *message (may be NULL) receives the library's
+ * static explanation ("dqn.learning_starts must be <= ...") or "ok". */
+int nasdqn_trainer_config_check(const nasdqn_trainer_config* config, const char** message);
+
+typedef struct nasdqn_trainer nasdqn_trainer;
+
+/* Storage for nasdqn_trainer_init: the trainer's state, its memory block
+ * (nasdqn::trainer_storage_bytes) and alignment padding. */
+int nasdqn_trainer_storage_bytes(const nasdqn_trainer_config* config, size_t* bytes);
+
+/* Validates the configuration and starts Algorithm 1 in `storage`. */
+int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_trainer_config* config,
+                        nasdqn_trainer** out);
+
+/* One environment step (with its minibatch update, and the architecture
+ * update when one falls due). *episode_ended (may be NULL) is 1 when the
+ * step ended an episode. NASDQN_FAILED_PRECONDITION once all episodes are
+ * done (nothing happens then), so `while (nasdqn_trainer_step(t, 0) == 0)`
+ * trains to the end. */
+int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended);
+
+typedef struct nasdqn_trainer_progress {
+  uint32_t episodes_done;   /* completed episodes */
+  uint32_t total_episodes;
+  int finished;             /* episodes_done == total_episodes */
+  float last_return;        /* return of the last completed episode (0 before the first) */
+  uint64_t total_steps;
+  uint32_t arch_updates;    /* architecture updates so far */
+  uint32_t switches;        /* of which changed the architecture */
+  nasdqn_arch arch;         /* configuration being trained */
+} nasdqn_trainer_progress;
+
+int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out);
+
+/* Q-values (3 floats) of the online network for one observation. */
+int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out);
+
+/* The online network as a policy blob (for nasdqn_policy_init_blob). With
+ * out == NULL or a capacity too small, returns NASDQN_BUFFER_TOO_SMALL and
+ * sets *written to the size needed. */
+int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* NASDQN_NASDQN_H */

@@ -1,0 +1,143 @@
+// Running a trained network in a controller: a greedy policy over one
+// Q-network, its serialized form (the policy blob) and greedy evaluation.
+//
+// A Policy is the inference half of the trainer: it maps an observation
+// (cos theta, sin theta, omega) to the greedy action, argmax_a Q(s, a) with
+// ties to the lowest index, and to the three Q-values. It runs the training
+// code's own forward pass (mlp_forward, batch 1, exactly as
+// dqn_select_action and trainer_q_values do), so its Q-values are the
+// trainer's bit for bit. Two phases again: an init that validates and
+// returns a Status, then policy_act / policy_q_values, which cannot fail,
+// never allocate and do the same work on every call.
+//
+// Memory is the caller's. From a blob the parameters are copied into the
+// storage block (policy_storage_bytes); from parameters the caller keeps in
+// flash (a generated header, see `nasdqn export --format header`) only the
+// scratch is needed (policy_scratch_bytes). Storage must be aligned for
+// float (kPolicyStorageAlignment).
+//
+// Policy blob, version 1 (integers little-endian, floats as IEEE bits):
+//   offset  0  8 bytes  magic "NDQNPLCY"
+//           8  u32      format version (kPolicyBlobVersion)
+//          12  u16      layers L       (1..kMaxHiddenLayers)
+//          14  u16      units U        (1..kMaxUnits)
+//          16  u8       activation     (0 relu, 1 tanh, 2 leaky_relu)
+//          17  3 bytes  reserved, 0
+//          20  u32      parameter count n (must equal param_count(arch))
+//          24  n x u32  the parameters, float bit patterns, in mlp.h's layout
+//     24 + 4n  u32      CRC-32 (nasdqn::crc32) of every byte before it
+// Total policy_blob_size(arch) = 28 + 4n bytes. Loading checks the frame,
+// the version, the architecture, the count, the exact length, the CRC, the
+// reserved bytes and that every parameter is finite before it writes
+// anything: a refused blob leaves the Policy and the storage untouched.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "nasdqn/arch.h"
+#include "nasdqn/mlp.h"
+#include "nasdqn/pendulum.h"
+#include "nasdqn/rng.h"
+#include "nasdqn/status.h"
+
+namespace nasdqn {
+
+constexpr std::uint32_t kPolicyBlobVersion = 1;
+constexpr std::size_t kPolicyBlobHeaderBytes = 24;
+constexpr std::size_t kPolicyStorageAlignment = alignof(float);
+
+// The fixed greedy evaluation of the app and its report (`nasdqn evaluate`,
+// the greedy_mean column): 100 episodes whose initial states come from
+// rng_for_stream(kEvaluationSeed, RngStream::kEvaluation). One seed for
+// every run, so every agent and seed is judged on the same 100 states, and
+// a stream no training run draws from.
+constexpr std::uint64_t kEvaluationSeed = 1;
+constexpr std::uint32_t kEvaluationEpisodes = 100;
+
+struct Policy {
+  // arch + parameters. The parameters are only ever read (mlp_forward takes
+  // the view by const reference); they may live in read-only memory.
+  MlpView net;
+  float* scratch_a = nullptr;  // units floats each: the batch-1 activations
+  float* scratch_b = nullptr;
+};
+
+// Bytes for policy_init_from_blob: the parameters plus 2 x units floats of
+// scratch. (param_count(arch) + 2 * units) * sizeof(float).
+constexpr std::size_t policy_storage_bytes(const ArchConfig& arch) {
+  return (param_count(arch) + 2u * static_cast<std::size_t>(arch.units)) * sizeof(float);
+}
+
+// Bytes for policy_init over external parameters: the scratch only.
+constexpr std::size_t policy_scratch_bytes(const ArchConfig& arch) {
+  return 2u * static_cast<std::size_t>(arch.units) * sizeof(float);
+}
+
+// A policy over parameters the caller keeps (flash, a trainer's network):
+// `params` must hold `param_count` == param_count(arch) finite floats and
+// outlive the policy; `scratch` at least policy_scratch_bytes(arch) bytes.
+// Nothing is copied. On failure *policy is unchanged.
+Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, std::size_t param_count,
+                   void* scratch, std::size_t scratch_bytes);
+
+// Greedy action of one observation (3 floats): argmax_action of the
+// Q-values. Constant work: one batch-1 forward pass and a 3-way argmax.
+std::uint32_t policy_act(Policy& policy, const float* observation);
+
+// The Q-values (3 floats) of one observation; returns the greedy action.
+std::uint32_t policy_q_values(Policy& policy, const float* observation, float* q_out);
+
+// --- the policy blob ------------------------------------------------------
+
+// Exact bytes of the blob of a network with this architecture: 28 + 4n.
+constexpr std::size_t policy_blob_size(const ArchConfig& arch) {
+  return kPolicyBlobHeaderBytes + param_count(arch) * 4u + 4u;
+}
+
+// Serializes a network (e.g. a trainer's online network). kBufferTooSmall
+// when capacity < policy_blob_size(net.arch), kNonFinite when a parameter
+// is NaN or Inf; nothing is written on failure. *written receives the size.
+Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written);
+
+// Validates a whole blob (see the format above) and reports its
+// architecture, e.g. to size the storage before policy_init_from_blob.
+Status policy_blob_arch(const std::uint8_t* bytes, std::size_t size, ArchConfig* arch);
+
+// Validates the blob, then copies its parameters into `storage` (at least
+// policy_storage_bytes of the blob's architecture, float-aligned) and
+// carves the scratch after them. A bad or truncated blob, or storage that
+// is too small, is refused with *policy and the storage unchanged.
+Status policy_init_from_blob(Policy* policy, const std::uint8_t* bytes, std::size_t size, void* storage,
+                             std::size_t storage_bytes);
+
+// --- greedy evaluation ----------------------------------------------------
+
+// Return statistics accumulated episode by episode in float: Welford's
+// update (count, mean, m2) in episode order, min and max. Population std.
+struct ReturnStats {
+  std::uint32_t count = 0;
+  float mean = 0.0f;
+  float m2 = 0.0f;   // sum of squared deviations from the running mean
+  float min = 0.0f;
+  float max = 0.0f;
+};
+
+// n += 1; d = x - mean; mean += d / n; m2 += d * (x - mean); min, max.
+void return_stats_add(ReturnStats& stats, float episode_return);
+
+// sqrt(m2 / count) with the library's sqrt; 0 for count 0.
+float return_stats_std(const ReturnStats& stats);
+
+// One greedy episode from `initial` (its t is ignored: the episode runs the
+// full horizon): the sum of the rewards in step order, as the trainer sums G.
+float policy_rollout(Policy& policy, const PendulumConfig& env, PendulumState initial);
+
+// `episodes` greedy rollouts (epsilon = 0): episode e starts from the e-th
+// pendulum_reset(env, initial_rng) draw. Deterministic, no allocation.
+// Fails (and draws nothing) for an invalid env, episodes == 0 or an
+// uninitialised policy.
+Status policy_evaluate(Policy& policy, const PendulumConfig& env, Rng& initial_rng, std::uint32_t episodes,
+                       ReturnStats* out);
+
+}  // namespace nasdqn

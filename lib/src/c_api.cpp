@@ -1,0 +1,387 @@
+// The C interface (nasdqn/nasdqn.h): thin wrappers over the C++ API. Each
+// handle is a struct placed at the 64-byte-aligned start of the caller's
+// storage, followed by the memory the C++ object needs; nothing allocates
+// (placement new only constructs).
+#include "nasdqn/nasdqn.h"
+
+#include <new>
+
+#include "float_env.h"
+#include "nasdqn/mcu_profile.h"
+#include "nasdqn/policy.h"
+#include "nasdqn/trainer.h"
+
+struct nasdqn_policy {
+  nasdqn::Policy policy;
+};
+
+struct nasdqn_trainer {
+  nasdqn::Trainer trainer;
+  float last_return = 0.0f;
+};
+
+namespace {
+
+using nasdqn::Status;
+using nasdqn::StatusCode;
+
+static_assert(NASDQN_OK == static_cast<int>(StatusCode::kOk), "C status codes follow StatusCode");
+static_assert(NASDQN_INVALID_ARGUMENT == static_cast<int>(StatusCode::kInvalidArgument), "");
+static_assert(NASDQN_NON_FINITE == static_cast<int>(StatusCode::kNonFinite), "");
+static_assert(NASDQN_CAPACITY_EXCEEDED == static_cast<int>(StatusCode::kCapacityExceeded), "");
+static_assert(NASDQN_BUFFER_TOO_SMALL == static_cast<int>(StatusCode::kBufferTooSmall), "");
+static_assert(NASDQN_CORRUPT_DATA == static_cast<int>(StatusCode::kCorruptData), "");
+static_assert(NASDQN_VERSION_MISMATCH == static_cast<int>(StatusCode::kVersionMismatch), "");
+static_assert(NASDQN_FAILED_PRECONDITION == static_cast<int>(StatusCode::kFailedPrecondition), "");
+static_assert(NASDQN_RELU == static_cast<int>(nasdqn::Activation::kRelu) &&
+                  NASDQN_TANH == static_cast<int>(nasdqn::Activation::kTanh) &&
+                  NASDQN_LEAKY_RELU == static_cast<int>(nasdqn::Activation::kLeakyRelu),
+              "C activations follow Activation");
+static_assert(NASDQN_AGENT_NAS == static_cast<int>(nasdqn::AgentKind::kNasDqn) &&
+                  NASDQN_AGENT_RANDOM == static_cast<int>(nasdqn::AgentKind::kRandomNas) &&
+                  NASDQN_AGENT_FIXED == static_cast<int>(nasdqn::AgentKind::kFixed),
+              "C agents follow AgentKind");
+
+// Every handle starts 64-byte aligned (the trainer's block needs it), so a
+// storage size carries up to kAlign - 1 bytes of padding.
+constexpr std::size_t kAlign = nasdqn::kStorageAlignment;
+constexpr std::size_t kPadding = kAlign - 1u;
+
+constexpr std::size_t round_up(std::size_t n) { return (n + kAlign - 1u) / kAlign * kAlign; }
+constexpr std::size_t kPolicyHandleBytes = round_up(sizeof(nasdqn_policy));
+constexpr std::size_t kTrainerHandleBytes = round_up(sizeof(nasdqn_trainer));
+
+int code(const Status& s) { return static_cast<int>(s.code); }
+constexpr int kNull = NASDQN_INVALID_ARGUMENT;
+
+// The aligned start of `storage` and the bytes left after it, or null when
+// the padding alone does not fit.
+unsigned char* aligned_start(void* storage, std::size_t bytes, std::size_t* left) {
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(storage);
+  const std::size_t pad = static_cast<std::size_t>((kAlign - at % kAlign) % kAlign);
+  if (bytes < pad) return nullptr;
+  *left = bytes - pad;
+  return static_cast<unsigned char*>(storage) + pad;
+}
+
+bool to_arch(const nasdqn_arch* a, nasdqn::ArchConfig* out) {
+  if (a == nullptr || a->activation >= static_cast<std::uint8_t>(nasdqn::kActivationCount)) return false;
+  out->layers = a->layers;
+  out->units = a->units;
+  out->activation = static_cast<nasdqn::Activation>(a->activation);
+  return nasdqn::arch_validate(*out).ok();
+}
+
+nasdqn_arch from_arch(const nasdqn::ArchConfig& a) {
+  nasdqn_arch out;
+  out.layers = a.layers;
+  out.units = a.units;
+  out.activation = static_cast<std::uint8_t>(a.activation);
+  return out;
+}
+
+int write_blob(const nasdqn::MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
+  if (written == nullptr) return kNull;
+  const std::size_t need = nasdqn::policy_blob_size(net.arch);
+  if (out == nullptr || capacity < need) {
+    *written = need;
+    return NASDQN_BUFFER_TOO_SMALL;
+  }
+  return code(nasdqn::policy_blob_save(net, out, capacity, written));
+}
+
+// The C configuration onto the C++ one (defaults for everything it lacks).
+Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
+  using nasdqn::make_error;
+  if (c == nullptr) return make_error(StatusCode::kInvalidArgument, "trainer config is NULL");
+  if (c->agent > NASDQN_AGENT_FIXED) {
+    return make_error(StatusCode::kInvalidArgument, "agent must be NASDQN_AGENT_NAS, _RANDOM or _FIXED");
+  }
+  if (c->layer_count < 1u || c->layer_count > NASDQN_MAX_LIST || c->unit_count < 1u ||
+      c->unit_count > NASDQN_MAX_LIST || c->activation_count < 1u || c->activation_count > 3u) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "search space lists need 1..8 layers, 1..8 units and 1..3 activations");
+  }
+  if (c->layer_count * c->unit_count * c->activation_count > nasdqn::kMaxSearchSpace) {
+    return make_error(StatusCode::kCapacityExceeded, "search space has more than 64 configurations");
+  }
+  nasdqn::Activation acts[3];
+  for (std::uint32_t k = 0; k < c->activation_count; ++k) {
+    if (c->activations[k] >= static_cast<std::uint8_t>(nasdqn::kActivationCount)) {
+      return make_error(StatusCode::kInvalidArgument, "activations must be NASDQN_RELU, _TANH or _LEAKY_RELU");
+    }
+    acts[k] = static_cast<nasdqn::Activation>(c->activations[k]);
+  }
+  nasdqn::TrainerConfig t;
+  t.agent = static_cast<nasdqn::AgentKind>(c->agent);
+  t.space = nasdqn::cartesian_search_space(c->layers, c->layer_count, c->units, c->unit_count, acts,
+                                           c->activation_count);
+  t.fixed_arch = t.space.configs[0];
+  t.seed = c->seed;
+  t.total_episodes = c->total_episodes;
+  t.interval_episodes = c->interval_episodes;
+  t.env.horizon = c->horizon;
+  t.dqn.replay_capacity = c->replay_capacity;
+  t.dqn.batch_size = c->batch_size;
+  t.dqn.learning_starts = c->learning_starts;
+  t.probe_states = c->probe_states;
+  NASDQN_RETURN_IF_ERROR(nasdqn::trainer_config_validate(t));
+  *out = t;
+  return nasdqn::ok_status();
+}
+
+template <typename T, std::size_t N>
+std::uint32_t add_unique(T (&list)[N], std::uint32_t count, T value) {
+  for (std::uint32_t k = 0; k < count; ++k) {
+    if (list[k] == value) return count;
+  }
+  if (count < N) list[count] = value;
+  return count + 1u;
+}
+
+// The C++ configuration as C lists; fails when its space is not a
+// Cartesian product the lists can express.
+int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
+  nasdqn_trainer_config out = {};
+  out.agent = static_cast<std::uint32_t>(t.agent);
+  out.seed = t.seed;
+  out.total_episodes = t.total_episodes;
+  out.interval_episodes = t.interval_episodes;
+  out.horizon = t.env.horizon;
+  out.replay_capacity = t.dqn.replay_capacity;
+  out.batch_size = t.dqn.batch_size;
+  out.learning_starts = t.dqn.learning_starts;
+  out.probe_states = t.probe_states;
+  nasdqn::SearchSpace space = t.space;
+  if (t.agent == nasdqn::AgentKind::kFixed) {
+    space = nasdqn::SearchSpace{};
+    space.configs[0] = t.fixed_arch;
+    space.size = 1;
+  }
+  for (std::uint16_t k = 0; k < space.size; ++k) {
+    const nasdqn::ArchConfig& a = space.configs[k];
+    out.layer_count = add_unique(out.layers, out.layer_count, a.layers);
+    out.unit_count = add_unique(out.units, out.unit_count, a.units);
+    out.activation_count = add_unique(out.activations, out.activation_count, static_cast<std::uint8_t>(a.activation));
+  }
+  nasdqn::TrainerConfig check;
+  if (!to_config(&out, &check).ok() || check.space.size != space.size) return NASDQN_FAILED_PRECONDITION;
+  for (std::uint16_t k = 0; k < space.size; ++k) {
+    if (check.space.configs[k] != space.configs[k]) return NASDQN_FAILED_PRECONDITION;
+  }
+  *c = out;
+  return NASDQN_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* nasdqn_status_message(int status) {
+  switch (status) {
+    case NASDQN_OK: return "ok";
+    case NASDQN_INVALID_ARGUMENT: return "invalid argument: a value is out of its documented range or a pointer is NULL";
+    case NASDQN_NON_FINITE: return "non-finite: NaN or Inf where a finite number is required";
+    case NASDQN_CAPACITY_EXCEEDED: return "capacity exceeded: a request is larger than a fixed capacity";
+    case NASDQN_BUFFER_TOO_SMALL: return "buffer too small: the storage provided is smaller than required";
+    case NASDQN_CORRUPT_DATA: return "corrupt data: a blob failed validation (magic, length, CRC or a value)";
+    case NASDQN_VERSION_MISMATCH: return "version mismatch: a blob of another format version";
+    case NASDQN_FAILED_PRECONDITION: return "failed precondition: the object is not in a state that allows the call";
+    default: return "unknown nasdqn status code";
+  }
+}
+
+int nasdqn_param_count(const nasdqn_arch* arch, size_t* count) {
+  nasdqn::ArchConfig a;
+  if (count == nullptr || !to_arch(arch, &a)) return kNull;
+  *count = nasdqn::param_count(a);
+  return NASDQN_OK;
+}
+
+// --- inference --------------------------------------------------------------
+
+int nasdqn_policy_storage_bytes(const nasdqn_arch* arch, size_t* bytes) {
+  nasdqn::ArchConfig a;
+  if (bytes == nullptr || !to_arch(arch, &a)) return kNull;
+  *bytes = kPadding + kPolicyHandleBytes + nasdqn::policy_storage_bytes(a);
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_flash_storage_bytes(const nasdqn_arch* arch, size_t* bytes) {
+  nasdqn::ArchConfig a;
+  if (bytes == nullptr || !to_arch(arch, &a)) return kNull;
+  *bytes = kPadding + kPolicyHandleBytes + nasdqn::policy_scratch_bytes(a);
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_blob_info(const uint8_t* blob, size_t blob_size, nasdqn_arch* arch, size_t* storage_bytes) {
+  nasdqn::ArchConfig a;
+  const Status s = nasdqn::policy_blob_arch(blob, blob_size, &a);
+  if (!s.ok()) return code(s);
+  if (arch != nullptr) *arch = from_arch(a);
+  if (storage_bytes != nullptr) *storage_bytes = kPadding + kPolicyHandleBytes + nasdqn::policy_storage_bytes(a);
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_init_blob(void* storage, size_t storage_bytes, const uint8_t* blob, size_t blob_size,
+                            nasdqn_policy** out) {
+  if (storage == nullptr || out == nullptr) return kNull;
+  std::size_t left = 0;
+  unsigned char* base = aligned_start(storage, storage_bytes, &left);
+  if (base == nullptr || left < kPolicyHandleBytes) {
+    // Validate first so that a bad blob is reported as such.
+    nasdqn::ArchConfig a;
+    const Status s = nasdqn::policy_blob_arch(blob, blob_size, &a);
+    return s.ok() ? NASDQN_BUFFER_TOO_SMALL : code(s);
+  }
+  nasdqn::Policy p;
+  const Status s =
+      nasdqn::policy_init_from_blob(&p, blob, blob_size, base + kPolicyHandleBytes, left - kPolicyHandleBytes);
+  if (!s.ok()) return code(s);
+  nasdqn_policy* h = new (base) nasdqn_policy();
+  h->policy = p;
+  *out = h;
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_init_flash(void* storage, size_t storage_bytes, const nasdqn_arch* arch, const float* params,
+                             size_t param_count, nasdqn_policy** out) {
+  nasdqn::ArchConfig a;
+  if (storage == nullptr || out == nullptr || !to_arch(arch, &a)) return kNull;
+  std::size_t left = 0;
+  unsigned char* base = aligned_start(storage, storage_bytes, &left);
+  if (base == nullptr || left < kPolicyHandleBytes) return NASDQN_BUFFER_TOO_SMALL;
+  nasdqn::Policy p;
+  const Status s = nasdqn::policy_init(&p, a, params, param_count, base + kPolicyHandleBytes, left - kPolicyHandleBytes);
+  if (!s.ok()) return code(s);
+  nasdqn_policy* h = new (base) nasdqn_policy();
+  h->policy = p;
+  *out = h;
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_act(nasdqn_policy* policy, const float* observation, uint32_t* action, float* q_out) {
+  if (policy == nullptr || observation == nullptr || action == nullptr) return kNull;
+  float q[nasdqn::kActionCount];
+  *action = nasdqn::policy_q_values(policy->policy, observation, q_out != nullptr ? q_out : q);
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_arch(const nasdqn_policy* policy, nasdqn_arch* arch) {
+  if (policy == nullptr || arch == nullptr) return kNull;
+  *arch = from_arch(policy->policy.net.arch);
+  return NASDQN_OK;
+}
+
+int nasdqn_policy_to_blob(const nasdqn_policy* policy, uint8_t* out, size_t capacity, size_t* written) {
+  if (policy == nullptr) return kNull;
+  return write_blob(policy->policy.net, out, capacity, written);
+}
+
+int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episodes, nasdqn_eval_result* out) {
+  if (policy == nullptr || out == nullptr) return kNull;
+  nasdqn::Rng rng = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEvaluation);
+  nasdqn::ReturnStats stats;
+  const Status s = nasdqn::policy_evaluate(policy->policy, nasdqn::PendulumConfig{}, rng, episodes, &stats);
+  if (!s.ok()) return code(s);
+  out->episodes = stats.count;
+  out->mean = stats.mean;
+  out->std = nasdqn::return_stats_std(stats);
+  out->min = stats.min;
+  out->max = stats.max;
+  return NASDQN_OK;
+}
+
+// --- training ---------------------------------------------------------------
+
+int nasdqn_trainer_config_paper(nasdqn_trainer_config* config, uint32_t agent) {
+  if (config == nullptr || agent > NASDQN_AGENT_FIXED) return kNull;
+  nasdqn::TrainerConfig t;
+  t.agent = static_cast<nasdqn::AgentKind>(agent);
+  return from_config(t, config);
+}
+
+int nasdqn_trainer_config_mcu(nasdqn_trainer_config* config, uint32_t agent) {
+  if (config == nullptr || agent > NASDQN_AGENT_FIXED) return kNull;
+  // mcu_profile_config's agents: 0 nas, 1 random, 2 small, 3 medium, 4 large.
+  const std::uint32_t profile_agent = agent == NASDQN_AGENT_FIXED ? 3u : agent;
+  return from_config(nasdqn::mcu_profile_config(profile_agent), config);
+}
+
+int nasdqn_trainer_config_check(const nasdqn_trainer_config* config, const char** message) {
+  nasdqn::TrainerConfig t;
+  const Status s = to_config(config, &t);
+  if (message != nullptr) *message = s.message;
+  return code(s);
+}
+
+int nasdqn_trainer_storage_bytes(const nasdqn_trainer_config* config, size_t* bytes) {
+  if (bytes == nullptr) return kNull;
+  nasdqn::TrainerConfig t;
+  Status s = to_config(config, &t);
+  std::size_t block = 0;
+  if (s.ok()) s = nasdqn::trainer_storage_bytes(t, &block);
+  if (!s.ok()) return code(s);
+  *bytes = kPadding + kTrainerHandleBytes + block;
+  return NASDQN_OK;
+}
+
+int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_trainer_config* config,
+                        nasdqn_trainer** out) {
+  if (storage == nullptr || out == nullptr) return kNull;
+  nasdqn::TrainerConfig t;
+  Status s = to_config(config, &t);
+  std::size_t block = 0;
+  if (s.ok()) s = nasdqn::trainer_storage_bytes(t, &block);
+  if (!s.ok()) return code(s);
+  std::size_t left = 0;
+  unsigned char* base = aligned_start(storage, storage_bytes, &left);
+  if (base == nullptr || left < kTrainerHandleBytes + block) return NASDQN_BUFFER_TOO_SMALL;
+  nasdqn_trainer* h = new (base) nasdqn_trainer();
+  s = nasdqn::trainer_init(&h->trainer, t, base + kTrainerHandleBytes, left - kTrainerHandleBytes);
+  if (!s.ok()) return code(s);
+  *out = h;
+  return NASDQN_OK;
+}
+
+int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended) {
+  if (episode_ended != nullptr) *episode_ended = 0;
+  if (trainer == nullptr) return kNull;
+  nasdqn::Trainer& t = trainer->trainer;
+  if (nasdqn::trainer_finished(t)) return NASDQN_FAILED_PRECONDITION;
+  const std::uint32_t before = t.episodes_done;
+  nasdqn::trainer_step(t, nullptr);
+  if (t.episodes_done != before) {
+    // G stays in episode_return until the next step starts an episode.
+    trainer->last_return = t.episode_return;
+    if (episode_ended != nullptr) *episode_ended = 1;
+  }
+  return NASDQN_OK;
+}
+
+int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out) {
+  if (trainer == nullptr || out == nullptr) return kNull;
+  const nasdqn::Trainer& t = trainer->trainer;
+  out->episodes_done = t.episodes_done;
+  out->total_episodes = t.config.total_episodes;
+  out->finished = nasdqn::trainer_finished(t) ? 1 : 0;
+  out->last_return = trainer->last_return;
+  out->total_steps = t.total_steps;
+  out->arch_updates = t.arch_updates;
+  out->switches = t.switches;
+  out->arch = from_arch(nasdqn::trainer_current_arch(t));
+  return NASDQN_OK;
+}
+
+int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out) {
+  if (trainer == nullptr || observation == nullptr || q_out == nullptr) return kNull;
+  nasdqn::trainer_q_values(trainer->trainer, observation, q_out);
+  return NASDQN_OK;
+}
+
+int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written) {
+  if (trainer == nullptr) return kNull;
+  return write_blob(trainer->trainer.online, out, capacity, written);
+}
+
+}  // extern "C"

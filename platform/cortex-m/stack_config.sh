@@ -1,0 +1,23 @@
+# Shared by size_report.sh and run_firmware.sh: how the worst-case stack of
+# an image is computed (stack_usage.awk over the images' .ci files).
+#
+# Indirect calls in lib/ and in the firmware, and what they can reach:
+#   Reset_Handler  -> static constructors (_GLOBAL__sub_I_*) of the image
+#   trainer_step   -> the TrainerSink callbacks (on_episode, on_decision,
+#                     on_switch_begin, on_switch_end in any object)
+#   largest_storage (mcu_profile.cpp) -> mcu_profile_config / mcu_golden_config
+# A new indirect call elsewhere makes the analysis fail until it is listed.
+stack_indirect='Reset_Handler=>_GLOBAL__sub_I_;trainer_step=>(on_episode|on_decision|on_switch_begin|on_switch_end);largest_storage=>(mcu_profile_config|mcu_golden_config)'
+stack_roots='Reset_Handler'
+stack_handlers='Fault_Handler Default_Handler'
+stack_library_allowance=64
+
+# stack_bound <script-dir> <build-dir> <image> <port>: prints the report,
+# first line "stack <bytes>".
+stack_bound() {
+  local dir=$1 build=$2 image=$3 port=$4
+  awk -f "$dir/stack_usage.awk" -v roots="$stack_roots" -v handlers="$stack_handlers" \
+    -v indirect="$stack_indirect" -v library="$stack_library_allowance" \
+    "$build"/CMakeFiles/fw_startup.dir/*.ci "$build"/CMakeFiles/fw_port_"$port".dir/*.ci \
+    "$build"/CMakeFiles/"$image".dir/*.ci "$build"/nasdqn/lib/CMakeFiles/nasdqn.dir/src/*.ci
+}
