@@ -78,3 +78,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cross/CMakeLists.txt)
   add_subdirectory(cross)
 endif()
+
+# The checkpoint loader's fuzz regressions (issue #5); tools/fuzz fuzzes.
+add_subdirectory(fuzz)
