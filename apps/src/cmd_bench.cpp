@@ -86,7 +86,7 @@ int cmd_bench(int argc, char** argv, int first) {
       if (missing || !parse_f32(v, &s) || !(s > 0.0f) || s > 3600.0f) {
         return usage_error("bench", "--seconds takes a number of seconds in (0, 3600], got '" + v + "'");
       }
-      seconds = s;
+      seconds = static_cast<double>(s);
     } else if (args.flag("--json")) {
       json = true;
     } else if (args.flag("--act")) {

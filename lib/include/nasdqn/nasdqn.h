@@ -22,7 +22,7 @@
  *   static unsigned char storage[8192];
  *   nasdqn_policy* policy;
  *   size_t need;
- *   nasdqn_policy_blob_info(blob, blob_size, NULL, &need);   // need <= sizeof storage
+ *   nasdqn_policy_blob_info(blob, blob_size, NULL, &need);   (need <= sizeof storage)
  *   nasdqn_policy_init_blob(storage, sizeof storage, blob, blob_size, &policy);
  *   uint32_t action;
  *   nasdqn_policy_act(policy, observation, &action, NULL);
