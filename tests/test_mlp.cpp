@@ -90,7 +90,11 @@ TEST_CASE("initialisation: zero biases, He / Glorot variances") {
       const double var = ss / double(n_in * n_out);
       const double expected = act == Activation::kTanh ? 2.0 / double(n_in + n_out) : 2.0 / double(n_in);
       CHECK(mlp_init_stddev(a, l) == doctest::Approx(std::sqrt(expected)).epsilon(1e-6));
-      if (n_in * n_out >= 4096) CHECK(var == doctest::Approx(expected).epsilon(0.1));
+      if (n_in * n_out >= 4096) {
+        CHECK(var == doctest::Approx(expected).epsilon(0.1));
+        // Zero mean: within 5 standard errors.
+        CHECK(std::fabs(s / double(n_in * n_out)) < 5.0 * std::sqrt(expected / double(n_in * n_out)));
+      }
       for (std::size_t j = 0; j < n_out; ++j) CHECK(w[n_in * n_out + j] == 0.0f);
     }
   }
