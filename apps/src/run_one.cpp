@@ -1,5 +1,6 @@
 #include "run_one.h"
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -238,6 +239,19 @@ bool truncate_csv(const std::string& path, std::uint32_t rows, std::string* erro
   return nasdqn_host::write_file_atomic(path, text.substr(0, pos), error);
 }
 
+// Test hook: NASDQN_TEST_SIGINT_AT_EPISODE=N makes the process send itself
+// SIGINT when a run completes its N-th episode, so the interrupt-and-resume
+// test can stop a run at a known point however fast the machine is. The
+// signal takes the same path as one from a terminal or `kill -INT`.
+std::uint32_t sigint_test_episode() {
+  static const std::uint32_t episode = [] {
+    const char* text = std::getenv("NASDQN_TEST_SIGINT_AT_EPISODE");
+    std::uint32_t v = 0;
+    return text != nullptr && parse_u32(text, &v) ? v : 0u;
+  }();
+  return episode;
+}
+
 }  // namespace
 
 bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error) {
@@ -339,6 +353,7 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     }
     const std::uint32_t before = trainer.episodes_done;
     nasdqn::trainer_step(trainer, &sink);
+    if (trainer.episodes_done != before && trainer.episodes_done == sigint_test_episode()) std::raise(SIGINT);
     if (spec.checkpoint_every > 0 && trainer.episodes_done != before &&
         trainer.episodes_done % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
       if (!save_checkpoint(ckpt, trainer, &error)) {

@@ -34,10 +34,13 @@ inline std::string scratch_dir(const std::string& name) {
 }
 
 // Runs `nasdqn <args>` through the shell; stderr and stdout to files.
-inline Outcome run_cli(const std::string& args, const std::string& work = NASDQN_TEST_TMP) {
+// `env` ("NAME=value ..."), if given, is set for the command only.
+inline Outcome run_cli(const std::string& args, const std::string& work = NASDQN_TEST_TMP,
+                       const std::string& env = "") {
   std::filesystem::create_directories(work);
   const std::string out = work + "/.stdout", err = work + "/.stderr";
-  const std::string cmd = "cd '" + work + "' && '" + std::string(NASDQN_APP_BINARY) + "' " + args + " >'" + out +
+  const std::string cmd = "cd '" + work + "' && " + env + (env.empty() ? "" : " ") + "'" +
+                          std::string(NASDQN_APP_BINARY) + "' " + args + " >'" + out +
                           "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
   Outcome o;

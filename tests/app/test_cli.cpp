@@ -152,37 +152,29 @@ TEST_CASE("two runs with the same arguments give identical CSVs apart from wall_
 
 TEST_CASE("SIGINT mid-run, then --resume: the runs equal an uninterrupted run") {
   const std::string dir = scratch_dir("resume");
-  const std::string tiny = "--episodes 40 --interval 5 --set env.horizon=50 --set dqn.learning_starts=60 "
-                           "--set dqn.batch_size=32 --set dqn.replay_capacity=600 --checkpoint-every 3";
-  const std::string args = "run --agents nas,large --seeds 1 " + tiny + " --jobs 2 --out ";
+  // A small space keeps this fast at -O0; two runs in parallel, so the
+  // signal also stops one of them in the middle of an episode.
+  const std::string tiny = "--episodes 12 --interval 3 --set env.horizon=40 --set dqn.learning_starts=60 "
+                           "--set dqn.batch_size=16 --set dqn.replay_capacity=300 --set space.layers=1,2 "
+                           "--set space.units=8,16 --checkpoint-every 2";
+  const std::string args = "run --agents nas,medium --seeds 1 " + tiny + " --jobs 2 --out ";
   REQUIRE(run_cli(args + "straight", dir).exit_code == 0);
 
-  // Start the same run in the background and interrupt it once it is under way.
-  const std::string cmd = "cd '" + dir + "' && exec '" + std::string(NASDQN_APP_BINARY) + "' " + args +
-                          "cut >cut.out 2>cut.err </dev/null";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const std::string csv = dir + "/cut/runs/large-seed1.csv";
-  for (int k = 0; k < 600 && lines(slurp(csv)) < 8; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 1);
-  const std::string err = slurp(dir + "/cut.err");
-  CHECK(err.find("--resume") != std::string::npos);
-  CHECK(lines(slurp(csv)) < 41);  // really interrupted
+  // The same run, sent SIGINT by itself when a run completes episode 5 (the
+  // test hook NASDQN_TEST_SIGINT_AT_EPISODE; the signal path is the real one).
+  const Outcome cut = run_cli(args + "cut", dir, "NASDQN_TEST_SIGINT_AT_EPISODE=5");
+  CHECK(cut.exit_code == 1);
+  CHECK(cut.err.find("--resume") != std::string::npos);
+  const std::string medium_csv = slurp(dir + "/cut/runs/medium-seed1.csv");
+  const std::string nas_csv = slurp(dir + "/cut/runs/nas-seed1.csv");
+  CHECK((lines(medium_csv) < 13 || lines(nas_csv) < 13));  // really interrupted
 
   const Outcome resumed = run_cli("run --resume --out cut", dir);
   CHECK(resumed.exit_code == 0);
-  for (const char* stem : {"nas-seed1", "large-seed1"}) {
+  for (const char* stem : {"nas-seed1", "medium-seed1"}) {
     CAPTURE(stem);
     const std::string a = slurp(dir + "/straight/runs/" + stem + ".csv");
-    CHECK(lines(a) == 41);
+    CHECK(lines(a) == 13);
     CHECK(without_last_column(a) == without_last_column(slurp(dir + "/cut/runs/" + stem + ".csv")));
     CHECK(slurp(dir + "/straight/runs/" + stem + "-decisions.csv") ==
           slurp(dir + "/cut/runs/" + stem + "-decisions.csv"));
@@ -191,6 +183,38 @@ TEST_CASE("SIGINT mid-run, then --resume: the runs equal an uninterrupted run") 
   const std::string before = slurp(dir + "/cut/runs/nas-seed1.csv");
   CHECK(run_cli("run --resume --out cut", dir).exit_code == 0);
   CHECK(slurp(dir + "/cut/runs/nas-seed1.csv") == before);
+}
+
+TEST_CASE("an external SIGINT also stops, checkpoints and resumes exactly") {
+  const std::string dir = scratch_dir("resume_kill");
+  const std::string tiny = "--episodes 400 --interval 100 --set env.horizon=20 --set dqn.learning_starts=30 "
+                           "--set dqn.batch_size=8 --set dqn.replay_capacity=200 --checkpoint-every 50";
+  const std::string args = "run --agents small --seeds 1 " + tiny + " --out ";
+  REQUIRE(run_cli(args + "straight", dir).exit_code == 0);
+  const std::string cmd = "cd '" + dir + "' && exec '" + std::string(NASDQN_APP_BINARY) + "' " + args +
+                          "cut >cut.out 2>cut.err </dev/null";
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::string csv = dir + "/cut/runs/small-seed1.csv";
+  for (int k = 0; k < 20000 && lines(slurp(csv)) < 3; ++k) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  // On a fast machine the run may finish before the signal lands; then
+  // there is nothing to resume and the files must already be complete.
+  if (WEXITSTATUS(status) == 1) {
+    CHECK(slurp(dir + "/cut.err").find("--resume") != std::string::npos);
+    CHECK(run_cli("run --resume --out cut", dir).exit_code == 0);
+  } else {
+    CHECK(WEXITSTATUS(status) == 0);
+  }
+  CHECK(without_last_column(slurp(dir + "/straight/runs/small-seed1.csv")) == without_last_column(slurp(csv)));
+  CHECK(slurp(dir + "/straight/runs/small-seed1-decisions.csv") == slurp(dir + "/cut/runs/small-seed1-decisions.csv"));
 }
 
 TEST_CASE("a corrupt checkpoint is refused on resume, naming the file, and nothing is overwritten") {
