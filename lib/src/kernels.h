@@ -27,6 +27,17 @@
 namespace nasdqn {
 namespace kernels {
 
+// The activation's derivative written in terms of its output h = act(z)
+// (shared by both kernel sets; compiled with the library's flags).
+inline float derivative_from_output(Activation act, float h) {
+  switch (act) {
+    case Activation::kRelu: return h > 0.0f ? 1.0f : 0.0f;
+    case Activation::kLeakyRelu: return h > 0.0f ? 1.0f : 0.01f;
+    case Activation::kTanh: return 1.0f - h * h;
+  }
+  return 0.0f;
+}
+
 // The plain reference loops: the judge of every faster kernel.
 namespace ref {
 

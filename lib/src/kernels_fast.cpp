@@ -119,14 +119,6 @@ bool narrow(std::size_t cols, std::size_t rows) {
   return simd::kEnabled && cols < kTileCols && rows >= kTileCols;
 }
 
-inline float derivative_from_output(Activation act, float h) {
-  switch (act) {
-    case Activation::kRelu: return h > 0.0f ? 1.0f : 0.0f;
-    case Activation::kLeakyRelu: return h > 0.0f ? 1.0f : 0.01f;
-    case Activation::kTanh: return 1.0f - h * h;
-  }
-  return 0.0f;
-}
 
 }  // namespace
 

@@ -56,17 +56,6 @@ void dense_grad(const float* __restrict x, const float* __restrict d,
   }
 }
 
-namespace {
-// Derivative of the activation written in terms of its output h = act(z).
-inline float derivative_from_output(Activation act, float h) {
-  switch (act) {
-    case Activation::kRelu: return h > 0.0f ? 1.0f : 0.0f;
-    case Activation::kLeakyRelu: return h > 0.0f ? 1.0f : 0.01f;
-    case Activation::kTanh: return 1.0f - h * h;
-  }
-  return 0.0f;
-}
-}  // namespace
 
 void dense_backprop(const float* __restrict w, const float* __restrict d,
                     const float* __restrict h_prev, Activation act,

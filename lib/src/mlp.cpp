@@ -26,8 +26,12 @@ void mlp_init(const MlpView& net, Rng& init_rng) {
   }
 }
 
-void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
-                      float* const* hidden, float* q, float* scratch) {
+namespace {
+// The forward pass both entry points share: layer l writes hidden_out(l)
+// (q for the output layer) with scratch_for(l) for the narrow kernel.
+template <typename HiddenOut, typename ScratchFor>
+void forward_layers(const MlpView& net, const float* x, std::uint32_t batch, float* q,
+                    HiddenOut hidden_out, ScratchFor scratch_for) {
   const ArchConfig& a = net.arch;
   const float* in = x;
   for (std::size_t l = 0; l <= a.layers; ++l) {
@@ -35,30 +39,34 @@ void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
     const std::size_t n_in = layer_inputs(a, l);
     const std::size_t n_out = layer_outputs(a, l);
     const bool is_output = l == a.layers;
-    float* out = is_output ? q : hidden[l];
-    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out, scratch);
+    float* out = is_output ? q : hidden_out(l);
+    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out, scratch_for(l, is_output));
     if (!is_output) kernels::activate(a.activation, out, batch * n_out);
     in = out;
   }
 }
+}  // namespace
+
+void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
+                      float* const* hidden, float* q, float* scratch) {
+  forward_layers(
+      net, x, batch, q, [hidden](std::size_t l) { return hidden[l]; },
+      [scratch](std::size_t, bool) { return scratch; });
+}
 
 void mlp_forward(const MlpView& net, const float* x, std::uint32_t batch, float* scratch_a,
                  float* scratch_b, float* q) {
-  const ArchConfig& a = net.arch;
-  const float* in = x;
-  for (std::size_t l = 0; l <= a.layers; ++l) {
-    const float* w = net.params + layer_param_offset(a, l);
-    const std::size_t n_in = layer_inputs(a, l);
-    const std::size_t n_out = layer_outputs(a, l);
-    const bool is_output = l == a.layers;
-    float* out = is_output ? q : (l % 2 == 0 ? scratch_a : scratch_b);
-    // The ping-pong buffer not holding this layer's input is free: the one
-    // this layer would write if it were hidden.
-    float* spare = (l % 2 == 0) ? scratch_a : scratch_b;
-    kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out, l == 0 ? nullptr : spare);
-    if (!is_output) kernels::activate(a.activation, out, batch * n_out);
-    in = out;
-  }
+  forward_layers(
+      net, x, batch, q, [=](std::size_t l) { return l % 2 == 0 ? scratch_a : scratch_b; },
+      // The ping-pong buffer not holding this layer's input is free only for
+      // the output layer (it is the one this layer would write if it were
+      // hidden). A hidden layer writes that very buffer, so it gets no
+      // scratch: the narrow kernel's transposed input would alias its
+      // outputs (a path taken with AVX2 by 8-unit layers at batch >= 16,
+      // with AVX-512 by 8- and 16-unit layers at batch >= 32).
+      [=](std::size_t l, bool is_output) -> float* {
+        return is_output ? (l % 2 == 0 ? scratch_a : scratch_b) : nullptr;
+      });
 }
 
 void mlp_backward(const MlpView& net, const float* x, std::uint32_t batch,
