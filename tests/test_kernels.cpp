@@ -109,7 +109,10 @@ void reference_forward(const ArchConfig& a, const float* params, const float* x,
 TEST_CASE("whole networks: mlp_forward and mlp_forward_keep equal the reference kernels for every depth and batch") {
   Rng rng = rng_from_seed(77);
   for (std::uint16_t layers = 1; layers <= 4; ++layers) {
-    for (std::uint16_t units : {std::uint16_t{8}, std::uint16_t{32}, std::uint16_t{128}}) {
+    // Widths below a tile (3, 4, 8, 16 depending on the build's vector
+    // width) take the narrow kernel in hidden layers too.
+    for (std::uint16_t units : {std::uint16_t{3}, std::uint16_t{4}, std::uint16_t{8}, std::uint16_t{16},
+                                std::uint16_t{32}, std::uint16_t{128}}) {
       for (std::size_t batch : {std::size_t{1}, std::size_t{8}, std::size_t{33}, std::size_t{64}}) {
         CAPTURE(layers);
         CAPTURE(units);

@@ -9,8 +9,8 @@
 // because the storage block holds floats and fixed-layout transitions only):
 //   networks 20,736 + gradients and transposed weights 9,280 + activations
 //   18,944 + replay 48,000 + probes 4,672 = 101,632 = kMcuStorageBytes
-// plus sizeof(Trainer) (about 2.3 KiB on a 32-bit target, 2.6 KiB on a
-// 64-bit host) and the stack.
+// plus sizeof(Trainer) (2,456 bytes on the Cortex-M4F, 2.6 KiB on a 64-bit
+// host) and the stack (the reference firmware's worst case is 5,132 bytes).
 #pragma once
 
 #include <cstddef>
