@@ -11,24 +11,24 @@ const char* golden_agent_name(std::uint32_t agent_index) {
   return agent_index < kGoldenAgentCount ? kNames[agent_index] : "unknown";
 }
 
-TrainerConfig golden_config(std::uint32_t agent_index) {
-  TrainerConfig c;
+void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchConfig& small,
+                        const ArchConfig& medium, const ArchConfig& large) {
   switch (agent_index) {
     case 0: c.agent = AgentKind::kNasDqn; break;
     case 1: c.agent = AgentKind::kRandomNas; break;
-    case 2: c.agent = AgentKind::kFixed; c.fixed_arch = fixed_small(); break;
-    case 3: c.agent = AgentKind::kFixed; c.fixed_arch = fixed_medium(); break;
-    default: c.agent = AgentKind::kFixed; c.fixed_arch = fixed_large(); break;
+    case 2: c.agent = AgentKind::kFixed; c.fixed_arch = small; break;
+    case 3: c.agent = AgentKind::kFixed; c.fixed_arch = medium; break;
+    default: c.agent = AgentKind::kFixed; c.fixed_arch = large; break;
   }
+}
+
+void apply_golden_schedule(TrainerConfig& c) {
   // Seed 3 makes the learned controller both explore and exploit (two
   // softmax decisions) and switch three times in its three updates.
   c.seed = 3;
   c.total_episodes = kGoldenEpisodes;
   c.interval_episodes = 3;
-  c.probe_states = 16;
   c.env.horizon = 40;
-  c.dqn.batch_size = 8;
-  c.dqn.replay_capacity = 400;  // wraps: 9 episodes x 40 steps = 360 pushes, pruned twice
   c.dqn.learning_starts = 50;
   c.dqn.target_sync_steps = 25;
   c.dqn.epsilon_decay = 0.9f;
@@ -36,6 +36,15 @@ TrainerConfig golden_config(std::uint32_t agent_index) {
   // softmax (non-exploring) decisions within three updates.
   c.controller.epsilon_decay = 0.5f;
   c.controller.epsilon_min = 0.1f;
+}
+
+TrainerConfig golden_config(std::uint32_t agent_index) {
+  TrainerConfig c;
+  apply_golden_agent(c, agent_index, fixed_small(), fixed_medium(), fixed_large());
+  apply_golden_schedule(c);
+  c.probe_states = 16;
+  c.dqn.batch_size = 8;
+  c.dqn.replay_capacity = 400;  // wraps: 9 episodes x 40 steps = 360 pushes, pruned twice
   return c;
 }
 

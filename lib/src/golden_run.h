@@ -18,4 +18,14 @@ namespace nasdqn {
 Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t storage_bytes,
                          GoldenAgentResult* out);
 
+// The five agents in golden.h's order: nas, random, then the fixed
+// small/medium/large architectures given (index 4 and above: large).
+void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchConfig& small,
+                        const ArchConfig& medium, const ArchConfig& large);
+
+// The golden scenario's short schedule (seed 3, 9 episodes of 40 steps,
+// M = 3, learning from 50 transitions, target sync every 25 steps, fast
+// epsilon decays): switches, transfers and pruning within a few seconds.
+void apply_golden_schedule(TrainerConfig& c);
+
 }  // namespace nasdqn

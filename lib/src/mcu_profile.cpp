@@ -7,13 +7,7 @@ namespace nasdqn {
 
 TrainerConfig mcu_profile_config(std::uint32_t agent_index) {
   TrainerConfig c;
-  switch (agent_index) {
-    case 0: c.agent = AgentKind::kNasDqn; break;
-    case 1: c.agent = AgentKind::kRandomNas; break;
-    case 2: c.agent = AgentKind::kFixed; c.fixed_arch = mcu_fixed_small(); break;
-    case 3: c.agent = AgentKind::kFixed; c.fixed_arch = mcu_fixed_medium(); break;
-    default: c.agent = AgentKind::kFixed; c.fixed_arch = mcu_fixed_large(); break;
-  }
+  apply_golden_agent(c, agent_index, mcu_fixed_small(), mcu_fixed_medium(), mcu_fixed_large());
   // Fixed agents ignore `space` (their storage follows from fixed_arch
   // alone); it is set for all five so that the configs differ only in agent.
   c.space = mcu_search_space();
@@ -28,15 +22,7 @@ TrainerConfig mcu_golden_config(std::uint32_t agent_index) {
   TrainerConfig c = mcu_profile_config(agent_index);
   // golden_config()'s schedule, so the run switches architectures (weight
   // transfer, Q drift, pruning) within a few seconds of emulated time.
-  c.seed = 3;
-  c.total_episodes = kGoldenEpisodes;
-  c.interval_episodes = 3;
-  c.env.horizon = 40;
-  c.dqn.learning_starts = 50;
-  c.dqn.target_sync_steps = 25;
-  c.dqn.epsilon_decay = 0.9f;
-  c.controller.epsilon_decay = 0.5f;
-  c.controller.epsilon_min = 0.1f;
+  apply_golden_schedule(c);
   return c;
 }
 
