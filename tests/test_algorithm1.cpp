@@ -153,3 +153,21 @@ TEST_CASE("the target network syncs every target_sync_steps environment steps") 
     if (step > 50 && step % 25 != 0) CHECK(!equal);
   }
 }
+
+TEST_CASE("final_architecture_update = false skips only the update after the last episode") {
+  TrainerConfig c = short_run(1);  // Random-NAS: switches at (almost) every update
+  TrainerBox faithful(c);
+  trainer_run(*faithful, nullptr);
+  c.final_architecture_update = false;
+  TrainerBox keep(c);
+  Log log;
+  log.trainer = &*keep;
+  const TrainerSink sink = sink_for(log);
+  trainer_run(*keep, &sink);
+  CHECK(faithful->arch_updates == 4u);
+  CHECK(keep->arch_updates == 3u);
+  CHECK(keep->interval_episodes == 0u);
+  // The network kept is the one the last episode trained.
+  CHECK(keep->online.arch == log.episodes.back().arch);
+  CHECK(keep->total_steps == faithful->total_steps);
+}

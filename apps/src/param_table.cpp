@@ -34,6 +34,8 @@ const Entry kEntries[] = {
     U32("interval", interval_episodes, "M, episodes between architecture updates (default 200)"),
     SPECIAL("seed", Kind::kU64, "master seed of one run (set per run by --seeds)"),
     F32("prune_keep_fraction", prune_keep_fraction, "replay fraction kept on a switch (default 0.25)"),
+    FLAG("final_architecture_update", final_architecture_update,
+         "run Algorithm 1's update after the last episode too (default true)"),
     U32("probe_states", probe_states, "Q-drift probe states (default 64)"),
     F32("probe_theta", probe_theta, "probe theta range +- (default 0.5 rad)"),
     F32("probe_omega", probe_omega, "probe omega range +- (default 1 rad/s)"),

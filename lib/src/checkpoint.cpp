@@ -64,6 +64,7 @@ void io_config(IO& io, TrainerConfig& c) {
   io.u32(c.total_episodes);
   io.u32(c.interval_episodes);
   io.f32(c.prune_keep_fraction);
+  io.boolean(c.final_architecture_update);
   io.u32(c.probe_states);
   io.f32(c.probe_theta);
   io.f32(c.probe_omega);

@@ -305,6 +305,11 @@ void trainer_step(Trainer& t, const TrainerSink* sink) {
   t.interval_return_sum = t.interval_return_sum + t.episode_return;
   t.interval_episodes += 1u;
   if (t.interval_episodes < cfg.interval_episodes) return;
+  if (!cfg.final_architecture_update && trainer_finished(t)) {
+    t.interval_return_sum = 0.0f;  // the interval closes without an update
+    t.interval_episodes = 0;
+    return;
+  }
 
   // Lines 19-31: the architecture update.
   t.arch_updates += 1u;

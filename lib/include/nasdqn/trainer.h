@@ -40,6 +40,11 @@ struct TrainerConfig {
   std::uint32_t total_episodes = 2000;     // N_total
   std::uint32_t interval_episodes = 200;   // M, episodes between updates
   float prune_keep_fraction = 0.25f;       // replay kept on a switch, [0, 1]
+  // Algorithm 1 checks the interval after every episode, the last one
+  // included, so an architecture update (and possibly a switch to a freshly
+  // transferred network) runs after the final episode. false skips that
+  // last update, keeping the network that was trained for deployment.
+  bool final_architecture_update = true;
   // Q drift probes: fixed states drawn once at init from the probe stream,
   // theta ~ U(-probe_theta, probe_theta), omega ~ U(-probe_omega, probe_omega).
   std::uint32_t probe_states = 64;         // 1..kMaxProbeStates
