@@ -10,6 +10,9 @@
 # Images (ELF, loaded by qemu with -kernel):
 #   fw_mcu_golden       the MCU profile's golden run in the 128 KiB budget
 #   fw_scenario_golden  the full golden scenario (storage in PSRAM)
+#   fw_controller       the controller example: a policy in flash
+#                       (example_policy.h, `nasdqn export --format header`)
+#                       run for 10 episodes of `nasdqn evaluate --seed 1`
 #   fw_reference        product-style: one agent training, UART output, no
 #                       printf, no heap; the image of the size report
 cmake_minimum_required(VERSION 3.21)
@@ -79,6 +82,7 @@ set(NASDQN_NO_HEAP_LINK -Wl,--wrap=malloc,--wrap=_malloc_r,--wrap=_sbrk)
 
 nasdqn_firmware(fw_mcu_golden PORT semihosting SOURCES fw_mcu_golden.cpp)
 nasdqn_firmware(fw_scenario_golden PORT semihosting SOURCES fw_scenario_golden.cpp)
+nasdqn_firmware(fw_controller PORT semihosting SOURCES fw_controller.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
 nasdqn_firmware(fw_reference PORT uart SOURCES fw_reference.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
 # The same product link, built by a test (so the link itself is on record).
 nasdqn_firmware(fw_reference_linkcheck EXCLUDE_FROM_ALL PORT uart SOURCES fw_reference.cpp
@@ -94,7 +98,12 @@ add_test(NAME mcu_golden_firmware
 add_test(NAME scenario_golden_firmware
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_firmware.sh ${NASDQN_QEMU_SYSTEM_ARM}
           $<TARGET_FILE:fw_scenario_golden> ${NASDQN_ROOT}/tests/golden/golden_scenario.txt)
-set_tests_properties(mcu_golden_firmware scenario_golden_firmware PROPERTIES
+# The controller example's mean return over 10 evaluation episodes equals
+# the host's (tests/test_example_policy.cpp checks the same stored bits).
+add_test(NAME m4_controller_firmware
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_firmware.sh ${NASDQN_QEMU_SYSTEM_ARM}
+          $<TARGET_FILE:fw_controller> ${NASDQN_ROOT}/tests/golden/m4_controller.txt)
+set_tests_properties(mcu_golden_firmware scenario_golden_firmware m4_controller_firmware PROPERTIES
   LABELS "cortex-m;golden" TIMEOUT 600)
 
 # The archive built for the M4 references no allocator, exception runtime,
