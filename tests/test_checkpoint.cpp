@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "nasdqn/checkpoint.h"
@@ -193,4 +194,18 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
 TEST_CASE("crc32 known answer") {
   const char* text = "123456789";
   CHECK(crc32(reinterpret_cast<const std::uint8_t*>(text), 9) == 0xCBF43926u);
+}
+
+TEST_CASE("a checkpoint whose PRNG state is all zero is refused (its draws would never end)") {
+  const TrainerConfig c = tiny(AgentKind::kNasDqn);
+  TrainerBox t(c);
+  for (int s = 0; s < 15; ++s) trainer_step(*t, nullptr);
+  const std::vector<std::uint8_t> before = save(*t);
+  Trainer copy = *t;
+  copy.explore_rng = Rng{{0u, 0u, 0u, 0u}};
+  const std::vector<std::uint8_t> bad = save(copy);  // a valid frame and CRC around a bad state
+  const Status s = checkpoint_load(*t, bad.data(), bad.size());
+  CHECK(s.code == StatusCode::kCorruptData);
+  CHECK(std::string(s.message).find("PRNG") != std::string::npos);
+  CHECK(save(*t) == before);
 }

@@ -256,6 +256,12 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   for (float o : s.observation) {
     if (bad == nullptr && !is_finite(o)) bad = "checkpoint observation is not finite";
   }
+  // xoshiro128** never reaches the all-zero state, and from it every draw is
+  // 0: rejection loops (bounded integers, normals) would never end.
+  const Rng* const streams[] = {&s.env_rng, &s.explore_rng, &s.replay_rng, &s.init_rng, &s.controller_rng};
+  for (const Rng* r : streams) {
+    if (bad == nullptr && (r->s[0] | r->s[1] | r->s[2] | r->s[3]) == 0u) bad = "checkpoint PRNG state is all zero (invalid)";
+  }
   if (bad != nullptr) return make_error(StatusCode::kCorruptData, bad);
   return ok_status();
 }
