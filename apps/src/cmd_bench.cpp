@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "host/host.h"
+#include "owned_trainer.h"
 #include "peak_flops.h"
 #include "text_parse.h"
 
@@ -32,14 +33,13 @@ BenchRow bench_shape(const nasdqn::ArchConfig& arch, double seconds) {
   c.fixed_arch = arch;
   c.total_episodes = 1000000;
   c.dqn.learning_starts = c.dqn.batch_size;
-  std::size_t bytes = 0;
   BenchRow row;
   row.arch = arch;
   row.weights = nasdqn::param_count(arch);
-  if (!nasdqn::trainer_storage_bytes(c, &bytes).ok()) return row;
-  std::unique_ptr<void, decltype(&std::free)> block(std::aligned_alloc(64, (bytes + 63) / 64 * 64), &std::free);
-  auto t = std::make_unique<nasdqn::Trainer>();
-  if (!nasdqn::trainer_init(t.get(), c, block.get(), bytes).ok()) return row;
+  OwnedTrainer owned;
+  std::string error;
+  if (!make_trainer(c, &owned, &error)) return row;
+  nasdqn::Trainer* t = owned.trainer.get();
   for (int k = 0; k < 200; ++k) nasdqn::trainer_step(*t, nullptr);
   const double start = nasdqn_host::monotonic_seconds();
   std::uint64_t steps = 0;

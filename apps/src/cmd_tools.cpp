@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "nasdqn/golden.h"
 #include "nasdqn/pendulum.h"
+#include "owned_trainer.h"
 #include "param_table.h"
 #include "report.h"
 #include "text_parse.h"
@@ -107,7 +108,7 @@ int cmd_selftest(int argc, char** argv, int first) {
   }
   if (!args.done()) return usage_error("selftest", "takes no arguments");
   const std::size_t bytes = nasdqn::golden_storage_bytes();
-  std::unique_ptr<void, decltype(&std::free)> block(std::aligned_alloc(64, (bytes + 63) / 64 * 64), &std::free);
+  const AlignedBlock block = aligned_block(bytes);
   nasdqn::GoldenAgentResult results[nasdqn::kGoldenAgentCount];
   for (std::uint32_t a = 0; a < nasdqn::kGoldenAgentCount; ++a) {
     const nasdqn::Status s = nasdqn::golden_run_agent(a, block.get(), bytes, &results[a]);

@@ -10,6 +10,7 @@
 #include "host/host.h"
 #include "json_mini.h"
 #include "nasdqn/checkpoint.h"
+#include "owned_trainer.h"
 #include "nasdqn/policy.h"
 #include "run_files.h"
 #include "text_parse.h"
@@ -17,9 +18,6 @@
 namespace nasdqn_app {
 namespace {
 
-struct FreeDeleter {
-  void operator()(void* p) const { std::free(p); }
-};
 struct FileCloser {
   void operator()(std::FILE* f) const {
     if (f != nullptr) std::fclose(f);
@@ -159,24 +157,6 @@ std::string checkpoint_path(const std::string& out_dir, const std::string& agent
 }
 
 namespace {
-
-// A trainer with its storage block: the one host allocation of a run.
-struct OwnedTrainer {
-  std::unique_ptr<void, FreeDeleter> storage;
-  std::unique_ptr<nasdqn::Trainer> trainer;
-};
-
-bool make_trainer(const nasdqn::TrainerConfig& config, OwnedTrainer* out, std::string* error) {
-  std::size_t bytes = 0;
-  nasdqn::Status s = nasdqn::trainer_storage_bytes(config, &bytes);
-  if (s.ok()) {
-    out->storage.reset(std::aligned_alloc(nasdqn::kStorageAlignment, (bytes + 63) / 64 * 64));
-    out->trainer = std::make_unique<nasdqn::Trainer>();
-    s = nasdqn::trainer_init(out->trainer.get(), config, out->storage.get(), bytes);
-  }
-  if (!s.ok()) *error = s.message;
-  return s.ok();
-}
 
 // Reads a run's JSON: whether it finished, and the seconds spent so far.
 bool run_json_says_finished(const std::string& path, double* train_seconds, double* switch_seconds = nullptr) {
