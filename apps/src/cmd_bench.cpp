@@ -56,6 +56,19 @@ BenchRow bench_shape(const nasdqn::ArchConfig& arch, double seconds) {
   return row;
 }
 
+std::string shape_name(unsigned layers, unsigned units) {
+  return std::to_string(layers) + "x" + std::to_string(units);
+}
+
+bool shape_in_bench(const std::string& name) {
+  for (const unsigned layers : {2u, 3u, 4u}) {
+    for (const unsigned units : {32u, 64u, 128u}) {
+      if (name == shape_name(layers, units)) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv, int first) {
@@ -63,18 +76,20 @@ int cmd_bench(int argc, char** argv, int first) {
   double seconds = 2.0;
   bool json = false;
   bool act = false;
+  std::string only;  // "LxU": one shape instead of all nine
   while (!args.done()) {
     std::string v;
     bool missing = false;
     if (args.peek() == "--help" || args.peek() == "-h") {
       std::fputs(
-          "usage: nasdqn bench [--seconds S] [--json]\n"
+          "usage: nasdqn bench [--seconds S] [--shape LxU] [--json] [--act]\n"
           "\n"
           "Single-thread training throughput for each of the 9 ReLU network shapes\n"
           "(L in {2,3,4} x U in {32,64,128}), batch 64, one update per environment step:\n"
           "steps/s, weight GFLOP/s (10 x batch x weights per step), its share of the core's\n"
           "measured peak (separate multiplies and adds at the build's vector width), peak RSS.\n"
           "  --seconds S   timed seconds per shape (default 2)\n"
+          "  --shape LxU   only this shape (e.g. 4x128), for profiling one network\n"
           "  --json        a JSON list instead of the markdown table\n"
           "  --act         instead: nanoseconds per nasdqn::policy_act call (one greedy\n"
           "                action, batch-1 forward pass) for the same 9 shapes\n",
@@ -87,6 +102,11 @@ int cmd_bench(int argc, char** argv, int first) {
         return usage_error("bench", "--seconds takes a number of seconds in (0, 3600], got '" + v + "'");
       }
       seconds = static_cast<double>(s);
+    } else if (args.option("--shape", &v, &missing)) {
+      only = v;
+      if (missing || !shape_in_bench(only)) {
+        return usage_error("bench", "--shape takes LxU with L in {2,3,4} and U in {32,64,128}, got '" + v + "'");
+      }
     } else if (args.flag("--json")) {
       json = true;
     } else if (args.flag("--act")) {
@@ -100,6 +120,7 @@ int cmd_bench(int argc, char** argv, int first) {
   std::vector<BenchRow> rows;
   for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
     for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
+      if (!only.empty() && only != shape_name(layers, units)) continue;
       rows.push_back(bench_shape(nasdqn::ArchConfig{layers, units, nasdqn::Activation::kRelu}, seconds));
     }
   }

@@ -119,6 +119,44 @@ bool narrow(std::size_t cols, std::size_t rows) {
   return simd::kEnabled && cols < kTileCols && rows >= kTileCols;
 }
 
+// dst[c * rows + r] = src[r * cols + c]. Copied in 4x4 blocks: a column of
+// a 128-wide matrix written one float at a time strides 512 bytes, so
+// every store lands in the same few cache sets; blocks keep four
+// neighbouring floats per store and the shuffles in registers.
+void transpose(const float* __restrict src, std::size_t rows, std::size_t cols, float* __restrict dst) {
+  std::size_t r = 0;
+  if (simd::kHasShuffle4) {
+    for (; r + 4 <= rows; r += 4) {
+      std::size_t c = 0;
+      for (; c + 4 <= cols; c += 4) simd::transpose4x4(src + r * cols + c, cols, dst + c * rows + r, rows);
+      for (; c < cols; ++c) {
+        for (std::size_t i = 0; i < 4; ++i) dst[c * rows + r + i] = src[(r + i) * cols + c];
+      }
+    }
+  }
+  for (; r < rows; ++r) {
+    for (std::size_t c = 0; c < cols; ++c) dst[c * rows + r] = src[r * cols + c];
+  }
+}
+
+// e[k] = e[k] * act'(h[k]) with the activation chosen once, outside the
+// loop, so each case is a plain loop the compiler vectorises. The products
+// are the ones derivative_from_output gives (e * 1, e * 0, e * 0.01,
+// e * (1 - h*h)), so the bits equal the reference's.
+void scale_by_derivative(Activation act, const float* __restrict h, float* __restrict e, std::size_t count) {
+  switch (act) {
+    case Activation::kRelu:
+      for (std::size_t k = 0; k < count; ++k) e[k] = e[k] * (h[k] > 0.0f ? 1.0f : 0.0f);
+      return;
+    case Activation::kLeakyRelu:
+      for (std::size_t k = 0; k < count; ++k) e[k] = e[k] * (h[k] > 0.0f ? 1.0f : 0.01f);
+      return;
+    case Activation::kTanh:
+      for (std::size_t k = 0; k < count; ++k) e[k] = e[k] * (1.0f - h[k] * h[k]);
+      return;
+  }
+}
+
 
 }  // namespace
 
@@ -128,9 +166,7 @@ void dense_forward(const float* __restrict w, const float* __restrict b, const f
   if (scratch != nullptr && narrow(n_out, batch)) {
     // z[n][j] as chains over rows j with the lanes on samples n:
     // xt[i][n] = x[n][i], then z[n][j] = b[j] + sum_i w[i][j] * xt[i][n].
-    for (std::size_t n = 0; n < batch; ++n) {
-      for (std::size_t i = 0; i < n_in; ++i) scratch[i * batch + n] = x[n * n_in + i];
-    }
+    transpose(x, batch, n_in, scratch);
     run_chains(Chains{w, 1, n_out, scratch, batch, b, true, z, 1, n_out, n_out, batch, n_in});
     return;
   }
@@ -160,12 +196,9 @@ void dense_backprop(const float* __restrict w, const float* __restrict d, const 
                     std::size_t n_in, std::size_t n_out) {
   // Transposed weights make each error's chain (over outputs j) run across
   // contiguous memory for neighbouring inputs i: WT[j][i] = W[i][j].
-  for (std::size_t i = 0; i < n_in; ++i) {
-    for (std::size_t j = 0; j < n_out; ++j) wt[j * n_in + i] = w[i * n_out + j];
-  }
+  transpose(w, n_in, n_out, wt);
   run_chains(Chains{d, n_out, 1, wt, n_in, nullptr, false, e_prev, n_in, 1, batch, n_in, n_out});
-  const std::size_t count = batch * n_in;
-  for (std::size_t k = 0; k < count; ++k) e_prev[k] = e_prev[k] * derivative_from_output(act, h_prev[k]);
+  scale_by_derivative(act, h_prev, e_prev, batch * n_in);
 }
 
 void sgd_clipped(float* __restrict params, const float* __restrict grads, std::size_t count,
