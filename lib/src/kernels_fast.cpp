@@ -18,9 +18,17 @@ namespace nasdqn {
 namespace kernels {
 namespace {
 
-// Tiles of kTileRows rows x kTileVecs vectors of outputs: 8 accumulator
-// registers plus the loaded weight vectors fit every target's register file.
-constexpr std::size_t kTileRows = 4;
+// Tiles of kTileRows rows x kTileVecs vectors of outputs. Per step of k a
+// tile loads kTileVecs vectors of B and broadcasts kTileRows values of A
+// for kTileRows x kTileVecs multiply-adds, so more rows per loaded vector
+// means fewer loads per flop, up to what the register file holds. With the
+// 32 registers of AVX-512, 8 x 2 (16 accumulators) was the fastest of
+// {4, 6, 8, 10, 12, 14, 16} x {1, 2, 3, 4} on the development machine
+// (forward 128x128 batch 64: 4 x 2 reached 99 GFLOP/s, 8 x 2 165); with the
+// 16 registers of SSE2/AVX, 4 x 2 (8 accumulators) stays the choice: 6 x 2
+// and 8 x 1 were slower there. The tile never changes a result, only which
+// chains run side by side.
+constexpr std::size_t kTileRows = simd::kLanes >= 16 ? 8 : 4;
 constexpr std::size_t kTileVecs = 2;
 constexpr std::size_t kTileCols = kTileVecs * simd::kLanes;
 
@@ -69,41 +77,47 @@ struct Chains {
   }
 };
 
-void run_chains(const Chains& g) {
+// One tile: Rows x Vecs vectors of outputs starting at (r, col), their
+// accumulators in registers for the whole walk over k.
+template <std::size_t Rows, std::size_t Vecs>
+void run_tile(const Chains& g, std::size_t r, std::size_t col) {
   using simd::Vec;
+  Vec acc[Rows][Vecs];
+  for (std::size_t i = 0; i < Rows; ++i) {
+    for (std::size_t v = 0; v < Vecs; ++v) acc[i][v] = g.start_vec(r + i, col + v * simd::kLanes);
+  }
+  const float* a = g.a + r * g.a_row;
+  const float* bk = g.b + col;
+  for (std::size_t k = 0; k < g.depth; ++k) {
+    Vec bv[Vecs];
+    for (std::size_t v = 0; v < Vecs; ++v) bv[v] = simd::load(bk + v * simd::kLanes);
+    for (std::size_t i = 0; i < Rows; ++i) {
+      const float av = a[i * g.a_row + k * g.a_k];
+      for (std::size_t v = 0; v < Vecs; ++v) acc[i][v] = acc[i][v] + bv[v] * av;
+    }
+    bk += g.ldb;
+  }
+  for (std::size_t i = 0; i < Rows; ++i) {
+    for (std::size_t v = 0; v < Vecs; ++v) g.store_vec(r + i, col + v * simd::kLanes, acc[i][v]);
+  }
+}
+
+// Every row of one column block, kTileRows at a time, then the rows left
+// over (batch 1 for action selection) one at a time.
+template <std::size_t Vecs>
+void run_column_block(const Chains& g, std::size_t col) {
+  std::size_t r = 0;
+  for (; r + kTileRows <= g.rows; r += kTileRows) run_tile<kTileRows, Vecs>(g, r, col);
+  for (; r < g.rows; ++r) run_tile<1, Vecs>(g, r, col);
+}
+
+void run_chains(const Chains& g) {
   std::size_t col = 0;
   if (simd::kEnabled) {
-    for (; col + kTileCols <= g.cols; col += kTileCols) {
-      std::size_t r = 0;
-      for (; r + kTileRows <= g.rows; r += kTileRows) {
-        Vec acc[kTileRows][kTileVecs];
-        for (std::size_t i = 0; i < kTileRows; ++i) {
-          for (std::size_t v = 0; v < kTileVecs; ++v) acc[i][v] = g.start_vec(r + i, col + v * simd::kLanes);
-        }
-        for (std::size_t k = 0; k < g.depth; ++k) {
-          const float* bk = g.b + k * g.ldb + col;
-          Vec bv[kTileVecs];
-          for (std::size_t v = 0; v < kTileVecs; ++v) bv[v] = simd::load(bk + v * simd::kLanes);
-          for (std::size_t i = 0; i < kTileRows; ++i) {
-            const float av = g.a[(r + i) * g.a_row + k * g.a_k];
-            for (std::size_t v = 0; v < kTileVecs; ++v) acc[i][v] = acc[i][v] + bv[v] * av;
-          }
-        }
-        for (std::size_t i = 0; i < kTileRows; ++i) {
-          for (std::size_t v = 0; v < kTileVecs; ++v) g.store_vec(r + i, col + v * simd::kLanes, acc[i][v]);
-        }
-      }
-      for (; r < g.rows; ++r) {  // rows left over (batch 1 for action selection)
-        Vec acc[kTileVecs];
-        for (std::size_t v = 0; v < kTileVecs; ++v) acc[v] = g.start_vec(r, col + v * simd::kLanes);
-        for (std::size_t k = 0; k < g.depth; ++k) {
-          const float av = g.a[r * g.a_row + k * g.a_k];
-          const float* bk = g.b + k * g.ldb + col;
-          for (std::size_t v = 0; v < kTileVecs; ++v) acc[v] = acc[v] + simd::load(bk + v * simd::kLanes) * av;
-        }
-        for (std::size_t v = 0; v < kTileVecs; ++v) g.store_vec(r, col + v * simd::kLanes, acc[v]);
-      }
+    for (; col + kTileVecs * simd::kLanes <= g.cols; col += kTileVecs * simd::kLanes) {
+      run_column_block<kTileVecs>(g, col);
     }
+    for (; col + simd::kLanes <= g.cols; col += simd::kLanes) run_column_block<1>(g, col);
   }
   // Columns left over (odd widths; everything on targets without vectors):
   // one chain at a time, in the same order.
@@ -119,22 +133,33 @@ bool narrow(std::size_t cols, std::size_t rows) {
   return simd::kEnabled && cols < kTileCols && rows >= kTileCols;
 }
 
-// dst[c * rows + r] = src[r * cols + c]. Copied in 4x4 blocks: a column of
-// a 128-wide matrix written one float at a time strides 512 bytes, so
-// every store lands in the same few cache sets; blocks keep four
-// neighbouring floats per store and the shuffles in registers.
+// dst[c * rows + r] = src[r * cols + c], in 4x4 register blocks grouped
+// into 16x16 squares. Whole columns at a time stride 512 bytes for a
+// 128-wide matrix, so every access of a column lands in the same few
+// cache sets and stores alias later loads; a 16x16 square (1 KiB each
+// way) stays in L1 while it is turned. Measured on the development
+// machine for 128x128: 0.54 ns per float for whole rows of 4x4 blocks,
+// 0.09 ns in squares.
 void transpose(const float* __restrict src, std::size_t rows, std::size_t cols, float* __restrict dst) {
-  std::size_t r = 0;
-  if (simd::kHasShuffle4) {
-    for (; r + 4 <= rows; r += 4) {
-      std::size_t c = 0;
-      for (; c + 4 <= cols; c += 4) simd::transpose4x4(src + r * cols + c, cols, dst + c * rows + r, rows);
-      for (; c < cols; ++c) {
-        for (std::size_t i = 0; i < 4; ++i) dst[c * rows + r + i] = src[(r + i) * cols + c];
+  constexpr std::size_t kSquare = 16;
+  const std::size_t rows4 = simd::kHasShuffle4 ? rows / 4 * 4 : 0;
+  const std::size_t cols4 = simd::kHasShuffle4 ? cols / 4 * 4 : 0;
+  for (std::size_t r0 = 0; r0 < rows4; r0 += kSquare) {
+    const std::size_t r_end = r0 + kSquare < rows4 ? r0 + kSquare : rows4;
+    for (std::size_t c0 = 0; c0 < cols4; c0 += kSquare) {
+      const std::size_t c_end = c0 + kSquare < cols4 ? c0 + kSquare : cols4;
+      for (std::size_t c = c0; c < c_end; c += 4) {
+        for (std::size_t r = r0; r < r_end; r += 4) simd::transpose4x4(src + r * cols + c, cols, dst + c * rows + r, rows);
       }
     }
   }
-  for (; r < rows; ++r) {
+  // The edges the 4x4 blocks leave: the last cols % 4 columns of the
+  // blocked rows, then the last rows % 4 rows whole (everything when the
+  // target has no shuffles).
+  for (std::size_t r = 0; r < rows4; ++r) {
+    for (std::size_t c = cols4; c < cols; ++c) dst[c * rows + r] = src[r * cols + c];
+  }
+  for (std::size_t r = rows4; r < rows; ++r) {
     for (std::size_t c = 0; c < cols; ++c) dst[c * rows + r] = src[r * cols + c];
   }
 }
