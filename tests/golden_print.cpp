@@ -3,11 +3,14 @@
 //   golden_print         the scenario (lib/src/golden.cpp)
 //   golden_print --mcu   the microcontroller profile's golden run
 //                        (lib/src/mcu_profile.cpp), tests/golden/mcu_golden.txt
+//   golden_print --act-cost  the Q-value hashes of the act-cost workload
+//                        (platform/cortex-m/act_cost.h), tests/golden/m4_act_cost.txt
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
+#include "../platform/cortex-m/act_cost.h"
 #include "nasdqn/mcu_profile.h"
 #include "support/golden_text.h"
 
@@ -30,12 +33,43 @@ std::string mcu_text(const nasdqn_test::GoldenRun& run) {
          "# firmware (platform/cortex-m). Regenerate only with tools/regen-golden and explain why.\n" +
          text;
 }
+
+// tests/golden/m4_act_cost.txt: one line per shape, then the combined hash.
+bool print_act_cost() {
+  static float params[act_cost::kMaxParams];
+  static float scratch[act_cost::kMaxScratchFloats];
+  static float observations[3 * act_cost::kRing];
+  std::uint32_t hashes[act_cost::kShapeCount];
+  std::printf(
+      "# Q-value hashes of the act-cost workload (platform/cortex-m/act_cost.h: the 9 ReLU shapes of\n"
+      "# `nasdqn bench --act`, weights from mlp_init, seed 1), which the Cortex-M4F image\n"
+      "# fw_act_cost must print (m4_act_cost_firmware) and the host computes (the act_cost suite).\n"
+      "# Instruction counts are not stored: they depend on the compiler. Regenerate only with\n"
+      "# tools/regen-golden and explain why.\n");
+  for (int s = 0; s < act_cost::kShapeCount; ++s) {
+    const nasdqn::ArchConfig& arch = act_cost::kShapes[s];
+    nasdqn::Policy policy;
+    if (!act_cost::setup(arch, params, scratch, sizeof scratch, observations, &policy).ok()) return false;
+    bool agrees = false;
+    hashes[s] = act_cost::q_hash(policy, observations, &agrees);
+    if (!agrees) return false;
+    std::printf("act %ux%u weights %zu q %08x\n", static_cast<unsigned>(arch.layers),
+                static_cast<unsigned>(arch.units), nasdqn::param_count(arch), static_cast<unsigned>(hashes[s]));
+  }
+  std::printf("golden %08x\n", static_cast<unsigned>(act_cost::combined_hash(hashes)));
+  return true;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--act-cost") == 0) {
+    if (print_act_cost()) return 0;
+    std::fprintf(stderr, "act-cost workload failed to run\n");
+    return 1;
+  }
   const bool mcu = argc > 1 && std::strcmp(argv[1], "--mcu") == 0;
   if (argc > 1 && !mcu) {
-    std::fprintf(stderr, "usage: golden_print [--mcu]\n");
+    std::fprintf(stderr, "usage: golden_print [--mcu | --act-cost]\n");
     return 2;
   }
   static nasdqn_test::GoldenRun run;

@@ -13,6 +13,10 @@
 #   fw_controller       the controller example: a policy in flash
 #                       (example_policy.h, `nasdqn export --format header`)
 #                       run for 10 episodes of `nasdqn evaluate --seed 1`
+#   fw_act_cost         instructions per policy_act for the 9 ReLU shapes
+#                       of `nasdqn bench --act` (act_cost.h; weights in
+#                       PSRAM), counted under qemu -icount shift=0, with the
+#                       Q-values' hashes (tests/golden/m4_act_cost.txt)
 #   fw_reference        product-style: one agent training, UART output, no
 #                       printf, no heap; the image of the size report
 cmake_minimum_required(VERSION 3.21)
@@ -83,6 +87,12 @@ set(NASDQN_NO_HEAP_LINK -Wl,--wrap=malloc,--wrap=_malloc_r,--wrap=_sbrk)
 nasdqn_firmware(fw_mcu_golden PORT semihosting SOURCES fw_mcu_golden.cpp)
 nasdqn_firmware(fw_scenario_golden PORT semihosting SOURCES fw_scenario_golden.cpp)
 nasdqn_firmware(fw_controller PORT semihosting SOURCES fw_controller.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
+# The act-cost image measures this tree's build type. Its -O3 figures come
+# from a second tree configured with -DCMAKE_BUILD_TYPE=Release (tools/act-cost
+# does both): that compiles the library, which add_subdirectory builds once
+# per tree, at -O3 too, and it is the library's code that is measured. A
+# second -O3 target in this tree would only recompile fw_act_cost.cpp.
+nasdqn_firmware(fw_act_cost PORT semihosting SOURCES fw_act_cost.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
 nasdqn_firmware(fw_reference PORT uart SOURCES fw_reference.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
 # The same product link, built by a test (so the link itself is on record).
 nasdqn_firmware(fw_reference_linkcheck EXCLUDE_FROM_ALL PORT uart SOURCES fw_reference.cpp
@@ -103,8 +113,16 @@ add_test(NAME scenario_golden_firmware
 add_test(NAME m4_controller_firmware
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_firmware.sh ${NASDQN_QEMU_SYSTEM_ARM}
           $<TARGET_FILE:fw_controller> ${NASDQN_ROOT}/tests/golden/m4_controller.txt)
-set_tests_properties(mcu_golden_firmware scenario_golden_firmware m4_controller_firmware PROPERTIES
-  LABELS "cortex-m;golden" TIMEOUT 600)
+# The instructions of one policy_act per ReLU shape, counted under
+# -icount shift=0: the Q-values' hashes equal the host's
+# (tests/golden/m4_act_cost.txt, checked on the host by the act_cost suite)
+# and the counts are plausible. The counts are those of this tree's build
+# type; tools/act-cost measures a MinSizeRel and a Release tree.
+add_test(NAME m4_act_cost_firmware
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_act_cost.sh ${NASDQN_QEMU_SYSTEM_ARM}
+          $<TARGET_FILE:fw_act_cost> ${NASDQN_ROOT}/tests/golden/m4_act_cost.txt)
+set_tests_properties(mcu_golden_firmware scenario_golden_firmware m4_controller_firmware m4_act_cost_firmware
+  PROPERTIES LABELS "cortex-m;golden" TIMEOUT 600)
 
 # The archive built for the M4 references no allocator, exception runtime,
 # guard or atexit.
