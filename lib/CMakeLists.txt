@@ -5,6 +5,7 @@ add_library(nasdqn STATIC
   src/checkpoint.cpp
   src/controller.cpp
   src/dmath.cpp
+  src/dmath_lanes.cpp
   src/dqn.cpp
   src/golden.cpp
   src/hash.cpp

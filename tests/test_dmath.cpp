@@ -26,6 +26,8 @@
 
 #include "nasdqn/dmath.h"
 
+#include "dmath_lanes.h"  // lib/src: the lane-parallel tanh of the kernels
+
 #include <doctest/doctest.h>
 
 #include <cfloat>
@@ -35,6 +37,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <limits>
+#include <vector>
 
 namespace dm = nasdqn::dmath;
 
@@ -456,6 +459,48 @@ TEST_CASE("dmath: tanh special values, saturation and oddness") {
   });
   CHECK(odd);
   CHECK(bounded);
+}
+
+TEST_CASE("dmath: tanh_array (the kernels' lane-parallel tanh) equals dmath::tanh bit for bit") {
+  // Every 257th bit pattern over all 2^32 (both signs, subnormals, the
+  // branch points' neighbourhoods by density, +-Inf, NaNs with payloads),
+  // then the edges of each path, in arrays whose lengths leave every
+  // possible tail for the scalar remainder. An exhaustive scan of all 2^32
+  // inputs (offline, SSE2, AVX2, AVX-512 and clang builds) found no
+  // difference.
+  std::vector<float> xs;
+  for (std::uint64_t u = 0; u < (std::uint64_t{1} << 32); u += 257u) xs.push_back(float_of(static_cast<std::uint32_t>(u)));
+  for (const std::uint32_t edge : {0x39800000u, 0x3F0C9F54u, 0x41100000u, 0x7F800000u, 0x3F800000u, 0x41080000u}) {
+    for (std::uint32_t d = 0; d < 64u; ++d) {
+      xs.push_back(float_of(edge + d - 32u));
+      xs.push_back(float_of((edge + d - 32u) | 0x80000000u));
+    }
+  }
+  xs.push_back(float_of(0x7FC00001u));
+  xs.push_back(float_of(0xFFFFFFFFu));
+  std::size_t mismatches = 0;
+  std::uint32_t first = 0;
+  std::vector<float> got = xs;
+  dm::tanh_array(got.data(), got.size());
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    if (!same_bits(got[k], dm::tanh(xs[k]))) {
+      if (mismatches++ == 0) first = bits_of(xs[k]);
+    }
+  }
+  CAPTURE(first);
+  CHECK(mismatches == 0);
+  // Short arrays: every length up to 40 from every offset of a 2x32 block.
+  bool tails = true;
+  for (std::size_t len = 0; len <= 40; ++len) {
+    for (std::size_t off = 0; off < 24; ++off) {
+      std::vector<float> part(xs.begin() + static_cast<std::ptrdiff_t>(1000 + off * 7),
+                              xs.begin() + static_cast<std::ptrdiff_t>(1000 + off * 7 + len));
+      const std::vector<float> orig = part;
+      dm::tanh_array(part.data(), part.size());
+      for (std::size_t k = 0; k < len; ++k) tails = tails && same_bits(part[k], dm::tanh(orig[k]));
+    }
+  }
+  CHECK(tails);
 }
 
 TEST_CASE("dmath: sqrt special values") {

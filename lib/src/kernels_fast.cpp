@@ -10,6 +10,7 @@
 // which tests/test_kernels.cpp checks bit for bit against the reference.
 #include "kernels.h"
 
+#include "dmath_lanes.h"
 #include "float_env.h"
 #include "nasdqn/dmath.h"
 #include "simd.h"
@@ -198,7 +199,16 @@ void dense_forward(const float* __restrict w, const float* __restrict b, const f
   run_chains(Chains{x, n_in, 1, w, n_out, b, false, z, n_out, 1, batch, n_out, n_in});
 }
 
-void activate(Activation act, float* z, std::size_t count) { ref::activate(act, z, count); }
+// ReLU and leaky ReLU vectorise as written in the reference; tanh runs on
+// whole vectors through dmath_lanes (the scalar dmath::tanh is a call with
+// branches per value).
+void activate(Activation act, float* z, std::size_t count) {
+  if (act == Activation::kTanh) {
+    dmath::tanh_array(z, count);
+  } else {
+    ref::activate(act, z, count);
+  }
+}
 
 void dense_grad(const float* __restrict x, const float* __restrict d, float* __restrict gw,
                 float* __restrict gb, std::size_t batch, std::size_t n_in, std::size_t n_out) {
