@@ -103,11 +103,12 @@ std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunRes
   std::snprintf(buf, sizeof buf,
                 "{\"agent\": \"%s\", \"seed\": %llu, \"episodes_planned\": %u, \"episodes_done\": %u, "
                 "\"interval\": %u, \"finished\": %s, \"train_seconds\": %.6f, \"switch_seconds\": %.6f, "
-                "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu",
+                "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu, "
+                "\"private_rss_mib_at_episode_%u\": %.3f, \"private_rss_mib_at_end\": %.3f",
                 spec.agent.c_str(), static_cast<unsigned long long>(spec.seed), spec.config.total_episodes,
                 t.episodes_done, spec.config.interval_episodes, nasdqn::trainer_finished(t) ? "true" : "false",
                 r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),
-                static_cast<unsigned long long>(t.total_updates));
+                static_cast<unsigned long long>(t.total_updates), kRssEarlyEpisode, r.rss_mib_early, r.rss_mib_end);
   std::string json = buf;
   if (greedy != nullptr) {
     json += ", \"greedy_mean\": " + format_float(greedy->mean) +
@@ -187,16 +188,20 @@ bool load_checkpoint(const std::string& path, nasdqn::Trainer& t, std::string* e
   return true;
 }
 
-bool save_checkpoint(const std::string& path, const nasdqn::Trainer& t, std::string* error) {
-  std::string bytes(nasdqn::checkpoint_size(t), '\0');
+// Into `buffer`, sized once per run to the configuration's largest
+// checkpoint (checkpoint_capacity): a checkpoint grows with the replay
+// ring's fill, and a fresh allocation per save would leave the heap holding
+// the largest one from whenever the ring first filled (measured: +1.4 MiB
+// resident between episodes 200 and 300 of the default protocol).
+bool save_checkpoint(const std::string& path, const nasdqn::Trainer& t, std::vector<std::uint8_t>* buffer,
+                     std::string* error) {
   std::size_t written = 0;
-  const nasdqn::Status s =
-      nasdqn::checkpoint_save(t, reinterpret_cast<std::uint8_t*>(&bytes[0]), bytes.size(), &written);
+  const nasdqn::Status s = nasdqn::checkpoint_save(t, buffer->data(), buffer->size(), &written);
   if (!s.ok()) {
     *error = s.message;
     return false;
   }
-  return nasdqn_host::write_file_atomic(path, bytes, error);
+  return nasdqn_host::write_file_atomic(path, buffer->data(), written, error);
 }
 
 // Keeps the header and the first `rows` data rows of a CSV (rows written
@@ -276,6 +281,13 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   OwnedTrainer owned;
   if (!make_trainer(spec.config, &owned, &result.error)) return result;
   nasdqn::Trainer& trainer = *owned.trainer;
+  std::size_t checkpoint_bytes = 0;
+  const nasdqn::Status capacity = nasdqn::checkpoint_capacity(spec.config, &checkpoint_bytes);
+  if (!capacity.ok()) {
+    result.error = capacity.message;
+    return result;
+  }
+  std::vector<std::uint8_t> checkpoint_buffer(checkpoint_bytes);
   if (!nasdqn_host::make_dirs(spec.out_dir + "/runs", &error) ||
       !nasdqn_host::make_dirs(spec.out_dir + "/checkpoints", &error)) {
     result.error = error;
@@ -336,12 +348,16 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     if (trainer.episodes_done != before && trainer.episodes_done == sigint_test_episode()) std::raise(SIGINT);
     if (spec.checkpoint_every > 0 && trainer.episodes_done != before &&
         trainer.episodes_done % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
-      if (!save_checkpoint(ckpt, trainer, &error)) {
+      if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error)) {
         result.error = error;
         return result;
       }
     }
+    if (trainer.episodes_done != before && trainer.episodes_done == kRssEarlyEpisode) {
+      result.rss_mib_early = nasdqn_host::current_private_rss_mib();
+    }
   }
+  result.rss_mib_end = nasdqn_host::current_private_rss_mib();
   result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
   result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
   result.switches = trainer.switches;
@@ -352,7 +368,7 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   // here, a finished one keeps its final networks on disk.
   nasdqn::ReturnStats greedy;
   const bool finished = nasdqn::trainer_finished(trainer);
-  if (!save_checkpoint(ckpt, trainer, &error) ||
+  if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
       (finished && !save_final_policy(spec, stem, trainer, &greedy, &error)) ||
       !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
                                       run_json(spec, trainer, result, finished ? &greedy : nullptr), &error)) {

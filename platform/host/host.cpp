@@ -67,6 +67,11 @@ bool read_file(const std::string& path, std::string* out) {
 }
 
 bool write_file_atomic(const std::string& path, const std::string& data, std::string* error) {
+  return write_file_atomic(path, data.data(), data.size(), error);
+}
+
+bool write_file_atomic(const std::string& path, const void* bytes, std::size_t size, std::string* error) {
+  const char* data = static_cast<const char*>(bytes);
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) {
@@ -74,8 +79,8 @@ bool write_file_atomic(const std::string& path, const std::string& data, std::st
     return false;
   }
   std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
     if (n < 0) {
       if (errno == EINTR) continue;
       *error = "write failed on " + tmp + ": " + std::strerror(errno);
@@ -127,11 +132,37 @@ double peak_rss_mib() {
   return static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux reports KiB
 }
 
+namespace {
+// Fields 2 and 3 of /proc/self/statm in pages: resident, and the part of it
+// backed by files (the executable's and libraries' code, mapped files).
+// Read with open/read into a stack buffer, not an ifstream: a stream
+// allocates, and a measurement of resident memory should not change it.
+bool statm_pages(unsigned long* resident, unsigned long* file_backed) {
+  const int fd = ::open("/proc/self/statm", O_RDONLY);
+  if (fd < 0) return false;
+  char text[128];
+  const ssize_t n = ::read(fd, text, sizeof text - 1);
+  ::close(fd);
+  if (n <= 0) return false;
+  text[n] = '\0';
+  unsigned long total = 0;
+  return std::sscanf(text, "%lu %lu %lu", &total, resident, file_backed) == 3;
+}
+
+double pages_to_mib(unsigned long pages) {
+  return static_cast<double>(pages) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+}  // namespace
+
 double current_rss_mib() {
-  std::ifstream in("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  if (!(in >> pages_total >> pages_resident)) return 0.0;
-  return static_cast<double>(pages_resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+  unsigned long resident = 0, file_backed = 0;
+  return statm_pages(&resident, &file_backed) ? pages_to_mib(resident) : 0.0;
+}
+
+double current_private_rss_mib() {
+  unsigned long resident = 0, file_backed = 0;
+  if (!statm_pages(&resident, &file_backed) || file_backed > resident) return 0.0;
+  return pages_to_mib(resident - file_backed);
 }
 
 unsigned hardware_threads() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <string>
 
 namespace nasdqn_host {
@@ -21,6 +22,7 @@ bool read_file(const std::string& path, std::string* out);
 // Writes `path` atomically: a temp file beside it, fsync, rename, fsync of
 // the directory. A crash at any point leaves either the old or the new file.
 bool write_file_atomic(const std::string& path, const std::string& data, std::string* error);
+bool write_file_atomic(const std::string& path, const void* data, std::size_t size, std::string* error);
 
 // SIGINT/SIGTERM set a flag instead of killing the process.
 void install_stop_handlers();
@@ -33,6 +35,10 @@ bool stderr_is_terminal();
 double peak_rss_mib();
 // Current resident set size, MiB (from /proc/self/statm; 0 if unavailable).
 double current_rss_mib();
+// The part of it not backed by files (heap, stack, the trainer's storage):
+// the memory a run owns. Code pages of the binary and its libraries, which
+// become resident the first time a path runs, are left out.
+double current_private_rss_mib();
 
 unsigned hardware_threads();
 

@@ -14,6 +14,10 @@ foreach(src ${NASDQN_APP_SUITES})
   add_test(NAME app_${name} COMMAND app_${name})
   set_tests_properties(app_${name} PROPERTIES LABELS "unit;app")
 endforeach()
+# 2000 episodes: seconds at -O3, minutes under -O0 or sanitizers.
+if(TARGET app_test_memory)
+  set_tests_properties(app_test_memory PROPERTIES LABELS "app;slow")
+endif()
 
 # test_export compiles the C++ header `nasdqn export --format header`
 # generates, at test time, with this build's compiler and flags, links it
