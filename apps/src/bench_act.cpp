@@ -56,24 +56,27 @@ ActRow time_shape(const nasdqn::ArchConfig& arch, double seconds) {
 
 }  // namespace
 
-int bench_act(double seconds, bool json) {
+int bench_act(double seconds, bool json, nasdqn::Activation act, const std::string& only) {
   std::vector<ActRow> rows;
   for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
     for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
-      rows.push_back(time_shape(nasdqn::ArchConfig{layers, units, nasdqn::Activation::kRelu}, seconds));
+      if (!only.empty() && only != std::to_string(layers) + "x" + std::to_string(units)) continue;
+      rows.push_back(time_shape(nasdqn::ArchConfig{layers, units, act}, seconds));
     }
   }
   if (json) {
     std::printf("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const ActRow& r = rows[k];
-      std::printf("  {\"layers\": %u, \"units\": %u, \"weights\": %zu, \"ns_per_act\": %.1f, \"acts_per_s\": %.0f}%s\n",
-                  r.arch.layers, r.arch.units, r.weights, r.ns_per_act, 1e9 / r.ns_per_act,
+      std::printf("  {\"layers\": %u, \"units\": %u, \"activation\": \"%s\", \"weights\": %zu, \"ns_per_act\": %.1f, "
+                  "\"acts_per_s\": %.0f}%s\n",
+                  r.arch.layers, r.arch.units, nasdqn::activation_name(r.arch.activation), r.weights, r.ns_per_act, 1e9 / r.ns_per_act,
                   k + 1 < rows.size() ? "," : "");
     }
     std::printf("]\n");
   } else {
-    std::printf("| shape | weights | ns per act | acts/s |\n|---|---:|---:|---:|\n");
+    std::printf("Activation: %s\n\n| shape | weights | ns per act | acts/s |\n|---|---:|---:|---:|\n",
+                nasdqn::activation_name(act));
     for (const ActRow& r : rows) {
       std::printf("| %ux%u | %zu | %.0f | %.0f |\n", r.arch.layers, r.arch.units, r.weights, r.ns_per_act,
                   1e9 / r.ns_per_act);

@@ -60,6 +60,17 @@ std::string shape_name(unsigned layers, unsigned units) {
   return std::to_string(layers) + "x" + std::to_string(units);
 }
 
+bool parse_activation_name(const std::string& name, nasdqn::Activation* out) {
+  for (const nasdqn::Activation a :
+       {nasdqn::Activation::kRelu, nasdqn::Activation::kTanh, nasdqn::Activation::kLeakyRelu}) {
+    if (name == nasdqn::activation_name(a)) {
+      *out = a;
+      return true;
+    }
+  }
+  return false;
+}
+
 bool shape_in_bench(const std::string& name) {
   for (const unsigned layers : {2u, 3u, 4u}) {
     for (const unsigned units : {32u, 64u, 128u}) {
@@ -77,19 +88,21 @@ int cmd_bench(int argc, char** argv, int first) {
   bool json = false;
   bool act = false;
   std::string only;  // "LxU": one shape instead of all nine
+  nasdqn::Activation activation = nasdqn::Activation::kRelu;
   while (!args.done()) {
     std::string v;
     bool missing = false;
     if (args.peek() == "--help" || args.peek() == "-h") {
       std::fputs(
-          "usage: nasdqn bench [--seconds S] [--shape LxU] [--json] [--act]\n"
+          "usage: nasdqn bench [--seconds S] [--shape LxU] [--activation A] [--json] [--act]\n"
           "\n"
-          "Single-thread training throughput for each of the 9 ReLU network shapes\n"
+          "Single-thread training throughput for each of the 9 network shapes\n"
           "(L in {2,3,4} x U in {32,64,128}), batch 64, one update per environment step:\n"
           "steps/s, weight GFLOP/s (10 x batch x weights per step), its share of the core's\n"
           "measured peak (separate multiplies and adds at the build's vector width), peak RSS.\n"
           "  --seconds S   timed seconds per shape (default 2)\n"
           "  --shape LxU   only this shape (e.g. 4x128), for profiling one network\n"
+          "  --activation A  relu (default), tanh or leaky_relu\n"
           "  --json        a JSON list instead of the markdown table\n"
           "  --act         instead: nanoseconds per nasdqn::policy_act call (one greedy\n"
           "                action, batch-1 forward pass) for the same 9 shapes\n",
@@ -107,6 +120,10 @@ int cmd_bench(int argc, char** argv, int first) {
       if (missing || !shape_in_bench(only)) {
         return usage_error("bench", "--shape takes LxU with L in {2,3,4} and U in {32,64,128}, got '" + v + "'");
       }
+    } else if (args.option("--activation", &v, &missing)) {
+      if (missing || !parse_activation_name(v, &activation)) {
+        return usage_error("bench", "--activation takes relu, tanh or leaky_relu, got '" + v + "'");
+      }
     } else if (args.flag("--json")) {
       json = true;
     } else if (args.flag("--act")) {
@@ -115,28 +132,30 @@ int cmd_bench(int argc, char** argv, int first) {
       return usage_error("bench", "unknown option '" + args.peek() + "'");
     }
   }
-  if (act) return bench_act(seconds, json);
+  if (act) return bench_act(seconds, json, activation, only);
   const PeakResult peak = measure_peak_flops(seconds < 1.0 ? 1.0 : seconds);
   std::vector<BenchRow> rows;
   for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
     for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
       if (!only.empty() && only != shape_name(layers, units)) continue;
-      rows.push_back(bench_shape(nasdqn::ArchConfig{layers, units, nasdqn::Activation::kRelu}, seconds));
+      rows.push_back(bench_shape(nasdqn::ArchConfig{layers, units, activation}, seconds));
     }
   }
   if (json) {
     std::printf("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const BenchRow& r = rows[k];
-      std::printf("  {\"layers\": %u, \"units\": %u, \"weights\": %zu, \"steps_per_s\": %.1f, \"gflop_per_s\": %.3f, "
+      std::printf("  {\"layers\": %u, \"units\": %u, \"activation\": \"%s\", \"weights\": %zu, \"steps_per_s\": %.1f, \"gflop_per_s\": %.3f, "
                   "\"peak_gflop_per_s\": %.3f, \"peak_pct\": %.1f, \"peak_rss_mb\": %.1f}%s\n",
-                  r.arch.layers, r.arch.units, r.weights, r.steps_per_s, r.gflop_per_s, peak.gflop_per_s,
+                  r.arch.layers, r.arch.units, nasdqn::activation_name(r.arch.activation), r.weights, r.steps_per_s,
+                  r.gflop_per_s, peak.gflop_per_s,
                   100.0 * r.gflop_per_s / peak.gflop_per_s, r.peak_rss_mb, k + 1 < rows.size() ? "," : "");
     }
     std::printf("]\n");
   } else {
-    std::printf("Measured peak: %.1f GFLOP/s (separate mul + add, %zu floats per vector, one thread)\n\n",
-                peak.gflop_per_s, peak.lanes);
+    std::printf("Measured peak: %.1f GFLOP/s (separate mul + add, %zu floats per vector, one thread)\n"
+                "Activation: %s\n\n",
+                peak.gflop_per_s, peak.lanes, nasdqn::activation_name(activation));
     std::printf("| shape | weights | steps/s | weight GFLOP/s | %% of peak | peak RSS MiB |\n"
                 "|---|---:|---:|---:|---:|---:|\n");
     for (const BenchRow& r : rows) {
