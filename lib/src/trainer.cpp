@@ -24,9 +24,23 @@ ControllerKind controller_kind(AgentKind agent) {
   return ControllerKind::kFixed;
 }
 
+// The pointers into the storage block, apart from the Trainer: measuring a
+// footprint needs only these (a few hundred bytes of stack), not a whole
+// scratch Trainer (2.9 KiB on the Cortex-M4F, once its deepest stack path).
+struct Carved {
+  float* slot_params[2][2] = {};
+  DqnWorkspace work;
+  Transition* replay_slots = nullptr;
+  float* probe_x = nullptr;
+  float* probe_q_old = nullptr;
+  float* probe_q_new = nullptr;
+  float* probe_scratch_a = nullptr;
+  float* probe_scratch_b = nullptr;
+};
+
 // Carves the block (or measures it when arena.base is null). `t` receives the
 // pointers; in the measuring pass they are all null and never used.
-void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Trainer& t,
+void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Carved& t,
            TrainerFootprint& fp) {
   const std::size_t max_params = max_param_count(space);
   const std::size_t layers = max_layers(space);
@@ -63,8 +77,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Tra
   fp.activations = arena.used - mark;
 
   mark = arena.used;
-  Transition* slots = arena_take<Transition>(arena, cfg.dqn.replay_capacity);
-  t.replay.slots = slots;
+  t.replay_slots = arena_take<Transition>(arena, cfg.dqn.replay_capacity);
   fp.replay = arena.used - mark;
 
   mark = arena.used;
@@ -169,9 +182,9 @@ Status trainer_config_validate(const TrainerConfig& c) {
 Status trainer_footprint(const TrainerConfig& config, TrainerFootprint* out) {
   NASDQN_RETURN_IF_ERROR(trainer_config_validate(config));
   Arena measure;
-  Trainer scratch;  // receives null pointers only
+  Carved unused;  // receives null pointers only
   TrainerFootprint fp;
-  carve(config, effective_space(config), measure, scratch, fp);
+  carve(config, effective_space(config), measure, unused, fp);
   *out = fp;
   return ok_status();
 }
@@ -209,9 +222,18 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   Arena arena;
   arena.base = static_cast<std::uint8_t*>(storage);
   arena.capacity = storage_bytes;
-  carve(config, t->space, arena, *t, t->footprint);
-  Transition* slots = t->replay.slots;
-  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, slots, config.dqn.replay_capacity));
+  Carved c;
+  carve(config, t->space, arena, c, t->footprint);
+  for (int slot = 0; slot < 2; ++slot) {
+    for (int role = 0; role < 2; ++role) t->slot_params[slot][role] = c.slot_params[slot][role];
+  }
+  t->work = c.work;
+  t->probe_x = c.probe_x;
+  t->probe_q_old = c.probe_q_old;
+  t->probe_q_new = c.probe_q_new;
+  t->probe_scratch_a = c.probe_scratch_a;
+  t->probe_scratch_b = c.probe_scratch_b;
+  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, c.replay_slots, config.dqn.replay_capacity));
 
   t->env_rng = rng_for_stream(config.seed, RngStream::kEnvironment);
   t->explore_rng = rng_for_stream(config.seed, RngStream::kExploration);
