@@ -489,7 +489,8 @@ TEST_CASE("dmath: tanh_array (the kernels' lane-parallel tanh) equals dmath::tan
   }
   CAPTURE(first);
   CHECK(mismatches == 0);
-  // Short arrays: every length up to 40 from every offset of a 2x32 block.
+  // Short arrays: every length up to 40, from 24 starting points, so every
+  // remainder of every vector width meets the scalar tail.
   bool tails = true;
   for (std::size_t len = 0; len <= 40; ++len) {
     for (std::size_t off = 0; off < 24; ++off) {

@@ -100,12 +100,12 @@ int cmd_bench(int argc, char** argv, int first) {
           "(L in {2,3,4} x U in {32,64,128}), batch 64, one update per environment step:\n"
           "steps/s, weight GFLOP/s (10 x batch x weights per step), its share of the core's\n"
           "measured peak (separate multiplies and adds at the build's vector width), peak RSS.\n"
-          "  --seconds S   timed seconds per shape (default 2)\n"
-          "  --shape LxU   only this shape (e.g. 4x128), for profiling one network\n"
-          "  --activation A  relu (default), tanh or leaky_relu\n"
-          "  --json        a JSON list instead of the markdown table\n"
-          "  --act         instead: nanoseconds per nasdqn::policy_act call (one greedy\n"
-          "                action, batch-1 forward pass) for the same 9 shapes\n",
+          "  --seconds S      timed seconds per shape (default 2)\n"
+          "  --shape LxU      only this shape (e.g. 4x128), for profiling one network\n"
+          "  --activation A   relu (default), tanh or leaky_relu\n"
+          "  --json           a JSON list instead of the markdown table\n"
+          "  --act            instead: nanoseconds per nasdqn::policy_act call (one greedy\n"
+          "                   action, batch-1 forward pass) for the same shapes\n",
           stdout);
       return kExitOk;
     }

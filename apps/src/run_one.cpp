@@ -104,7 +104,7 @@ std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunRes
                 "{\"agent\": \"%s\", \"seed\": %llu, \"episodes_planned\": %u, \"episodes_done\": %u, "
                 "\"interval\": %u, \"finished\": %s, \"train_seconds\": %.6f, \"switch_seconds\": %.6f, "
                 "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu, "
-                "\"private_rss_mib_at_episode_%u\": %.3f, \"private_rss_mib_at_end\": %.3f",
+                "\"private_rss_early_episode\": %u, \"private_rss_mib_early\": %.3f, \"private_rss_mib_end\": %.3f",
                 spec.agent.c_str(), static_cast<unsigned long long>(spec.seed), spec.config.total_episodes,
                 t.episodes_done, spec.config.interval_episodes, nasdqn::trainer_finished(t) ? "true" : "false",
                 r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),

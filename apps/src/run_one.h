@@ -44,8 +44,9 @@ struct RunResult {
   double switch_seconds = 0;
   std::uint32_t switches = 0;
   std::uint32_t episodes_done = 0;
-  // The process's private resident memory (MiB, not file-backed: heap,
-  // stack, storage) when episode kRssEarlyEpisode ended (-1 if this
+  // The process's private resident memory (MiB, anonymous: heap, stack,
+  // storage; nasdqn_host::current_private_rss_mib) when episode
+  // kRssEarlyEpisode ended (-1 if this
   // invocation did not run it, e.g. resumed past it) and when the training
   // loop ended. Process-wide: with --jobs > 1 other runs' memory is in
   // both; a single `train` measures one run.
@@ -53,8 +54,8 @@ struct RunResult {
   double rss_mib_end = -1;
 };
 
-// Where run.json's first resident-set sample is taken (the issue's
-// "no growth between 200 and 2000 episodes").
+// Where run.json's first private-memory sample is taken (issue #7: "no
+// growth between 200 and 2000 episodes"); run.json names it.
 constexpr std::uint32_t kRssEarlyEpisode = 200;
 
 // Runs `spec` to the end (or until a stop is requested), writing the

@@ -67,14 +67,18 @@ Vec tanh_lanes(Vec x) {
   const UVec saturates = reinterpret_cast<UVec>(ax_bits > 0x41100000u);  // |x| > 9, +-Inf
   const UVec passes = reinterpret_cast<UVec>(ax_bits < 0x39800000u);     // |x| < 2^-12
   const UVec series = reinterpret_cast<UVec>(ax_bits < dmath::core::kTanhSeriesBelowBits);
-  const Vec ax = from_bits(ax_bits);
   // The quotient path on lanes that take it; 1.0 (a valid input) on the
   // others, whose result is thrown away, so no lane converts a NaN or an
   // out-of-range value to an integer.
   const UVec other = is_nan | saturates | passes | series;
   const Vec ax_quotient = from_bits(select(other, bits(Vec{} + 1.0f), ax_bits));
   const Vec t_quotient = dmath::core::tanh_from_expm1(expm1_on_tanh_range(2.0f * ax_quotient));
-  const Vec t_series = dmath::core::tanh_series(ax);
+  // The series likewise on its own lanes only (0.25 elsewhere): the tiny,
+  // huge, infinite and NaN lanes would otherwise feed subnormal or
+  // overflowing products through it, slow on x86 and raising flags the
+  // scalar function never raises; their results are replaced below anyway.
+  const Vec ax_series = from_bits(select(series & ~passes, ax_bits, bits(Vec{} + 0.25f)));
+  const Vec t_series = dmath::core::tanh_series(ax_series);
   UVec out = select(series, bits(t_series), bits(t_quotient)) | sign;
   out = select(passes, ix, out);
   out = select(saturates, sign | 0x3F800000u, out);

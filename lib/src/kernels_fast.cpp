@@ -181,6 +181,9 @@ void scale_by_derivative(Activation act, const float* __restrict h, float* __res
       for (std::size_t k = 0; k < count; ++k) e[k] = e[k] * (1.0f - h[k] * h[k]);
       return;
   }
+  // An out-of-range value (validation keeps it out): whatever the shared
+  // definition says, as the reference does.
+  for (std::size_t k = 0; k < count; ++k) e[k] = e[k] * derivative_from_output(act, h[k]);
 }
 
 

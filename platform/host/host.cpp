@@ -160,9 +160,25 @@ double current_rss_mib() {
 }
 
 double current_private_rss_mib() {
-  unsigned long resident = 0, file_backed = 0;
-  if (!statm_pages(&resident, &file_backed) || file_backed > resident) return 0.0;
-  return pages_to_mib(resident - file_backed);
+  // "Anonymous:" of /proc/self/smaps_rollup (kB): counted by walking the
+  // page tables, so exact. statm's counters are not (per-thread caches,
+  // approximate per-CPU sums on newer kernels), which is fine for a figure
+  // but not for a test that asserts no page of growth.
+  const int fd = ::open("/proc/self/smaps_rollup", O_RDONLY);
+  if (fd < 0) return 0.0;
+  char text[4096];
+  std::size_t used = 0;
+  while (used < sizeof text - 1) {
+    const ssize_t n = ::read(fd, text + used, sizeof text - 1 - used);
+    if (n <= 0) break;
+    used += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text[used] = '\0';
+  const char* line = std::strstr(text, "\nAnonymous:");
+  unsigned long kib = 0;
+  if (line == nullptr || std::sscanf(line + 1, "Anonymous: %lu kB", &kib) != 1) return 0.0;
+  return static_cast<double>(kib) / 1024.0;
 }
 
 unsigned hardware_threads() {

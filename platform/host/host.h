@@ -35,9 +35,10 @@ bool stderr_is_terminal();
 double peak_rss_mib();
 // Current resident set size, MiB (from /proc/self/statm; 0 if unavailable).
 double current_rss_mib();
-// The part of it not backed by files (heap, stack, the trainer's storage):
-// the memory a run owns. Code pages of the binary and its libraries, which
-// become resident the first time a path runs, are left out.
+// Its anonymous part, MiB, exactly (from /proc/self/smaps_rollup; 0 if
+// unavailable): heap, stack, the trainer's storage, the memory a run owns.
+// Code pages of the binary and its libraries, which become resident the
+// first time a path runs, are left out.
 double current_private_rss_mib();
 
 unsigned hardware_threads();
