@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "support/hex_text.h"
 #include "../platform/cortex-m/act_cost.h"
 
 using namespace nasdqn;
@@ -44,15 +45,7 @@ Stored stored() {
   return s;
 }
 
-std::string hex8(std::uint32_t v) {
-  char buf[9];
-  for (int k = 7; k >= 0; --k) {
-    buf[k] = "0123456789abcdef"[v & 0xFu];
-    v >>= 4;
-  }
-  buf[8] = '\0';
-  return buf;
-}
+using nasdqn_test::hex8;
 
 std::string shape_name(const ArchConfig& arch) {
   return std::to_string(arch.layers) + "x" + std::to_string(arch.units);

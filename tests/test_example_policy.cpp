@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "support/hex_text.h"
 #include "../platform/cortex-m/example_policy.h"
 #include "nasdqn/checkpoint.h"
 #include "nasdqn/policy.h"
@@ -43,15 +44,7 @@ std::string stored_golden() {
   return hex;
 }
 
-std::string hex8(std::uint32_t v) {
-  char buf[9];
-  for (int k = 7; k >= 0; --k) {
-    buf[k] = "0123456789abcdef"[v & 0xFu];
-    v >>= 4;
-  }
-  buf[8] = '\0';
-  return buf;
-}
+using nasdqn_test::hex8;
 
 }  // namespace
 
