@@ -24,13 +24,14 @@ ControllerKind controller_kind(AgentKind agent) {
   return ControllerKind::kFixed;
 }
 
-// The pointers into the storage block, apart from the Trainer: measuring a
-// footprint needs only these (a few hundred bytes of stack), not a whole
-// scratch Trainer (2.9 KiB on the Cortex-M4F, once its deepest stack path).
-struct Carved {
+// The Trainer members that point into the storage block, under the same
+// names: measuring a footprint carves into this (a few hundred bytes of
+// stack), not into a whole scratch Trainer (2.9 KiB on the Cortex-M4F, once
+// its deepest stack path).
+struct CarvedPointers {
   float* slot_params[2][2] = {};
   DqnWorkspace work;
-  Transition* replay_slots = nullptr;
+  ReplayBuffer replay;
   float* probe_x = nullptr;
   float* probe_q_old = nullptr;
   float* probe_q_new = nullptr;
@@ -38,9 +39,11 @@ struct Carved {
   float* probe_scratch_b = nullptr;
 };
 
-// Carves the block (or measures it when arena.base is null). `t` receives the
-// pointers; in the measuring pass they are all null and never used.
-void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Carved& t,
+// Carves the block (or measures it when arena.base is null) into `t`, a
+// Trainer or CarvedPointers; in the measuring pass every pointer is null and
+// never used.
+template <typename Pointers>
+void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Pointers& t,
            TrainerFootprint& fp) {
   const std::size_t max_params = max_param_count(space);
   const std::size_t layers = max_layers(space);
@@ -77,7 +80,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Car
   fp.activations = arena.used - mark;
 
   mark = arena.used;
-  t.replay_slots = arena_take<Transition>(arena, cfg.dqn.replay_capacity);
+  t.replay.slots = arena_take<Transition>(arena, cfg.dqn.replay_capacity);
   fp.replay = arena.used - mark;
 
   mark = arena.used;
@@ -182,7 +185,7 @@ Status trainer_config_validate(const TrainerConfig& c) {
 Status trainer_footprint(const TrainerConfig& config, TrainerFootprint* out) {
   NASDQN_RETURN_IF_ERROR(trainer_config_validate(config));
   Arena measure;
-  Carved unused;  // receives null pointers only
+  CarvedPointers unused;  // receives null pointers only
   TrainerFootprint fp;
   carve(config, effective_space(config), measure, unused, fp);
   *out = fp;
@@ -222,18 +225,9 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   Arena arena;
   arena.base = static_cast<std::uint8_t*>(storage);
   arena.capacity = storage_bytes;
-  Carved c;
-  carve(config, t->space, arena, c, t->footprint);
-  for (int slot = 0; slot < 2; ++slot) {
-    for (int role = 0; role < 2; ++role) t->slot_params[slot][role] = c.slot_params[slot][role];
-  }
-  t->work = c.work;
-  t->probe_x = c.probe_x;
-  t->probe_q_old = c.probe_q_old;
-  t->probe_q_new = c.probe_q_new;
-  t->probe_scratch_a = c.probe_scratch_a;
-  t->probe_scratch_b = c.probe_scratch_b;
-  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, c.replay_slots, config.dqn.replay_capacity));
+  carve(config, t->space, arena, *t, t->footprint);
+  Transition* slots = t->replay.slots;
+  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, slots, config.dqn.replay_capacity));
 
   t->env_rng = rng_for_stream(config.seed, RngStream::kEnvironment);
   t->explore_rng = rng_for_stream(config.seed, RngStream::kExploration);
