@@ -56,14 +56,9 @@ ActRow time_shape(const nasdqn::ArchConfig& arch, double seconds) {
 
 }  // namespace
 
-int bench_act(double seconds, bool json, nasdqn::Activation act, const std::string& only) {
+int bench_act(double seconds, bool json, const std::vector<nasdqn::ArchConfig>& shapes) {
   std::vector<ActRow> rows;
-  for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
-    for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
-      if (!only.empty() && only != std::to_string(layers) + "x" + std::to_string(units)) continue;
-      rows.push_back(time_shape(nasdqn::ArchConfig{layers, units, act}, seconds));
-    }
-  }
+  for (const nasdqn::ArchConfig& arch : shapes) rows.push_back(time_shape(arch, seconds));
   if (json) {
     std::printf("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -76,7 +71,7 @@ int bench_act(double seconds, bool json, nasdqn::Activation act, const std::stri
     std::printf("]\n");
   } else {
     std::printf("Activation: %s\n\n| shape | weights | ns per act | acts/s |\n|---|---:|---:|---:|\n",
-                nasdqn::activation_name(act));
+                nasdqn::activation_name(shapes.empty() ? nasdqn::Activation::kRelu : shapes[0].activation));
     for (const ActRow& r : rows) {
       std::printf("| %ux%u | %zu | %.0f | %.0f |\n", r.arch.layers, r.arch.units, r.weights, r.ns_per_act,
                   1e9 / r.ns_per_act);

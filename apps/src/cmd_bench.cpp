@@ -6,10 +6,12 @@
 #include <vector>
 
 #include "bench_act.h"
+#include "bench_shapes.h"
 #include "cli_common.h"
 #include "commands.h"
 #include "host/host.h"
 #include "owned_trainer.h"
+#include "param_table.h"
 #include "peak_flops.h"
 #include "text_parse.h"
 
@@ -56,30 +58,6 @@ BenchRow bench_shape(const nasdqn::ArchConfig& arch, double seconds) {
   return row;
 }
 
-std::string shape_name(unsigned layers, unsigned units) {
-  return std::to_string(layers) + "x" + std::to_string(units);
-}
-
-bool parse_activation_name(const std::string& name, nasdqn::Activation* out) {
-  for (const nasdqn::Activation a :
-       {nasdqn::Activation::kRelu, nasdqn::Activation::kTanh, nasdqn::Activation::kLeakyRelu}) {
-    if (name == nasdqn::activation_name(a)) {
-      *out = a;
-      return true;
-    }
-  }
-  return false;
-}
-
-bool shape_in_bench(const std::string& name) {
-  for (const unsigned layers : {2u, 3u, 4u}) {
-    for (const unsigned units : {32u, 64u, 128u}) {
-      if (name == shape_name(layers, units)) return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 int cmd_bench(int argc, char** argv, int first) {
@@ -89,6 +67,7 @@ int cmd_bench(int argc, char** argv, int first) {
   bool act = false;
   std::string only;  // "LxU": one shape instead of all nine
   nasdqn::Activation activation = nasdqn::Activation::kRelu;
+
   while (!args.done()) {
     std::string v;
     bool missing = false;
@@ -117,11 +96,11 @@ int cmd_bench(int argc, char** argv, int first) {
       seconds = static_cast<double>(s);
     } else if (args.option("--shape", &v, &missing)) {
       only = v;
-      if (missing || !shape_in_bench(only)) {
+      if (missing || bench_shapes(activation, only).empty()) {
         return usage_error("bench", "--shape takes LxU with L in {2,3,4} and U in {32,64,128}, got '" + v + "'");
       }
     } else if (args.option("--activation", &v, &missing)) {
-      if (missing || !parse_activation_name(v, &activation)) {
+      if (missing || !parse_activation(v, &activation)) {
         return usage_error("bench", "--activation takes relu, tanh or leaky_relu, got '" + v + "'");
       }
     } else if (args.flag("--json")) {
@@ -132,15 +111,11 @@ int cmd_bench(int argc, char** argv, int first) {
       return usage_error("bench", "unknown option '" + args.peek() + "'");
     }
   }
-  if (act) return bench_act(seconds, json, activation, only);
+  const std::vector<nasdqn::ArchConfig> shapes = bench_shapes(activation, only);
+  if (act) return bench_act(seconds, json, shapes);
   const PeakResult peak = measure_peak_flops(seconds < 1.0 ? 1.0 : seconds);
   std::vector<BenchRow> rows;
-  for (const std::uint16_t layers : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
-    for (const std::uint16_t units : {std::uint16_t{32}, std::uint16_t{64}, std::uint16_t{128}}) {
-      if (!only.empty() && only != shape_name(layers, units)) continue;
-      rows.push_back(bench_shape(nasdqn::ArchConfig{layers, units, activation}, seconds));
-    }
-  }
+  for (const nasdqn::ArchConfig& arch : shapes) rows.push_back(bench_shape(arch, seconds));
   if (json) {
     std::printf("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {

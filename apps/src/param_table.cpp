@@ -94,12 +94,6 @@ const char* rule_name(nasdqn::ScoreRule r) {
   return "latest";
 }
 
-bool parse_activation(const std::string& s, Activation* out) {
-  if (s == "relu") { *out = Activation::kRelu; return true; }
-  if (s == "tanh") { *out = Activation::kTanh; return true; }
-  if (s == "leaky_relu" || s == "lrelu") { *out = Activation::kLeakyRelu; return true; }
-  return false;
-}
 
 // The factor lists of a cartesian space, in first-appearance order.
 struct Factors {
@@ -259,6 +253,13 @@ std::string params_json_members(const TrainerConfig& config, const std::string& 
     out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);
   }
   return out;
+}
+
+bool parse_activation(const std::string& s, Activation* out) {
+  if (s == "relu") { *out = Activation::kRelu; return true; }
+  if (s == "tanh") { *out = Activation::kTanh; return true; }
+  if (s == "leaky_relu" || s == "lrelu") { *out = Activation::kLeakyRelu; return true; }
+  return false;
 }
 
 }  // namespace nasdqn_app

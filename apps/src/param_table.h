@@ -29,6 +29,10 @@ bool apply_set_arg(nasdqn::TrainerConfig& config, const std::string& arg, std::s
 // The current value of a parameter as text (exact float round trip).
 std::string get_param(const nasdqn::TrainerConfig& config, const std::string& name);
 
+// An activation by its name in --set and config.json: relu, tanh,
+// leaky_relu (or lrelu).
+bool parse_activation(const std::string& s, nasdqn::Activation* out);
+
 // All parameters as "name": value JSON members (no braces), one per line.
 std::string params_json_members(const nasdqn::TrainerConfig& config, const std::string& indent);
 

@@ -345,20 +345,21 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     }
     const std::uint32_t before = trainer.episodes_done;
     nasdqn::trainer_step(trainer, &sink);
-    if (trainer.episodes_done != before && trainer.episodes_done == sigint_test_episode()) std::raise(SIGINT);
-    if (spec.checkpoint_every > 0 && trainer.episodes_done != before &&
-        trainer.episodes_done % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
+    if (trainer.episodes_done == before) continue;
+    // An episode ended: the test hook, the periodic checkpoint, the early
+    // memory sample.
+    const std::uint32_t episode = trainer.episodes_done;
+    if (episode == sigint_test_episode()) std::raise(SIGINT);
+    if (spec.checkpoint_every > 0 && episode % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
       if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error)) {
         result.error = error;
         return result;
       }
     }
-    if (trainer.episodes_done != before && trainer.episodes_done == kRssEarlyEpisode) {
-      result.rss_mib_early = nasdqn_host::current_private_rss_mib();
-    }
+    if (episode == kRssEarlyEpisode) result.rss_mib_early = nasdqn_host::current_private_rss_mib();
   }
-  result.rss_mib_end = nasdqn_host::current_private_rss_mib();
   result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
+  result.rss_mib_end = nasdqn_host::current_private_rss_mib();
   result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
   result.switches = trainer.switches;
   result.episodes_done = trainer.episodes_done;

@@ -132,33 +132,6 @@ double peak_rss_mib() {
   return static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux reports KiB
 }
 
-namespace {
-// Fields 2 and 3 of /proc/self/statm in pages: resident, and the part of it
-// backed by files (the executable's and libraries' code, mapped files).
-// Read with open/read into a stack buffer, not an ifstream: a stream
-// allocates, and a measurement of resident memory should not change it.
-bool statm_pages(unsigned long* resident, unsigned long* file_backed) {
-  const int fd = ::open("/proc/self/statm", O_RDONLY);
-  if (fd < 0) return false;
-  char text[128];
-  const ssize_t n = ::read(fd, text, sizeof text - 1);
-  ::close(fd);
-  if (n <= 0) return false;
-  text[n] = '\0';
-  unsigned long total = 0;
-  return std::sscanf(text, "%lu %lu %lu", &total, resident, file_backed) == 3;
-}
-
-double pages_to_mib(unsigned long pages) {
-  return static_cast<double>(pages) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
-}  // namespace
-
-double current_rss_mib() {
-  unsigned long resident = 0, file_backed = 0;
-  return statm_pages(&resident, &file_backed) ? pages_to_mib(resident) : 0.0;
-}
-
 double current_private_rss_mib() {
   // "Anonymous:" of /proc/self/smaps_rollup (kB): counted by walking the
   // page tables, so exact. statm's counters are not (per-thread caches,

@@ -33,10 +33,9 @@ bool stderr_is_terminal();
 
 // Peak resident set size of this process, MiB.
 double peak_rss_mib();
-// Current resident set size, MiB (from /proc/self/statm; 0 if unavailable).
-double current_rss_mib();
-// Its anonymous part, MiB, exactly (from /proc/self/smaps_rollup; 0 if
-// unavailable): heap, stack, the trainer's storage, the memory a run owns.
+// The anonymous part of the current resident set, MiB, exactly (from
+// /proc/self/smaps_rollup; 0 if unavailable): heap, stack, the trainer's
+// storage, the memory a run owns.
 // Code pages of the binary and its libraries, which become resident the
 // first time a path runs, are left out.
 double current_private_rss_mib();
