@@ -6,6 +6,7 @@ add_library(nasdqn STATIC
   src/controller.cpp
   src/dmath.cpp
   src/dmath_lanes.cpp
+  src/distill.cpp
   src/dqn.cpp
   src/golden.cpp
   src/hash.cpp
@@ -20,6 +21,7 @@ add_library(nasdqn STATIC
   src/search_space.cpp
   src/status.cpp
   src/trainer.cpp
+  src/transfer.cpp
 )
 add_library(nasdqn::nasdqn ALIAS nasdqn)
 

@@ -17,6 +17,7 @@
 namespace {
 bool run_mcu(nasdqn_test::GoldenRun* out) {
   const std::size_t bytes = nasdqn::mcu_golden_storage_bytes();
+  out->count = nasdqn::kMcuGoldenAgentCount;
   void* block = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
   const bool ok = block != nullptr && nasdqn::mcu_golden_hash(block, bytes, out->agents, &out->combined).ok();
   std::free(block);

@@ -166,12 +166,17 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   bad[0] = 'X';
   CHECK(checkpoint_load(*t, bad.data(), bad.size()).code == StatusCode::kCorruptData);
 
-  // A version bump with a valid CRC: refused as another version.
-  bad = good;
-  bad[8] = 2;
-  const std::uint32_t crc = crc32(bad.data(), bad.size() - 4);
-  for (int k = 0; k < 4; ++k) bad[bad.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
-  CHECK(checkpoint_load(*t, bad.data(), bad.size()).code == StatusCode::kVersionMismatch);
+  // Another version with a valid CRC: refused as another version; version 1
+  // (before the transfer modes) by name.
+  for (const std::uint8_t version : {std::uint8_t{1}, std::uint8_t{3}}) {
+    bad = good;
+    bad[8] = version;
+    const std::uint32_t crc = crc32(bad.data(), bad.size() - 4);
+    for (int k = 0; k < 4; ++k) bad[bad.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+    const Status s = checkpoint_load(*t, bad.data(), bad.size());
+    CHECK(s.code == StatusCode::kVersionMismatch);
+    CHECK(std::string(s.message).find(version == 1 ? "version 1" : "reads version 2") != std::string::npos);
+  }
 
   // Another seed, or another replay capacity: refused by the configuration check.
   TrainerConfig other_seed = c;

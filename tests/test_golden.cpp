@@ -41,11 +41,12 @@ TEST_CASE("golden scenario reproduces tests/golden/golden_scenario.txt bit for b
   MESSAGE("golden: " << hex64(run.combined));
 }
 
-TEST_CASE("the scenario exercises what it must: switches for both NAS agents, none for fixed") {
+TEST_CASE("the scenario exercises what it must: switches for the NAS agents, none for fixed") {
   static GoldenRun run;
   REQUIRE(run_golden(&run));
   CHECK(run.agents[0].switches >= 2u);
   CHECK(run.agents[1].switches >= 2u);
   for (int a = 2; a < 5; ++a) CHECK(run.agents[a].switches == 0u);
+  CHECK(run.agents[5].switches >= 1u);  // nas-fp: transfer and distillation run
   for (const auto& agent : run.agents) CHECK(agent.decisions == 3u);
 }

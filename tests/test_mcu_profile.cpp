@@ -55,7 +55,7 @@ TEST_CASE("the MCU search space is L {1,2} x U {8,16,32} x 3 activations and hol
 }
 
 TEST_CASE("every agent of the profile and of its golden run validates and needs at most kMcuStorageBytes") {
-  for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+  for (std::uint32_t a = 0; a < kMcuGoldenAgentCount; ++a) {
     CAPTURE(a);
     for (const TrainerConfig& c : {mcu_profile_config(a), mcu_golden_config(a)}) {
       const Status s = trainer_config_validate(c);
@@ -106,6 +106,7 @@ TEST_CASE("the full-length profile trains: two 200-step episodes with updates") 
 
 TEST_CASE("the MCU golden run reproduces tests/golden/mcu_golden.txt bit for bit") {
   static nasdqn_test::GoldenRun run;
+  run.count = kMcuGoldenAgentCount;
   auto block = nasdqn_test::aligned_block(kMcuStorageBytes);
   const Status s = mcu_golden_hash(block.get(), kMcuStorageBytes, run.agents, &run.combined);
   REQUIRE_MESSAGE(s.ok(), std::string(s.message));

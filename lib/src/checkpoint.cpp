@@ -78,6 +78,10 @@ void io_config(IO& io, TrainerConfig& c) {
   ControllerConfig& k = c.controller;
   io.f32(k.epsilon_start); io.f32(k.epsilon_decay); io.f32(k.epsilon_min); io.f32(k.temperature);
   io.f32(k.zscore_epsilon); io.u32(k.top_k); io_enum(io, k.score_rule);
+  TransferConfig& x = c.transfer;
+  io_enum(io, x.mode); io.f32(x.distill_tolerance); io.f32(x.distill_agreement); io.u32(x.distill_max_steps);
+  io.u32(x.distill_check_every); io.f32(x.distill_learning_rate); io.f32(x.distill_grad_clip);
+  io.boolean(x.guard); io.f32(x.guard_max_relative_drift);
 }
 
 template <typename IO>
@@ -114,6 +118,7 @@ void io_state(IO& io, Trainer& t) {
   io_rng(io, t.replay_rng);
   io_rng(io, t.init_rng);
   io_rng(io, t.controller_rng);
+  io_rng(io, t.distill_rng);
   io.f32(t.env.theta);
   io.f32(t.env.omega);
   io.u32(t.env.t);
@@ -129,6 +134,8 @@ void io_state(IO& io, Trainer& t) {
   io.u32(t.interval_episodes);
   io.u32(t.arch_updates);
   io.u32(t.switches);
+  io.boolean(t.deploy_previous);
+  io.u16(t.previous_index);
 }
 
 template <typename IO>
@@ -182,6 +189,11 @@ void write_payload(const Trainer& t, ByteWriter& w) {
   const std::size_t n = param_count(t.online.arch);
   for (std::size_t k = 0; k < n; ++k) io.w.f32(t.online.params[k]);
   for (std::size_t k = 0; k < n; ++k) io.w.f32(t.target.params[k]);
+  if (t.deploy_previous) {
+    const MlpView previous = trainer_trained_network(t);
+    const std::size_t m = param_count(previous.arch);
+    for (std::size_t k = 0; k < m; ++k) io.w.f32(previous.params[k]);
+  }
   for (std::uint32_t i = 0; i < t.replay.size; ++i) {
     Transition tr = replay_at(t.replay, i);
     io_transition(io, tr);
@@ -211,7 +223,12 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
   const std::uint32_t reserved = h.u32();
   const std::uint64_t length = h.u64();
   if (version != kCheckpointVersion) {
-    return make_error(StatusCode::kVersionMismatch, "checkpoint format version is not supported");
+    // Version 1 (before the transfer modes) lacks the transfer configuration
+    // and the distillation stream: resuming it would guess them.
+    return make_error(StatusCode::kVersionMismatch,
+                      version == 1u ? "checkpoint format version 1 is not supported (this build reads version 2; "
+                                      "version 1 predates the transfer modes: rerun from the start)"
+                                    : "checkpoint format version is not supported (this build reads version 2)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {
@@ -250,6 +267,9 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   else if (s.episodes_done > c.total_episodes) bad = "checkpoint episode count exceeds the run's total";
   else if (s.interval_episodes >= c.interval_episodes) bad = "checkpoint interval counter is out of range";
   else if (s.total_updates > s.total_steps) bad = "checkpoint counts more updates than steps";
+  if (bad == nullptr && s.deploy_previous &&
+      (s.previous_index >= s.space.size || s.previous_index == s.current || s.episodes_done != c.total_episodes))
+    bad = "checkpoint deployed network is not a finished run's previous architecture";
   for (std::uint32_t k = 0; bad == nullptr && k < s.controller.best_count; ++k) {
     if (s.controller.best_index[k] >= s.space.size) bad = "checkpoint C_best names a configuration outside the space";
   }
@@ -258,7 +278,8 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   }
   // xoshiro128** never reaches the all-zero state, and from it every draw is
   // 0: rejection loops (bounded integers, normals) would never end.
-  const Rng* const streams[] = {&s.env_rng, &s.explore_rng, &s.replay_rng, &s.init_rng, &s.controller_rng};
+  const Rng* const streams[] = {&s.env_rng,  &s.explore_rng,     &s.replay_rng,
+                                &s.init_rng, &s.controller_rng, &s.distill_rng};
   for (const Rng* r : streams) {
     if (bad == nullptr && (r->s[0] | r->s[1] | r->s[2] | r->s[3]) == 0u) bad = "checkpoint PRNG state is all zero (invalid)";
   }
@@ -281,7 +302,8 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   TrainerFootprint fp;
   NASDQN_RETURN_IF_ERROR(trainer_footprint(config, &fp));
   // Upper bound: the configuration, the dims, a full controller, the largest
-  // network twice and a full ring.
+  // network three times (online, target, a finished run's deployed one)
+  // and a full ring.
   Trainer probe;
   probe.config = config;
   probe.controller.space_size = config.agent == AgentKind::kFixed ? 1 : config.space.size;
@@ -297,7 +319,7 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
     io_state(io, probe);
     w = io.w;
   }
-  *bytes = kHeaderBytes + w.pos + 2u * fp.max_params * 4u +
+  *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u +
            static_cast<std::size_t>(config.dqn.replay_capacity) * kTransitionBytes + 4u;
   return ok_status();
 }
@@ -396,7 +418,11 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   // 4. Variable-length parts: weights, then the ring; exact length, and
   // every transition's action and flag in range.
   const std::size_t weights_at = io.r.pos;
-  if (!io.r.skip(2u * param_count(arch) * 4u)) return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
+  const ArchConfig previous_arch = staged.space.configs[staged.deploy_previous ? staged.previous_index : staged.current];
+  const std::size_t previous_count = staged.deploy_previous ? param_count(previous_arch) : 0u;
+  if (!io.r.skip((2u * param_count(arch) + previous_count) * 4u)) {
+    return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
+  }
   const std::size_t replay_at_pos = io.r.pos;
   for (std::uint32_t i = 0; i < dims.replay_size; ++i) {
     Transition tr;
@@ -416,6 +442,9 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   const std::size_t n = param_count(arch);
   for (std::size_t k = 0; k < n; ++k) staged.online.params[k] = w.f32();
   for (std::size_t k = 0; k < n; ++k) staged.target.params[k] = w.f32();
+  // The network a finished run deploys (trainer_trained_network) goes to
+  // the idle slot, where the trainer left it.
+  for (std::size_t k = 0; k < previous_count; ++k) staged.slot_params[1][0][k] = w.f32();
   ReadIO ring{ByteReader{payload.data, payload.size, replay_at_pos, false}};
   for (std::uint32_t i = 0; i < dims.replay_size; ++i) io_transition(ring, staged.replay.slots[i]);
   staged.replay.size = dims.replay_size;

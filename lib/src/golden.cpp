@@ -7,7 +7,7 @@
 namespace nasdqn {
 
 const char* golden_agent_name(std::uint32_t agent_index) {
-  static const char* const kNames[kGoldenAgentCount] = {"nas", "random", "small", "medium", "large"};
+  static const char* const kNames[kGoldenAgentCount] = {"nas", "random", "small", "medium", "large", "nas-fp"};
   return agent_index < kGoldenAgentCount ? kNames[agent_index] : "unknown";
 }
 
@@ -18,6 +18,12 @@ void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchC
     case 1: c.agent = AgentKind::kRandomNas; break;
     case 2: c.agent = AgentKind::kFixed; c.fixed_arch = small; break;
     case 3: c.agent = AgentKind::kFixed; c.fixed_arch = medium; break;
+    case 5:
+      c.agent = AgentKind::kNasDqn;
+      c.transfer.mode = TransferMode::kPreserveDistill;
+      c.transfer.distill_max_steps = 40;
+      c.transfer.distill_check_every = 10;
+      break;
     default: c.agent = AgentKind::kFixed; c.fixed_arch = large; break;
   }
 }
@@ -110,7 +116,7 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
                         GoldenAgentResult* out) {
   if (agent_index >= kGoldenAgentCount) {
-    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..4");
+    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..5");
   }
   return golden_run_config(golden_config(agent_index), storage, storage_bytes, out);
 }

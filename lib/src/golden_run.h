@@ -18,8 +18,8 @@ namespace nasdqn {
 Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t storage_bytes,
                          GoldenAgentResult* out);
 
-// The five agents in golden.h's order: nas, random, then the fixed
-// small/medium/large architectures given (index 4 and above: large).
+// The agents in golden.h's order: nas, random, the fixed small/medium/large
+// architectures given, then nas-fp (index 4 and above 5: large).
 void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchConfig& small,
                         const ArchConfig& medium, const ArchConfig& large);
 

@@ -76,6 +76,21 @@ void hash_decision(Hasher& h, const DecisionRecord& r) {
   hash_f32(h, r.q_drift_mean);
   hash_u32(h, r.replay_before);
   hash_u32(h, r.replay_after);
+  // The transfer fields only outside Algorithm 1's own mode: an overlap
+  // record hashes exactly as it did before the modes existed, so the
+  // paper's golden hashes did not move when they were added.
+  if (r.transfer_mode != TransferMode::kOverlap) {
+    hash_u8(h, static_cast<std::uint8_t>(r.transfer_mode));
+    hash_u8(h, r.transfer_exact ? 1u : 0u);
+    hash_f32(h, r.q_drift_rel_rmse);
+    hash_f32(h, r.greedy_agreement);
+    hash_u32(h, r.distill_steps);
+    hash_f32(h, r.q_drift_max_after);
+    hash_f32(h, r.q_drift_mean_after);
+    hash_f32(h, r.q_drift_rel_rmse_after);
+    hash_f32(h, r.greedy_agreement_after);
+    hash_u8(h, r.refused ? 1u : 0u);
+  }
 }
 
 }  // namespace nasdqn

@@ -29,7 +29,7 @@ TrainerConfig mcu_golden_config(std::uint32_t agent_index) {
 namespace {
 std::size_t largest_storage(TrainerConfig (*config_of)(std::uint32_t)) {
   std::size_t most = 0;
-  for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+  for (std::uint32_t a = 0; a < kMcuGoldenAgentCount; ++a) {
     std::size_t bytes = 0;
     if (trainer_storage_bytes(config_of(a), &bytes).ok() && bytes > most) most = bytes;
   }
@@ -43,7 +43,7 @@ std::size_t mcu_golden_storage_bytes() { return largest_storage(mcu_golden_confi
 
 Status mcu_golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
                             GoldenAgentResult* out) {
-  if (agent_index >= kGoldenAgentCount) {
+  if (agent_index >= kMcuGoldenAgentCount) {
     return make_error(StatusCode::kInvalidArgument, "mcu golden agent index must be 0..4");
   }
   return golden_run_config(mcu_golden_config(agent_index), storage, storage_bytes, out);
@@ -54,10 +54,10 @@ Status mcu_golden_hash(void* storage, std::size_t storage_bytes, GoldenAgentResu
   if (results == nullptr || hash == nullptr) {
     return make_error(StatusCode::kInvalidArgument, "mcu_golden_hash needs results and hash");
   }
-  for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+  for (std::uint32_t a = 0; a < kMcuGoldenAgentCount; ++a) {
     NASDQN_RETURN_IF_ERROR(mcu_golden_run_agent(a, storage, storage_bytes, &results[a]));
   }
-  *hash = golden_combined_hash(results, kGoldenAgentCount);
+  *hash = golden_combined_hash(results, kMcuGoldenAgentCount);
   return ok_status();
 }
 

@@ -2,6 +2,7 @@
 
 #include "arena.h"
 #include "checks.h"
+#include "distill.h"
 #include "float_env.h"
 
 namespace nasdqn {
@@ -37,6 +38,8 @@ struct CarvedPointers {
   float* probe_q_new = nullptr;
   float* probe_scratch_a = nullptr;
   float* probe_scratch_b = nullptr;
+  float* distill_m = nullptr;
+  float* distill_v = nullptr;
 };
 
 // Carves the block (or measures it when arena.base is null) into `t`, a
@@ -91,6 +94,13 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   t.probe_scratch_b = arena_take<float>(arena, probes * width);
   fp.probes = arena.used - mark;
 
+  mark = arena.used;
+  if (transfer_distills(cfg.transfer.mode) && space.size > 1u) {
+    t.distill_m = arena_take<float>(arena, max_params);
+    t.distill_v = arena_take<float>(arena, max_params);
+  }
+  fp.distillation = arena.used - mark;
+
   fp.total = arena.used;
 }
 
@@ -98,51 +108,75 @@ void copy_params(const float* from, float* to, std::size_t count) {
   for (std::size_t k = 0; k < count; ++k) to[k] = from[k];
 }
 
-void copy_block(const MlpView& from, std::size_t lf, const MlpView& to, std::size_t lt) {
-  const std::size_t in_f = layer_inputs(from.arch, lf), out_f = layer_outputs(from.arch, lf);
-  const std::size_t in_t = layer_inputs(to.arch, lt), out_t = layer_outputs(to.arch, lt);
-  const std::size_t rows = in_f < in_t ? in_f : in_t;
-  const std::size_t cols = out_f < out_t ? out_f : out_t;
-  const float* wf = from.params + layer_param_offset(from.arch, lf);
-  float* wt = to.params + layer_param_offset(to.arch, lt);
-  for (std::size_t i = 0; i < rows; ++i) {
-    for (std::size_t j = 0; j < cols; ++j) wt[i * out_t + j] = wf[i * out_f + j];
-  }
-  const float* bf = wf + in_f * out_f;
-  float* bt = wt + in_t * out_t;
-  for (std::size_t j = 0; j < cols; ++j) bt[j] = bf[j];
+// The probes' view of the trainer's buffers: Q_old of the network being
+// replaced in probe_q_old, the candidate's in probe_q_new.
+ProbeSet trainer_probes(const Trainer& t) {
+  ProbeSet p;
+  p.x = t.probe_x;
+  p.count = t.config.probe_states;
+  p.q_teacher = t.probe_q_old;
+  p.q_student = t.probe_q_new;
+  p.scratch_a = t.probe_scratch_a;
+  p.scratch_b = t.probe_scratch_b;
+  return p;
 }
 
-// Max and mean |Q_old - Q_new| over the probe states.
-void measure_q_drift(Trainer& t, const MlpView& old_net, const MlpView& new_net,
-                     DecisionRecord& rec) {
-  const std::uint32_t p = t.config.probe_states;
-  mlp_forward(old_net, t.probe_x, p, t.probe_scratch_a, t.probe_scratch_b, t.probe_q_old);
-  mlp_forward(new_net, t.probe_x, p, t.probe_scratch_a, t.probe_scratch_b, t.probe_q_new);
-  float max_drift = 0.0f;
-  float sum = 0.0f;
-  const std::uint32_t count = p * static_cast<std::uint32_t>(kActionCount);
-  for (std::uint32_t k = 0; k < count; ++k) {
-    float d = t.probe_q_new[k] - t.probe_q_old[k];
-    d = d < 0.0f ? -d : d;
-    max_drift = d > max_drift ? d : max_drift;
-    sum = sum + d;
-  }
-  rec.q_drift_max = max_drift;
-  rec.q_drift_mean = sum / static_cast<float>(count);
+void record_fit_before(const ProbeFit& f, DecisionRecord& rec) {
+  rec.q_drift_max = f.max_abs;
+  rec.q_drift_mean = f.mean_abs;
+  rec.q_drift_rel_rmse = f.rel_rmse;
+  rec.greedy_agreement = f.agreement;
+}
+
+void record_fit_after(const ProbeFit& f, DecisionRecord& rec) {
+  rec.q_drift_max_after = f.max_abs;
+  rec.q_drift_mean_after = f.mean_abs;
+  rec.q_drift_rel_rmse_after = f.rel_rmse;
+  rec.greedy_agreement_after = f.agreement;
 }
 
 // Lines 24-28 of Algorithm 1: build Q' and Q'- in the idle pool slot,
-// transfer, copy to the target, swap references, prune D.
-void switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& rec) {
+// transfer (and distil, per config.transfer), copy to the target, swap
+// references, prune D. Returns false when the guard refuses the switch: the
+// old networks and the whole replay memory stay as they were.
+bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& rec) {
+  const TransferConfig& tc = t.config.transfer;
   const std::uint8_t slot = static_cast<std::uint8_t>(1u - t.active_slot);
   const MlpView new_online{t.space.configs[new_index], t.slot_params[slot][0]};
   const MlpView new_target{t.space.configs[new_index], t.slot_params[slot][1]};
   // Q'- is not drawn from the init stream: line 25 overwrites it with Q'.
   mlp_init(new_online, t.init_rng);
-  transfer_weights(t.online, new_online);
+  rec.transfer_mode = tc.mode;
+  if (transfer_preserves(tc.mode)) {
+    rec.transfer_exact = transfer_weights_preserve(t.online, new_online);
+  } else {
+    transfer_weights(t.online, new_online);
+    rec.transfer_exact = false;
+  }
+  const ProbeSet probes = trainer_probes(t);
+  mlp_forward(t.online, probes.x, probes.count, t.probe_scratch_a, t.probe_scratch_b, t.probe_q_old);
+  const ProbeFit before = measure_probe_fit(new_online, probes);
+  record_fit_before(before, rec);
+  ProbeFit after = before;
+  // D is never empty here (every episode pushes), but distillation must not
+  // sample an empty ring even if a caller configures one oddly.
+  if (transfer_distills(tc.mode) && t.replay.size > 0u) {
+    DistillMemory mem;
+    mem.adam_m = t.distill_m;
+    mem.adam_v = t.distill_v;
+    mem.box.theta = t.config.probe_theta;
+    mem.box.omega = t.config.probe_omega;
+    const DistillResult d = distill(tc, t.online, new_online, t.replay, t.config.dqn.batch_size,
+                                    t.distill_rng, t.work, mem, probes);
+    rec.distill_steps = d.steps;
+    after = d.fit;
+  }
+  record_fit_after(after, rec);
+  if (tc.guard && !(after.rel_rmse <= tc.guard_max_relative_drift)) {
+    rec.refused = true;
+    return false;
+  }
   copy_params(new_online.params, new_target.params, param_count(new_online.arch));
-  measure_q_drift(t, t.online, new_online, rec);
   t.active_slot = slot;
   t.online = new_online;
   t.target = new_target;
@@ -150,6 +184,7 @@ void switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
   replay_keep_newest(t.replay, t.config.prune_keep_fraction);
   rec.replay_after = t.replay.size;
   t.switches += 1u;
+  return true;
 }
 
 }  // namespace
@@ -179,6 +214,7 @@ Status trainer_config_validate(const TrainerConfig& c) {
   NASDQN_RETURN_IF_ERROR(pendulum_validate(c.env));
   NASDQN_RETURN_IF_ERROR(dqn_validate(c.dqn));
   NASDQN_RETURN_IF_ERROR(controller_config_validate(c.controller));
+  NASDQN_RETURN_IF_ERROR(transfer_config_validate(c.transfer));
   return ok_status();
 }
 
@@ -197,12 +233,6 @@ Status trainer_storage_bytes(const TrainerConfig& config, std::size_t* bytes) {
   NASDQN_RETURN_IF_ERROR(trainer_footprint(config, &fp));
   *bytes = fp.total;
   return ok_status();
-}
-
-void transfer_weights(const MlpView& from, const MlpView& to) {
-  const std::size_t common = from.arch.layers < to.arch.layers ? from.arch.layers : to.arch.layers;
-  for (std::size_t l = 0; l < common; ++l) copy_block(from, l, to, l);
-  copy_block(from, from.arch.layers, to, to.arch.layers);
 }
 
 Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std::size_t storage_bytes) {
@@ -234,6 +264,7 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   t->replay_rng = rng_for_stream(config.seed, RngStream::kReplay);
   t->init_rng = rng_for_stream(config.seed, RngStream::kWeightInit);
   t->controller_rng = rng_for_stream(config.seed, RngStream::kController);
+  t->distill_rng = rng_for_stream(config.seed, RngStream::kDistill);
   Rng probe_rng = rng_for_stream(config.seed, RngStream::kProbe);
   for (std::uint32_t p = 0; p < config.probe_states; ++p) {
     PendulumState s;
@@ -327,13 +358,17 @@ void trainer_step(Trainer& t, const TrainerSink* sink) {
     return;
   }
 
-  // Lines 19-31: the architecture update.
+  // Lines 19-31: the architecture update. The sink's bracket covers all of
+  // it (controller, build, transfer, distillation, prune) so a host can time
+  // what an update costs.
+  if (sink != nullptr && sink->on_switch_begin != nullptr) sink->on_switch_begin(sink->context);
   t.arch_updates += 1u;
   DecisionRecord rec;
   rec.update = t.arch_updates;
   rec.episode = t.episodes_done;
   rec.previous_index = t.current;
   rec.interval_episodes = t.interval_episodes;
+  rec.transfer_mode = cfg.transfer.mode;
   // Line 20: S(c_current) = mean(R_interval).
   rec.interval_score = t.interval_return_sum / static_cast<float>(t.interval_episodes);
   // Line 21: UpdateScore, skipped for Random-NAS.
@@ -344,19 +379,26 @@ void trainer_step(Trainer& t, const TrainerSink* sink) {
   // Line 22: c_new = SampleArchitecture().
   const std::uint16_t c_new = controller_sample(t.controller, t.controller_rng, &rec.sample);
   rec.epsilon_after = t.controller.epsilon;
-  // Lines 23-29: switch when the configuration changes.
+  // Lines 23-29: switch when the configuration changes (unless the guard
+  // refuses it: then c_current stays).
   rec.replay_before = t.replay.size;
   rec.replay_after = t.replay.size;
-  if (c_new != t.current) {
-    if (sink != nullptr && sink->on_switch_begin != nullptr) sink->on_switch_begin(sink->context);
-    switch_architecture(t, c_new, rec);
-    if (sink != nullptr && sink->on_switch_end != nullptr) sink->on_switch_end(sink->context);
+  t.deploy_previous = false;
+  if (c_new != t.current && switch_architecture(t, c_new, rec)) {
     rec.switched = true;
+    // Algorithm 1 updates after the final episode too; the network trained
+    // in the last interval stays in the idle slot for deployment.
+    if (trainer_finished(t)) {
+      t.deploy_previous = true;
+      t.previous_index = t.current;
+    }
+    // Line 30: c_current = c_new.
+    t.current = c_new;
   }
-  // Lines 30-31: c_current = c_new; reset the interval.
-  t.current = c_new;
+  // Line 31: reset the interval.
   t.interval_return_sum = 0.0f;
   t.interval_episodes = 0;
+  if (sink != nullptr && sink->on_switch_end != nullptr) sink->on_switch_end(sink->context);
   if (sink != nullptr && sink->on_decision != nullptr) sink->on_decision(sink->context, rec);
 }
 
@@ -369,6 +411,11 @@ void trainer_run_episode(Trainer& t, const TrainerSink* sink) {
 
 void trainer_run(Trainer& t, const TrainerSink* sink) {
   while (!trainer_finished(t)) trainer_step(t, sink);
+}
+
+MlpView trainer_trained_network(const Trainer& t) {
+  if (!t.deploy_previous) return t.online;
+  return MlpView{t.space.configs[t.previous_index], t.slot_params[1u - t.active_slot][0]};
 }
 
 void trainer_q_values(Trainer& t, const float* observation, float* q_out) {

@@ -12,7 +12,7 @@
 
 namespace {
 alignas(nasdqn::kStorageAlignment) unsigned char g_storage[nasdqn::kMcuStorageBytes];
-nasdqn::GoldenAgentResult g_results[nasdqn::kGoldenAgentCount];
+nasdqn::GoldenAgentResult g_results[nasdqn::kMcuGoldenAgentCount];
 
 void write_line(const char* a, const char* b, const char* c) {
   port_write(a);
@@ -30,7 +30,7 @@ int main() {
     return 1;
   }
   char hex[17];
-  for (std::uint32_t a = 0; a < nasdqn::kGoldenAgentCount; ++a) {
+  for (std::uint32_t a = 0; a < nasdqn::kMcuGoldenAgentCount; ++a) {
     fw::hex64(g_results[a].hash, hex);
     write_line("agent ", nasdqn::golden_agent_name(a), "");
     write_line("  hash ", hex, "");

@@ -28,7 +28,7 @@ std::string golden_text(const GoldenRun& run) {
   std::string text =
       "# nasdqn golden scenario (lib/src/golden.cpp). Regenerate only with tools/regen-golden\n"
       "# and explain in the commit why the numbers moved.\n";
-  for (std::uint32_t a = 0; a < nasdqn::kGoldenAgentCount; ++a) {
+  for (std::uint32_t a = 0; a < run.count; ++a) {
     const nasdqn::GoldenAgentResult& r = run.agents[a];
     char line[256];
     std::snprintf(line, sizeof line, "agent %s hash %s episodes %s decisions %s weights %s switches %u\n",

@@ -14,10 +14,11 @@ namespace nasdqn_test {
 
 struct GoldenRun {
   nasdqn::GoldenAgentResult agents[nasdqn::kGoldenAgentCount];
+  std::uint32_t count = nasdqn::kGoldenAgentCount;  // agents run (the MCU profile runs 5)
   std::uint64_t combined = 0;
 };
 
-// Runs all five agents; REQUIREs success when called inside a test.
+// Runs every agent of the scenario (kGoldenAgentCount).
 bool run_golden(GoldenRun* out);
 
 std::string golden_text(const GoldenRun& run);

@@ -26,7 +26,9 @@
 
 namespace nasdqn {
 
-constexpr std::uint32_t kCheckpointVersion = 1;
+// Version 2 added the transfer configuration, the distillation PRNG stream
+// and the network a finished run deploys; version 1 is refused by name.
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.

@@ -1,5 +1,6 @@
-// The fixed golden scenario: a short training run of each of the five agent
-// kinds whose every output is hashed from float bit patterns. The tests, the
+// The fixed golden scenario: a short training run of each of six agents
+// (the paper's five, and NAS-DQN with the preserve+distill transfer) whose
+// every output is hashed from float bit patterns. The tests, the
 // host app's `selftest` and the cross-target checks all run this same code,
 // so one 64-bit value says whether a build computes exactly what the
 // reference build computes.
@@ -13,16 +14,20 @@
 
 namespace nasdqn {
 
-constexpr std::uint32_t kGoldenAgentCount = 5;     // nas, random, small, medium, large
+// nas, random, small, medium, large, nas-fp. nas-fp came last so the first
+// five lines of tests/golden/golden_scenario.txt stayed as they were.
+constexpr std::uint32_t kGoldenAgentCount = 6;
 constexpr std::uint32_t kGoldenEpisodes = 9;
 constexpr std::uint32_t kGoldenMaxDecisions = 9;
 
-// "nas", "random", "small", "medium", "large".
+// "nas", "random", "small", "medium", "large", "nas-fp".
 const char* golden_agent_name(std::uint32_t agent_index);
 
 // The scenario's configuration for one agent: the paper's pendulum and
 // learner with a short horizon (40 steps), batch 8, replay 400, learning
-// from 50 transitions, M = 3 episodes, 9 episodes, seed 3.
+// from 50 transitions, M = 3 episodes, 9 episodes, seed 3. nas-fp caps its
+// distillation at 40 steps (checked every 10): the scenario exercises the
+// code path on every target, including the emulated Cortex-M4F, in seconds.
 TrainerConfig golden_config(std::uint32_t agent_index);
 
 struct GoldenAgentResult {

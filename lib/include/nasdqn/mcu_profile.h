@@ -64,6 +64,11 @@ constexpr ArchConfig mcu_fixed_small() { return ArchConfig{1, 8, Activation::kRe
 constexpr ArchConfig mcu_fixed_medium() { return ArchConfig{2, 16, Activation::kRelu}; }
 constexpr ArchConfig mcu_fixed_large() { return ArchConfig{2, 32, Activation::kRelu}; }
 
+// The MCU profile's golden run keeps the paper's five agents (golden.h's
+// first five): its storage, and so kMcuStorageBytes, does not include the
+// distillation buffers of nas-fp.
+constexpr std::uint32_t kMcuGoldenAgentCount = 5;
+
 // The profile for one of the five agents, in golden.h's order (nas, random,
 // small, medium, large): mcu_search_space(), the knobs above, and the paper's
 // defaults for everything else (horizon 200, 2000 episodes, M = 200).
@@ -85,7 +90,7 @@ std::size_t mcu_golden_storage_bytes();
 Status mcu_golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
                             GoldenAgentResult* out);
 
-// All five agents in order into results[kGoldenAgentCount]; *hash receives
+// All five agents in order into results[kMcuGoldenAgentCount]; *hash receives
 // golden_combined_hash over them (the `golden` line of
 // tests/golden/mcu_golden.txt).
 Status mcu_golden_hash(void* storage, std::size_t storage_bytes, GoldenAgentResult* results,

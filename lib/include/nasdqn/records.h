@@ -6,6 +6,7 @@
 
 #include "nasdqn/arch.h"
 #include "nasdqn/controller.h"
+#include "nasdqn/transfer.h"
 
 namespace nasdqn {
 
@@ -34,6 +35,17 @@ struct DecisionRecord {
   // the weight transfer, before any training on the new network.
   float q_drift_max = 0.0f;
   float q_drift_mean = 0.0f;
+  // The transfer (switches only; the rest keep their defaults).
+  TransferMode transfer_mode = TransferMode::kOverlap;
+  bool transfer_exact = false;       // preserve computed Q_old exactly
+  float q_drift_rel_rmse = 0.0f;     // sqrt(sum dQ^2 / sum Q_old^2), after the transfer
+  float greedy_agreement = 0.0f;     // fraction of probes with Q_old's greedy action
+  std::uint32_t distill_steps = 0;   // SGD steps of distillation
+  float q_drift_max_after = 0.0f;    // the same after distillation (= before
+  float q_drift_mean_after = 0.0f;   //   it when the mode does not distil)
+  float q_drift_rel_rmse_after = 0.0f;
+  float greedy_agreement_after = 0.0f;
+  bool refused = false;              // the guard kept the old network
   std::uint32_t replay_before = 0;   // |D| before pruning
   std::uint32_t replay_after = 0;    // |D| after pruning
 };
@@ -43,7 +55,8 @@ struct TrainerSink {
   void* context = nullptr;
   void (*on_episode)(void* context, const EpisodeRecord& record) = nullptr;
   void (*on_decision)(void* context, const DecisionRecord& record) = nullptr;
-  // Bracket the build/transfer/prune work of a switch, so a host can time it.
+  // Bracket every architecture update (controller, build, transfer,
+  // distillation, prune), so a host can time what an update costs.
   void (*on_switch_begin)(void* context) = nullptr;
   void (*on_switch_end)(void* context) = nullptr;
 };

@@ -29,6 +29,7 @@ enum class RngStream : std::uint32_t {
   kController = 5,   // architecture sampling
   kProbe = 6,        // the fixed probe states used to measure Q drift
   kEvaluation = 7,   // greedy evaluation rollouts
+  kDistill = 8,      // replay states drawn for distillation on a switch
 };
 
 // splitmix64: one step of the sequence, advancing *state.

@@ -21,6 +21,7 @@
 #include "nasdqn/rng.h"
 #include "nasdqn/search_space.h"
 #include "nasdqn/status.h"
+#include "nasdqn/transfer.h"
 
 namespace nasdqn {
 
@@ -53,6 +54,9 @@ struct TrainerConfig {
   PendulumConfig env;
   DqnConfig dqn;
   ControllerConfig controller;
+  // What a new network starts from on a switch (nasdqn/transfer.h). The
+  // default, overlap, is Algorithm 1 as written.
+  TransferConfig transfer;
 };
 
 Status trainer_config_validate(const TrainerConfig& config);
@@ -65,6 +69,7 @@ struct TrainerFootprint {
   std::size_t activations = 0;  // batch activations, deltas, minibatch
   std::size_t replay = 0;       // replay ring
   std::size_t probes = 0;       // probe states and their scratch
+  std::size_t distillation = 0; // Adam moments (distilling transfer modes only)
   std::size_t total = 0;        // sum of the above
   std::size_t max_params = 0;   // floats of the largest network
 };
@@ -99,8 +104,10 @@ struct Trainer {
   float* probe_q_new = nullptr; // probe_states * 3
   float* probe_scratch_a = nullptr;
   float* probe_scratch_b = nullptr;
+  float* distill_m = nullptr;   // max_params, distilling modes only
+  float* distill_v = nullptr;
 
-  Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng;
+  Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng, distill_rng;
 
   PendulumState env;
   float observation[kObservationSize] = {};
@@ -115,6 +122,11 @@ struct Trainer {
   std::uint32_t interval_episodes = 0;  // ep_interval
   std::uint32_t arch_updates = 0;    // k
   std::uint32_t switches = 0;
+  // Set when the update after the final episode switched: the network
+  // trained in the last interval (configuration previous_index) is then the
+  // idle slot's online network. See trainer_trained_network().
+  bool deploy_previous = false;
+  std::uint16_t previous_index = 0;
 };
 
 // Carves `storage` (at least trainer_storage_bytes, kStorageAlignment-aligned)
@@ -140,10 +152,11 @@ inline const ArchConfig& trainer_current_arch(const Trainer& t) { return t.space
 // Greedy Q-values of the online network for one observation (3 floats out).
 void trainer_q_values(Trainer& trainer, const float* observation, float* q_out);
 
-// Copies the overlapping blocks of `from` into `to` (Algorithm 1, line 25):
-// hidden layer l of both networks -> the common rows x columns of W and the
-// common prefix of b; the output layer -> the output layer likewise.
-// Everything else in `to` is left as it was (its fresh initialisation).
-void transfer_weights(const MlpView& from, const MlpView& to);
+// The network trained in the last interval: the online network, except
+// after a run whose update after the final episode switched (Algorithm 1,
+// final_architecture_update = true), when the online network is a freshly
+// transferred one that never trained and this returns the one it replaced.
+// This is the network to deploy; trainer.online is Algorithm 1's state.
+MlpView trainer_trained_network(const Trainer& trainer);
 
 }  // namespace nasdqn

@@ -1,0 +1,75 @@
+// Distillation of the old online network's Q-function into the new one
+// after an architecture switch (modes distill and preserve+distill of
+// nasdqn/transfer.h), and the probe-state measure of how closely two
+// networks agree. Internal: the trainer calls it with its own buffers.
+#pragma once
+
+#include <cstdint>
+
+#include "nasdqn/dqn.h"
+#include "nasdqn/mlp.h"
+#include "nasdqn/replay.h"
+#include "nasdqn/rng.h"
+#include "nasdqn/transfer.h"
+
+namespace nasdqn {
+
+// How far a student's Q-values are from a teacher's on the probe states,
+// over all probes x 3 actions.
+struct ProbeFit {
+  float max_abs = 0.0f;    // max |Q_s - Q_t|
+  float mean_abs = 0.0f;   // mean |Q_s - Q_t|
+  float rel_rmse = 0.0f;   // sqrt(sum (Q_s - Q_t)^2 / sum Q_t^2); 0 when both are 0
+  float agreement = 1.0f;  // fraction of probes whose greedy actions agree
+};
+
+// q_teacher and q_student hold `probes` rows of 3 Q-values. Sums run in
+// probe order, actions inner.
+ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t probes);
+
+// The probe states and buffers the distillation checks its progress with.
+struct ProbeSet {
+  const float* x = nullptr;        // probes * 3 observations
+  std::uint32_t count = 0;
+  const float* q_teacher = nullptr;  // the teacher's Q on x, computed by the caller
+  float* q_student = nullptr;        // probes * 3, overwritten
+  float* scratch_a = nullptr;        // probes * max_units
+  float* scratch_b = nullptr;
+};
+
+// Where distillation may also draw states: the probes' box,
+// theta ~ U(-theta, theta), omega ~ U(-omega, omega).
+struct ProbeBox {
+  float theta = 0.0f;  // rad
+  float omega = 0.0f;  // rad/s
+};
+
+// Adam's two moment buffers (max_params floats each, carved by the trainer
+// only when its transfer mode distils) and the probe box.
+struct DistillMemory {
+  float* adam_m = nullptr;
+  float* adam_v = nullptr;
+  ProbeBox box;
+};
+
+struct DistillResult {
+  std::uint32_t steps = 0;  // SGD steps taken
+  ProbeFit fit;             // of the student after the last step
+};
+
+// Minibatch Adam on J = 1/(2N) sum_n sum_a (Q_student(s_n, a) - Q_teacher(s_n, a))^2
+// over states drawn (with replacement, in batch order) from `replay`, or
+// with probability distill_box_fraction uniformly from the probe box, with
+// `rng`; forward and backward through the same kernels as training;
+// element-wise gradient clip and step size from `config`. Stops when the probe fit meets
+// distill_tolerance and distill_agreement (checked before the first step and
+// every distill_check_every steps) or after distill_max_steps. `replay` must
+// not be empty; batch <= the workspace's batch.
+DistillResult distill(const TransferConfig& config, const MlpView& teacher, const MlpView& student,
+                      const ReplayBuffer& replay, std::uint32_t batch, Rng& rng, const DqnWorkspace& ws,
+                      const DistillMemory& memory, const ProbeSet& probes);
+
+// The probe fit of `student` against probes.q_teacher (one forward pass).
+ProbeFit measure_probe_fit(const MlpView& student, const ProbeSet& probes);
+
+}  // namespace nasdqn
