@@ -7,6 +7,10 @@ bool apply_agent(const std::string& name, nasdqn::TrainerConfig* c) {
     c->agent = nasdqn::AgentKind::kNasDqn;
   } else if (name == "random") {
     c->agent = nasdqn::AgentKind::kRandomNas;
+  } else if (name == "nas-fp" || name == "random-fp") {
+    // The same agents with switches that keep what was learned.
+    c->agent = name == "nas-fp" ? nasdqn::AgentKind::kNasDqn : nasdqn::AgentKind::kRandomNas;
+    c->transfer.mode = nasdqn::TransferMode::kPreserveDistill;
   } else if (name == "small" || name == "medium" || name == "large") {
     c->agent = nasdqn::AgentKind::kFixed;
     c->fixed_arch = name == "small"    ? nasdqn::fixed_small()

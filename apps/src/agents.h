@@ -1,5 +1,8 @@
-// The agents of the paper's protocol, by name: nas (NAS-DQN), random
-// (Random-NAS), small/medium/large (fixed 2x32, 3x64, 4x128 ReLU).
+// The agents, by name: the paper's protocol's nas (NAS-DQN), random
+// (Random-NAS), small/medium/large (fixed 2x32, 3x64, 4x128 ReLU); and
+// nas-fp / random-fp, NAS-DQN and Random-NAS whose switches use the
+// preserve+distill transfer (nasdqn/transfer.h) instead of the paper's
+// overlap copy. The other agents take transfer.mode from --set.
 #pragma once
 
 #include <string>

@@ -13,20 +13,25 @@ namespace nasdqn_app {
 int cmd_export(int argc, char** argv, int first) {
   Args args(argc, argv, first);
   std::string run, format, out, name_space;
+  bool post_update = false;
   while (!args.done()) {
     if (args.peek() == "--help" || args.peek() == "-h") {
       std::fputs(
           "usage: nasdqn export --run DIR/runs/AGENT-seedK --format blob|header --out FILE\n"
-          "                     [--namespace NAME]\n"
+          "                     [--namespace NAME] [--post-update]\n"
           "\n"
           "Exports the final policy of a finished run, DIR/policies/AGENT-seedK.policy (the\n"
-          "run's last online network, written when the run finished), after validating it:\n"
+          "network the run trained in its last interval, written when the run finished),\n"
+          "after validating it:\n"
           "  --format blob     the policy blob itself (format in lib/include/nasdqn/policy.h),\n"
           "                    for nasdqn_policy_init_blob / nasdqn::policy_init_from_blob\n"
           "  --format header   a C++17 header: kArch, kParamCount, the weights as a constexpr\n"
           "                    array of hexadecimal float literals (exact) and make_policy(),\n"
           "                    which builds a nasdqn::Policy over them with no loader or copy\n"
           "  --namespace NAME  the header's namespace (default policy_AGENT_seedK)\n"
+          "  --post-update     export instead the network Algorithm 1's update after the final\n"
+          "                    episode switched to (AGENT-seedK-post-update.policy: transferred,\n"
+          "                    never trained; only runs whose final update switched have one)\n"
           "Exit 0 when FILE was written, 2 for bad input, 1 when FILE cannot be written.\n",
           stdout);
       return kExitOk;
@@ -49,6 +54,8 @@ int cmd_export(int argc, char** argv, int first) {
         return usage_error("export", "--namespace takes a C++ identifier, got '" + (missing ? std::string() : v) + "'");
       }
       name_space = v;
+    } else if (args.flag("--post-update")) {
+      post_update = true;
     } else {
       return usage_error("export", "unknown option '" + args.peek() + "' (see nasdqn export --help)");
     }
@@ -58,8 +65,13 @@ int cmd_export(int argc, char** argv, int first) {
   }
   std::string dir, stem, error;
   if (!parse_run_dir(run, &dir, &stem, &error)) return usage_error("export", error);
-  const std::string path = policy_path(dir, stem);
+  const std::string path = post_update ? post_update_policy_path(dir, stem) : policy_path(dir, stem);
   if (!nasdqn_host::path_exists(path)) {
+    if (post_update && nasdqn_host::path_exists(policy_path(dir, stem))) {
+      return usage_error("export", "no post-update policy for " + stem +
+                                       ": its final architecture update did not switch, so " +
+                                       policy_path(dir, stem) + " is the only network");
+    }
     return usage_error("export", "no policy for " + stem + ": " + path + " does not exist (has the run finished?)");
   }
   LoadedPolicy policy;

@@ -21,7 +21,9 @@ const char* const kRunHelp =
     "                  [--jobs N] [--out DIR] [--set name=value ...] [--force]\n"
     "\n"
     "Runs the paper's protocol: every agent x every seed, then writes the report.\n"
-    "  --agents LIST   comma list of nas,random,small,medium,large (default: all five)\n"
+    "  --agents LIST   comma list of nas,random,small,medium,large (default: these five,\n"
+    "                  the paper's), and nas-fp,random-fp: NAS-DQN and Random-NAS whose\n"
+    "                  switches keep what was learned (transfer.mode=preserve+distill)\n"
     "  --seeds N|LIST  N means seeds 1..N; or an explicit list (default 3)\n"
     "  --episodes N    episodes per run (default 2000)\n"
     "  --interval M    episodes between architecture updates (default 200)\n"
@@ -42,6 +44,7 @@ const char* const kTrainHelp =
     "usage: nasdqn train --agent NAME --seed K [--episodes N] [--interval M] --out DIR\n"
     "                    [--set name=value ...] [--force] [--checkpoint-every N] [--resume]\n"
     "\n"
+    "Agents as for `nasdqn run --agents`.\n"
     "Exactly one run: the unit a cluster job executes. Many train jobs of one sweep\n"
     "may share DIR; they must agree on DIR/config.json. `nasdqn report DIR` then\n"
     "builds the summary from whatever runs are there.\n";

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "switch_cost.h"
+
 namespace nasdqn_app {
 
 constexpr std::size_t kFinalWindow = 100;    // "the final 100 episodes"
@@ -20,6 +22,7 @@ struct MetricsConfig {
   std::size_t final_window = kFinalWindow;
   std::size_t rolling_window = kRollingWindow;
   double threshold = kReturnThreshold;
+  SwitchCostConfig switch_cost;   // windows around each architecture switch
 };
 
 struct FinalReturnStats {

@@ -10,7 +10,7 @@ namespace {
 using nasdqn::Activation;
 using nasdqn::TrainerConfig;
 
-enum class Kind { kF32, kU32, kU64, kBool, kScoreRule, kSpaceLayers, kSpaceUnits, kSpaceActivations };
+enum class Kind { kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations };
 
 struct Entry {
   const char* name;
@@ -68,6 +68,21 @@ const Entry kEntries[] = {
     F32("controller.zscore_epsilon", controller.zscore_epsilon, "z-score eps (default 1e-8)"),
     U32("controller.top_k", controller.top_k, "C_best size (default 5)"),
     SPECIAL("controller.score_rule", Kind::kScoreRule, "latest|mean|best (default latest)"),
+    SPECIAL("transfer.mode", Kind::kTransferMode,
+            "overlap|preserve|distill|preserve+distill (default overlap, Algorithm 1)"),
+    F32("transfer.distill_tolerance", transfer.distill_tolerance, "stop at this relative Q RMSE on the probes (default 0.01)"),
+    F32("transfer.distill_agreement", transfer.distill_agreement, "and this greedy agreement on the probes (default 0.99)"),
+    U32("transfer.distill_max_steps", transfer.distill_max_steps, "distillation step cap (default 2000)"),
+    U32("transfer.distill_check_every", transfer.distill_check_every, "steps between probe checks (default 25)"),
+    F32("transfer.distill_learning_rate", transfer.distill_learning_rate, "Adam step size (default 0.001)"),
+    F32("transfer.distill_grad_clip", transfer.distill_grad_clip, "element-wise gradient clip (default 10)"),
+    F32("transfer.distill_box_fraction", transfer.distill_box_fraction,
+        "share of distillation states drawn from the probe box (default 0.5)"),
+    F32("transfer.distill_advantage_weight", transfer.distill_advantage_weight,
+        "weight of the advantage term of the distillation loss (default 10)"),
+    FLAG("transfer.guard", transfer.guard, "refuse switches that stay above the drift bound (default false)"),
+    F32("transfer.guard_max_relative_drift", transfer.guard_max_relative_drift,
+        "the guard's bound on the relative Q RMSE (default 0.05)"),
     SPECIAL("space.layers", Kind::kSpaceLayers, "hidden layer counts (default 2,3,4)"),
     SPECIAL("space.units", Kind::kSpaceUnits, "units per layer (default 32,64,128)"),
     SPECIAL("space.activations", Kind::kSpaceActivations, "relu,tanh,leaky_relu (default all three)"),
@@ -188,6 +203,16 @@ bool set_param(TrainerConfig& c, const std::string& name, const std::string& val
       else if (value == "best") c.controller.score_rule = nasdqn::ScoreRule::kBest;
       else { *error = bad + " (latest, mean or best)"; return false; }
       return true;
+    case Kind::kTransferMode:
+      for (int m = 0; m < nasdqn::kTransferModeCount; ++m) {
+        const auto mode = static_cast<nasdqn::TransferMode>(m);
+        if (value == nasdqn::transfer_mode_name(mode)) {
+          c.transfer.mode = mode;
+          return true;
+        }
+      }
+      *error = bad + " (overlap, preserve, distill or preserve+distill)";
+      return false;
     case Kind::kSpaceLayers:
     case Kind::kSpaceUnits: {
       Factors f = factors_of(c.space);
@@ -231,6 +256,7 @@ std::string get_param(const TrainerConfig& config, const std::string& name) {
     case Kind::kU64: return std::to_string(c.seed);
     case Kind::kBool: return e->flag(c) ? "true" : "false";
     case Kind::kScoreRule: return rule_name(c.controller.score_rule);
+    case Kind::kTransferMode: return nasdqn::transfer_mode_name(c.transfer.mode);
     case Kind::kSpaceLayers: return join(factors_of(c.space).layers);
     case Kind::kSpaceUnits: return join(factors_of(c.space).units);
     case Kind::kSpaceActivations: {
@@ -247,7 +273,7 @@ std::string params_json_members(const TrainerConfig& config, const std::string& 
   for (const Entry& e : kEntries) {
     if (e.kind == Kind::kU64) continue;  // the seed is per run
     const std::string v = get_param(config, e.name);
-    const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kSpaceLayers ||
+    const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kTransferMode || e.kind == Kind::kSpaceLayers ||
                         e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations;
     if (!out.empty()) out += ",\n";
     out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);

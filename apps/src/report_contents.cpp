@@ -14,7 +14,7 @@ void note_run_files(const RunData& run, std::vector<std::string>* warnings) {
   for (const std::string& w : run.warnings) warnings->push_back(w);
   if (!run.has_episodes) warnings->push_back(stem + ": no usable episodes file; the run has no return metrics");
   // Only the agents that change architecture write decisions that matter.
-  if (!run.has_decisions && (run.agent == "nas" || run.agent == "random")) {
+  if (!run.has_decisions && agent_changes_architecture(run.agent)) {
     warnings->push_back(stem + ": no decisions file; no architecture updates are shown");
   }
   if (!run.has_run_json) {
@@ -110,6 +110,23 @@ std::vector<std::string> method_notes(const ReportOptions& o) {
       "state. It is recorded in run.json when the run finishes (nasdqn evaluate --policy gives the same numbers) "
       "and is empty for unfinished runs.",
   };
+}
+
+std::string switch_cost_note(const ReportOptions& o) {
+  const SwitchCostConfig& c = o.metrics.switch_cost;
+  const std::string w = std::to_string(c.window);
+  const std::string w1 = std::to_string(c.window > 0 ? c.window - 1 : 0);
+  const std::string tol = fmt_percent(c.tolerance);
+  return "For each architecture switch after episode e (a decisions row with switched = 1), "
+         "before is the mean return of episodes e-" + w1 + "..e and after that of episodes e+1..e+" + w +
+         "; dip = after - before. Per run, after/before is the mean of the afters over the mean of the befores "
+         "(n/a when that mean before is not positive). Recovery is the first k >= 1 at which the mean of the last "
+         "min(k, " + w + ") episodes after the switch reaches before - " + tol + " of |before|, looked for up to the "
+         "next architecture update or the end of the run; a switch that never gets there counts as never recovered. "
+         "Only switches with " + w + " episodes on both sides are counted (so none in the first or last " + w +
+         " episodes, such as an update after the final episode). Per run: the mean dip, the ratio and the median "
+         "recovery over the switches that recovered; per agent: mean \u00b1 sample std across runs with the "
+         "bootstrap CI, and the totals of switches counted and never recovered.";
 }
 
 }  // namespace nasdqn_app

@@ -47,4 +47,8 @@ std::vector<MetricColumn> summary_metrics(const ReportOptions& options);
 // numbers.
 std::vector<std::string> method_notes(const ReportOptions& options);
 
+// How the "Cost of a switch" numbers are defined, with the configured
+// window and tolerance; shown beside that table and in summary.json.
+std::string switch_cost_note(const ReportOptions& options);
+
 }  // namespace nasdqn_app

@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "nasdqn/search_space.h"
+#include "report_agents.h"
 #include "report_format.h"
 #include "svg_plot.h"
+#include "svg_strip.h"
 
 namespace nasdqn_app {
 namespace {
@@ -183,12 +185,12 @@ Figure architecture_frequency(const ReportContents& r) {
   chart.frame.y_label = "fraction of episodes";
   chart.rotate_labels = true;
   chart.categories = names;
-  for (const char* agent : {"nas", "random"}) {
-    const AgentSummary* a = find_agent(r.agents, agent);
-    if (a == nullptr) continue;
+  for (const AgentSummary& agent : r.agents) {
+    if (!agent_changes_architecture(agent.agent)) continue;
+    const AgentSummary* a = &agent;
     std::vector<std::size_t> counts(names.size(), 0);
     std::size_t total = 0;
-    for (const RunData* run : runs_of(r, agent)) {
+    for (const RunData* run : runs_of(r, a->agent)) {
       const std::vector<std::size_t> c = count_names(run->arch, names);
       for (std::size_t k = 0; k < c.size(); ++k) counts[k] += c[k];
       total += run->arch.size();
@@ -204,8 +206,39 @@ Figure architecture_frequency(const ReportContents& r) {
   }
   return {"architecture_frequency.svg",
           "Fraction of all training episodes (every seed pooled) spent in each of the 27 configurations of the "
-          "paper's search space, NAS-DQN next to Random-NAS.",
+          "paper's search space, the searching agents (NAS-DQN, Random-NAS and their variants) side by side.",
           render_bar_chart(chart)};
+}
+
+// Every counted switch's dip, per agent that has one, with the table's
+// mean dip and its CI: the table averages per-run means, so the bar is that
+// number, not the mean of the points when runs have different counts.
+Figure switch_dip(const ReportContents& r) {
+  const SwitchCostConfig& c = r.options.metrics.switch_cost;
+  const std::string w = std::to_string(c.window);
+  StripChart chart;
+  chart.frame.width = 900.0;
+  chart.frame.margin_bottom = 86.0;  // three-line labels
+  chart.frame.title = "Cost of a switch: return after minus before (" + w + " episodes each side)";
+  chart.frame.x_label = "agent";
+  chart.frame.y_label = "dip = mean after - mean before";
+  chart.point_legend = "one point per switch";
+  chart.mean_legend = "mean over runs of run means";
+  chart.interval_legend = fmt_percent(r.options.bootstrap.confidence) + " CI of that mean";
+  chart.zero_line = true;
+  chart.empty_text = "no switch with " + w + " episodes on both sides";
+  for (const AgentSummary& a : r.agents) {
+    if (a.switch_dips.empty()) continue;
+    const std::size_t n = a.switch_dips.size();
+    chart.groups.push_back({axis_label(a.label) + "\n(" + std::to_string(n) + (n == 1 ? " switch)" : " switches)"),
+                            a.colour, a.switch_dips, a.switch_dip.mean, a.switch_dip.ci_lo, a.switch_dip.ci_hi});
+  }
+  return {"switch_dip.svg",
+          "dip = mean return of the " + w + " episodes after an architecture switch minus that of the " + w +
+              " before it, one point per counted switch (every seed); the bar is the agent's mean over runs of each "
+              "run's mean dip, the line beside it its bootstrap CI (with 2 or more runs). Agents without counted "
+              "switches are left out.",
+          render_strip_chart(chart)};
 }
 
 bool ends_with(const std::string& s, const char* suffix) {
@@ -278,8 +311,9 @@ std::vector<Figure> build_figures(const ReportContents& report) {
   figures.push_back(stability(report));
   figures.push_back(compute_cost(report));
   figures.push_back(architecture_frequency(report));
+  figures.push_back(switch_dip(report));
   for (const RunData& run : report.runs) {
-    if ((run.agent == "nas" || run.agent == "random") && !run.arch.empty()) {
+    if (agent_changes_architecture(run.agent) && !run.arch.empty()) {
       const AgentSummary* a = find_agent(report.agents, run.agent);
       figures.push_back(architecture_over_time(run, a != nullptr ? a->label : run.agent));
     }

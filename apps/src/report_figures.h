@@ -17,8 +17,9 @@ struct Figure {
 };
 
 // In page order: learning_curves, final_performance, episodes_to_threshold,
-// stability, compute_cost, architecture_frequency, then
-// architecture_over_time_<agent>-seed<K> for every nas and random run.
+// stability, compute_cost, architecture_frequency, switch_dip, then
+// architecture_over_time_<agent>-seed<K> for every run of an agent that
+// changes architecture (agent_changes_architecture).
 std::vector<Figure> build_figures(const ReportContents& report);
 
 // The paper's 27 configurations in index order (L-major, then U, then

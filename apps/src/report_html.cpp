@@ -91,6 +91,10 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
     out += table({"agent", "P(NAS-DQN beats agent)"}, p_beat_rows(report));
   }
 
+  out += "<h3 id=\"switch-cost\">Cost of a switch</h3>\n<p>" + html_escape(switch_cost_note(report.options)) +
+         " Figure: <a href=\"#switch_dip.svg\">switch_dip.svg</a>.</p>\n";
+  out += table(switch_cost_table_header(), switch_cost_table_rows(report));
+
   out += "<h2 id=\"runs\">Runs</h2>\n";
   out += table(run_table_header(), run_table_rows(report));
 

@@ -8,10 +8,14 @@ namespace {
 std::string q(const std::string& s) { return json_string_literal(s); }
 std::string num(double v) { return json_number_literal(v); }
 
+std::string number_array(const std::vector<double>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i > 0 ? ", " : "") + num(values[i]);
+  return out + "]";
+}
+
 std::string metric_json(const MetricSummary& m) {
-  std::string values = "[";
-  for (std::size_t i = 0; i < m.values.size(); ++i) values += (i > 0 ? ", " : "") + num(m.values[i]);
-  values += "]";
+  const std::string values = number_array(m.values);
   return "{\"n\": " + std::to_string(m.n) + ", \"mean\": " + num(m.mean) + ", \"std\": " + num(m.std) +
          ", \"ci95\": [" + num(m.ci_lo) + ", " + num(m.ci_hi) + "], \"iqm\": " + num(m.iqm) + ", \"min\": " +
          num(m.min) + ", \"max\": " + num(m.max) + ", \"values\": " + values + "}";
@@ -26,6 +30,23 @@ std::string string_array(const std::vector<std::string>& items, const std::strin
   return out + indent + "]";
 }
 
+// null without a decisions or episodes file; else the counted switches one by one.
+std::string run_switch_cost_json(const RunMetrics& m) {
+  if (!m.has_switch_cost) return "null";
+  const RunSwitchCost& c = m.switch_cost;
+  std::string out = "{\"counted\": " + std::to_string(c.switches.size()) + ", \"excluded\": " +
+                    std::to_string(c.excluded) + ", \"mean_dip\": " + num(c.mean_dip) + ", \"ratio\": " +
+                    num(c.ratio) + ", \"median_recovery\": " + num(c.median_recovery) + ", \"never_recovered\": " +
+                    std::to_string(c.never_recovered) + ",\n      \"switches\": [";
+  for (std::size_t i = 0; i < c.switches.size(); ++i) {
+    const SwitchCost& s = c.switches[i];
+    out += std::string(i > 0 ? ", " : "") + "{\"episode\": " + std::to_string(s.episode) + ", \"before\": " +
+           num(s.before) + ", \"after\": " + num(s.after) + ", \"dip\": " + num(s.dip) + ", \"ratio\": " +
+           num(s.ratio) + ", \"recovery\": " + (s.recovery ? std::to_string(*s.recovery) : std::string("null")) + "}";
+  }
+  return out + "]}";
+}
+
 }  // namespace
 
 std::string summary_json(const ReportContents& r) {
@@ -33,7 +54,8 @@ std::string summary_json(const ReportContents& r) {
   std::string out = "{\n";
   out += "  \"parameters\": {\"final_window\": " + std::to_string(o.metrics.final_window) +
          ", \"rolling_window\": " + std::to_string(o.metrics.rolling_window) + ", \"threshold\": " +
-         num(o.metrics.threshold) + ", \"bootstrap_resamples\": " + std::to_string(o.bootstrap.resamples) +
+         num(o.metrics.threshold) + ", \"switch_window\": " + std::to_string(o.metrics.switch_cost.window) +
+         ", \"switch_tolerance\": " + num(o.metrics.switch_cost.tolerance) + ", \"bootstrap_resamples\": " + std::to_string(o.bootstrap.resamples) +
          ", \"confidence\": " + num(o.bootstrap.confidence) + "},\n";
   out += "  \"conventions\": {\n";
   out += "    \"run_final_std\": \"population (divisor n) over the final window\",\n";
@@ -41,6 +63,7 @@ std::string summary_json(const ReportContents& r) {
   out += "    \"ci95\": \"percentile bootstrap of the mean, resampling runs; null with fewer than 2 runs\",\n";
   out += "    \"iqm\": \"interquartile mean with fractional weights for the boundary values\",\n";
   out += "    \"episodes_to_threshold\": \"statistics over the runs that reached the threshold only; see reached\",\n";
+  out += "    \"switch_cost\": " + q(switch_cost_note(o)) + ",\n";
   out += "    \"notes\": " + string_array(method_notes(o), "    ") + "\n";
   out += "  },\n";
 
@@ -64,7 +87,12 @@ std::string summary_json(const ReportContents& r) {
       out += std::string(k > 0 ? "," : "") + "\n       " + q(metrics[k].key) + ": " + metric_json(a.*metrics[k].member);
     }
     out += ",\n       \"switch_fraction\": " + metric_json(a.switch_fraction);
-    out += "}}";
+    out += ",\n       \"switches_counted\": " + metric_json(a.switches_counted);
+    out += ",\n       \"switch_dip\": " + metric_json(a.switch_dip);
+    out += ",\n       \"switch_ratio\": " + metric_json(a.switch_ratio);
+    out += ",\n       \"switch_recovery\": " + metric_json(a.switch_recovery);
+    out += ",\n       \"switch_never_recovered\": " + metric_json(a.switch_never_recovered);
+    out += "},\n     \"switch_dips\": " + number_array(a.switch_dips) + "}";
   }
   out += "\n  ],\n";
 
@@ -92,7 +120,8 @@ std::string summary_json(const ReportContents& r) {
            ", \"switches\": " + (run.has_decisions ? std::to_string(m.switches) : std::string("null")) +
            ", \"greedy_mean\": " + num(m.greedy_mean) + ", \"greedy_std\": " + num(m.greedy_std) +
            ", \"files\": {\"episodes\": " + (run.has_episodes ? "true" : "false") + ", \"decisions\": " +
-           (run.has_decisions ? "true" : "false") + ", \"run_json\": " + (run.has_run_json ? "true" : "false") + "}}";
+           (run.has_decisions ? "true" : "false") + ", \"run_json\": " + (run.has_run_json ? "true" : "false") +
+           "},\n     \"switch_cost\": " + run_switch_cost_json(m) + "}";
   }
   out += "\n  ],\n";
   out += "  \"warnings\": " + string_array(r.warnings, "  ") + "\n";

@@ -24,6 +24,33 @@ BootstrapConfig seeded(const BootstrapConfig& base, const std::string& agent, co
   return c;
 }
 
+void summarise_switch_cost(const std::vector<const RunMetrics*>& runs, const BootstrapConfig& bootstrap,
+                           AgentSummary* a) {
+  std::vector<const RunMetrics*> with_decisions;
+  for (const RunMetrics* r : runs) {
+    if (r->has_switch_cost) with_decisions.push_back(r);
+  }
+  const auto counted = [](const RunMetrics& r) { return static_cast<double>(r.switch_cost.switches.size()); };
+  a->switches_counted =
+      summarise_metric(collect(with_decisions, counted), seeded(bootstrap, a->agent, "switches_counted"));
+  a->switch_dip = summarise_metric(collect(with_decisions, [](const RunMetrics& r) { return r.switch_cost.mean_dip; }),
+                                   seeded(bootstrap, a->agent, "switch_dip"));
+  a->switch_ratio = summarise_metric(collect(with_decisions, [](const RunMetrics& r) { return r.switch_cost.ratio; }),
+                                     seeded(bootstrap, a->agent, "switch_ratio"));
+  a->switch_recovery =
+      summarise_metric(collect(with_decisions, [](const RunMetrics& r) { return r.switch_cost.median_recovery; }),
+                       seeded(bootstrap, a->agent, "switch_recovery"));
+  a->switch_never_recovered = summarise_metric(
+      collect(with_decisions,
+              [](const RunMetrics& r) {
+                return r.switch_cost.switches.empty() ? kNaN : static_cast<double>(r.switch_cost.never_recovered);
+              }),
+      seeded(bootstrap, a->agent, "switch_never_recovered"));
+  for (const RunMetrics* r : with_decisions) {
+    for (const SwitchCost& s : r->switch_cost.switches) a->switch_dips.push_back(s.dip);
+  }
+}
+
 }  // namespace
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) {
@@ -41,6 +68,10 @@ RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) 
   m.switch_seconds = run.summary.switch_seconds;
   m.greedy_mean = run.summary.greedy_mean;
   m.greedy_std = run.summary.greedy_std;
+  // Without episodes a decisions file says nothing about return: "unknown",
+  // not "no switch counted".
+  m.has_switch_cost = run.has_decisions && run.has_episodes;
+  if (m.has_switch_cost) m.switch_cost = run_switch_cost(run.returns, run.decisions, config.switch_cost);
   m.updates = run.decisions.size();
   for (const DecisionRow& d : run.decisions) m.switches += d.switched ? 1u : 0u;
   return m;
@@ -116,6 +147,7 @@ std::vector<AgentSummary> summarise_agents(const std::vector<RunMetrics>& runs,
                                          seeded(bootstrap, agent, "switch_fraction"));
     a.greedy_mean = summarise_metric(collect(mine, [](const RunMetrics& r) { return r.greedy_mean; }),
                                      seeded(bootstrap, agent, "greedy_mean"));
+    summarise_switch_cost(mine, bootstrap, &a);
     for (const RunMetrics* r : with_episodes) {
       if (r->episodes_to_threshold) {
         a.ett_censored.push_back(static_cast<double>(*r->episodes_to_threshold));

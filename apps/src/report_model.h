@@ -31,6 +31,8 @@ struct RunMetrics {
   std::size_t switches = 0;      // of which switched
   double greedy_mean = 0.0;      // final policy, greedy, from run.json (NaN if absent)
   double greedy_std = 0.0;
+  bool has_switch_cost = false;  // both an episodes and a decisions file were read
+  RunSwitchCost switch_cost;     // empty unless has_switch_cost
 };
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config);
@@ -66,6 +68,16 @@ struct AgentSummary {
   MetricSummary switch_seconds;
   MetricSummary switch_fraction;       // switch_seconds / train_seconds per run that has both
   MetricSummary greedy_mean;           // greedy evaluation of each run's final policy
+  // The cost of a switch (switch_cost.h), one value per run with
+  // has_switch_cost: switches counted, mean dip, mean(after)/mean(before),
+  // median recovery episodes and never-recovered count. Except for the
+  // count, a run with no counted switch has no value (NaN, dropped).
+  MetricSummary switches_counted;
+  MetricSummary switch_dip;
+  MetricSummary switch_ratio;
+  MetricSummary switch_recovery;
+  MetricSummary switch_never_recovered;
+  std::vector<double> switch_dips;     // every counted switch's dip, seed then episode order
   // Episodes-to-threshold with the runs that never reached it counted at
   // (episodes run + 1): a lower bound on when they would have, so means of
   // these are bounds, flagged by `censored` (used by claim (b)).

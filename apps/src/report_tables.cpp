@@ -25,6 +25,22 @@ std::string optional_count(const std::optional<std::size_t>& v) {
   return v ? std::to_string(*v) : std::string();
 }
 
+// Empty cells for a run without a decisions (or episodes) file; the count
+// is 0, not empty, for a run that has both but no counted switch.
+std::string switch_cost_csv(const RunMetrics& m) {
+  if (!m.has_switch_cost) return ",,,,";
+  const RunSwitchCost& c = m.switch_cost;
+  return std::to_string(c.switches.size()) + "," + csv_number(c.mean_dip) + "," + csv_number(c.ratio) + "," +
+         csv_number(c.median_recovery) + "," + (c.switches.empty() ? std::string() : std::to_string(c.never_recovered));
+}
+
+// The per-run counts are whole numbers; their sum over the runs is exact.
+std::string summed_count(const MetricSummary& m) {
+  double sum = 0.0;
+  for (const double v : m.values) sum += v;
+  return fmt_num(sum);
+}
+
 }  // namespace
 
 std::string summary_csv(const ReportContents& report) {
@@ -32,7 +48,8 @@ std::string summary_csv(const ReportContents& report) {
   for (const RunMetrics& m : report.run_metrics) {
     out += csv_field(m.agent) + "," + std::to_string(m.seed) + "," + csv_number(m.final_mean) + "," +
            csv_number(m.final_std) + "," + csv_number(m.peak) + "," + optional_count(m.episodes_to_threshold) + "," +
-           csv_number(m.train_seconds) + "," + csv_number(m.switch_seconds) + "," + csv_number(m.greedy_mean) + "\n";
+           csv_number(m.train_seconds) + "," + csv_number(m.switch_seconds) + "," + csv_number(m.greedy_mean) + "," +
+           switch_cost_csv(m) + "\n";
   }
   return out;
 }
@@ -75,6 +92,28 @@ std::vector<std::vector<std::string>> run_table_rows(const ReportContents& repor
   return rows;
 }
 
+std::vector<std::string> switch_cost_table_header() {
+  return {"agent", "runs", "switches counted", "mean dip \u00b1 std", "95% CI of mean dip", "after/before",
+          "95% CI of after/before", "median recovery (episodes)", "never recovered"};
+}
+
+std::vector<std::vector<std::string>> switch_cost_table_rows(const ReportContents& report) {
+  std::vector<std::vector<std::string>> rows;
+  for (const AgentSummary& a : report.agents) {
+    const MetricSummary& counted = a.switches_counted;
+    const std::string total = counted.n == 0 ? std::string("n/a") : summed_count(counted);
+    const MetricSummary& never_recovered = a.switch_never_recovered;
+    const std::string never =
+        never_recovered.n == 0 ? std::string("n/a") : summed_count(never_recovered) + " of " + total;
+    rows.push_back({a.label, std::to_string(counted.n), total, fmt_pm(a.switch_dip.mean, a.switch_dip.std),
+                    fmt_interval(a.switch_dip.ci_lo, a.switch_dip.ci_hi),
+                    fmt_pm(a.switch_ratio.mean, a.switch_ratio.std),
+                    fmt_interval(a.switch_ratio.ci_lo, a.switch_ratio.ci_hi),
+                    fmt_pm(a.switch_recovery.mean, a.switch_recovery.std), never});
+  }
+  return rows;
+}
+
 std::vector<std::vector<std::string>> p_beat_rows(const ReportContents& report) {
   std::vector<std::vector<std::string>> rows;
   for (const AgentSummary& a : report.agents) {
@@ -109,6 +148,9 @@ std::string summary_markdown(const ReportContents& report) {
   } else {
     out += md_table({"agent", "P(NAS-DQN beats agent)"}, p_beat_rows(report));
   }
+
+  out += "\n### Cost of a switch\n\n" + switch_cost_note(report.options) + "\n\n";
+  out += md_table(switch_cost_table_header(), switch_cost_table_rows(report));
 
   out += "\n## Runs\n\n";
   out += md_table(run_table_header(), run_table_rows(report));

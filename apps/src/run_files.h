@@ -12,10 +12,18 @@
 //   update,episode,previous,interval_score,score_updated,epsilon_k,
 //   explore_draw,explored,choice_draw,best_configs,best_scores,best_z,
 //   best_probs,chosen,switched,epsilon_after,q_drift_max,q_drift_mean,
-//   replay_before,replay_after
+//   replay_before,replay_after,transfer_mode,transfer_exact,
+//   q_drift_rel_rmse,greedy_agreement,distill_steps,q_drift_max_after,
+//   q_drift_mean_after,q_drift_rel_rmse_after,greedy_agreement_after,refused
 //   previous/chosen and best_configs entries are architecture names such as
 //   3x64-relu (see nasdqn::arch_name); list fields are ';'-separated (empty
-//   when C_best is empty); booleans are 0/1; floats %.9g.
+//   when C_best is empty); booleans are 0/1; floats %.9g. The q_drift
+//   columns are the transfer's error on the probe states (max and mean
+//   |Q_old - Q_new|, relative RMSE, fraction of probes with the same greedy
+//   action) right after the transfer and, with _after, after distillation;
+//   transfer_mode is overlap|preserve|distill|preserve+distill; refused is 1
+//   when the guard kept the old network (switched is then 0). Rows without
+//   a switch carry 0 in the transfer columns.
 //
 // DIR/runs/<agent>-seed<K>-run.json — one flat JSON object per run:
 //   {"agent": "nas", "seed": 1, "episodes_planned": 2000,
@@ -24,17 +32,22 @@
 //    "total_steps": 400000, "total_updates": 399001,
 //    "greedy_mean": 187.25, "greedy_std": 3.5}
 //   train_seconds: wall time of the training loop; switch_seconds: the part
-//   spent building, transferring and pruning on switches. greedy_mean and
+//   spent in architecture updates (controller, build, transfer,
+//   distillation, prune). greedy_mean and
 //   greedy_std (%.9g; finished runs only): the final policy's greedy
 //   evaluation, nasdqn::policy_evaluate over nasdqn::kEvaluationEpisodes
 //   (100) episodes of the run's own pendulum configuration, initial states
 //   from rng_for_stream(nasdqn::kEvaluationSeed = 1, kEvaluation): the same
 //   states for every run; mean and population std of the returns.
 //
-// DIR/policies/<agent>-seed<K>.policy — the final online network of a
-//   finished run as a policy blob (format in nasdqn/policy.h), written
-//   atomically with the final checkpoint; `nasdqn export` and
-//   `nasdqn evaluate` read it.
+// DIR/policies/<agent>-seed<K>.policy — the network a finished run trained
+//   in its last interval (nasdqn::trainer_trained_network) as a policy blob
+//   (format in nasdqn/policy.h), written atomically with the final
+//   checkpoint; `nasdqn export` and `nasdqn evaluate` read it. When
+//   Algorithm 1's update after the final episode switched, the online
+//   network is a freshly transferred one that never trained: it is written
+//   beside as <agent>-seed<K>-post-update.policy (export --post-update),
+//   and run.json adds "final_switch": true and its greedy_mean_post_update.
 //
 // DIR/config.json — flat JSON object of every parameter used
 //   ("dqn.gamma": 0.99, ..., "agents": "nas,random,small,medium,large",
@@ -49,7 +62,9 @@ constexpr const char* kEpisodeCsvHeader = "episode,return,layers,units,activatio
 constexpr const char* kDecisionCsvHeader =
     "update,episode,previous,interval_score,score_updated,epsilon_k,explore_draw,explored,"
     "choice_draw,best_configs,best_scores,best_z,best_probs,chosen,switched,epsilon_after,"
-    "q_drift_max,q_drift_mean,replay_before,replay_after";
+    "q_drift_max,q_drift_mean,replay_before,replay_after,transfer_mode,transfer_exact,"
+    "q_drift_rel_rmse,greedy_agreement,distill_steps,q_drift_max_after,q_drift_mean_after,"
+    "q_drift_rel_rmse_after,greedy_agreement_after,refused";
 
 // The agents of the paper's protocol, in report order.
 constexpr const char* kPaperAgents[] = {"nas", "random", "small", "medium", "large"};
@@ -69,6 +84,9 @@ inline std::string run_json_path(const std::string& dir, const std::string& stem
 }
 inline std::string policy_path(const std::string& dir, const std::string& stem) {
   return dir + "/policies/" + stem + ".policy";
+}
+inline std::string post_update_policy_path(const std::string& dir, const std::string& stem) {
+  return dir + "/policies/" + stem + "-post-update.policy";
 }
 
 }  // namespace nasdqn_app

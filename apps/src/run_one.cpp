@@ -40,7 +40,6 @@ struct RunSink {
   double episode_started = 0;
   double switch_started = 0;
   double switch_seconds = 0;
-  std::uint32_t switches = 0;
 };
 
 void on_episode(void* ctx, const nasdqn::EpisodeRecord& r) {
@@ -64,7 +63,7 @@ void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
   const nasdqn::SampleTrace& t = r.sample;
   std::string names;
   for (std::uint32_t k = 0; k < t.best_count; ++k) names += (k ? ";" : "") + arch_label(space.configs[t.best_index[k]]);
-  std::fprintf(s.decisions, "%u,%u,%s,%s,%d,%s,%s,%d,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s,%u,%u\n", r.update, r.episode,
+  std::fprintf(s.decisions, "%u,%u,%s,%s,%d,%s,%s,%d,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s,%u,%u,", r.update, r.episode,
                arch_label(space.configs[r.previous_index]).c_str(), format_float(r.interval_score).c_str(),
                r.score_updated ? 1 : 0, format_float(t.epsilon).c_str(), format_float(t.explore_draw).c_str(),
                t.explored ? 1 : 0, format_float(t.choice_draw).c_str(), names.c_str(),
@@ -72,6 +71,11 @@ void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
                list_join(t.best_prob, t.best_count).c_str(), arch_label(space.configs[t.chosen]).c_str(),
                r.switched ? 1 : 0, format_float(r.epsilon_after).c_str(), format_float(r.q_drift_max).c_str(),
                format_float(r.q_drift_mean).c_str(), r.replay_before, r.replay_after);
+  std::fprintf(s.decisions, "%s,%d,%s,%s,%u,%s,%s,%s,%s,%d\n", nasdqn::transfer_mode_name(r.transfer_mode),
+               r.transfer_exact ? 1 : 0, format_float(r.q_drift_rel_rmse).c_str(),
+               format_float(r.greedy_agreement).c_str(), r.distill_steps, format_float(r.q_drift_max_after).c_str(),
+               format_float(r.q_drift_mean_after).c_str(), format_float(r.q_drift_rel_rmse_after).c_str(),
+               format_float(r.greedy_agreement_after).c_str(), r.refused ? 1 : 0);
   std::fflush(s.decisions);
   if (s.progress != nullptr) s.progress->arch_index.store(t.chosen);
 }
@@ -83,7 +87,6 @@ void on_switch_begin(void* ctx) {
 void on_switch_end(void* ctx) {
   RunSink& s = *static_cast<RunSink*>(ctx);
   s.switch_seconds += nasdqn_host::monotonic_seconds() - s.switch_started;
-  s.switches += 1;
 }
 
 File open_for_write(const std::string& path, const char* header, std::string* error) {
@@ -96,9 +99,17 @@ File open_for_write(const std::string& path, const char* header, std::string* er
   return f;
 }
 
-// `greedy` (finished runs only, else null) adds greedy_mean and greedy_std.
+// The greedy evaluations of a finished run's policies.
+struct FinalPolicies {
+  nasdqn::ReturnStats trained;      // DIR/policies/<stem>.policy
+  bool final_switch = false;        // the update after the final episode switched
+  nasdqn::ReturnStats post_update;  // its online network (final_switch only)
+};
+
+// `policies` (finished runs only, else null) adds greedy_mean and
+// greedy_std, and final_switch with greedy_mean_post_update.
 std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunResult& r,
-                     const nasdqn::ReturnStats* greedy) {
+                     const FinalPolicies* policies) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "{\"agent\": \"%s\", \"seed\": %llu, \"episodes_planned\": %u, \"episodes_done\": %u, "
@@ -110,27 +121,30 @@ std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunRes
                 r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),
                 static_cast<unsigned long long>(t.total_updates), kRssEarlyEpisode, r.rss_mib_early, r.rss_mib_end);
   std::string json = buf;
-  if (greedy != nullptr) {
-    json += ", \"greedy_mean\": " + format_float(greedy->mean) +
-            ", \"greedy_std\": " + format_float(nasdqn::return_stats_std(*greedy));
+  if (policies != nullptr) {
+    json += ", \"greedy_mean\": " + format_float(policies->trained.mean) +
+            ", \"greedy_std\": " + format_float(nasdqn::return_stats_std(policies->trained)) +
+            ", \"final_switch\": " + (policies->final_switch ? "true" : "false");
+    if (policies->final_switch) {
+      json += ", \"greedy_mean_post_update\": " + format_float(policies->post_update.mean) +
+              ", \"greedy_std_post_update\": " + format_float(nasdqn::return_stats_std(policies->post_update));
+    }
   }
   return json + "}\n";
 }
 
-// The final online network as DIR/policies/<stem>.policy (written
-// atomically), and its greedy evaluation for run.json: the policy is
-// loaded back from the blob just written, so the numbers are those of the
-// file `nasdqn evaluate` reads.
-bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
-                       nasdqn::ReturnStats* greedy, std::string* error) {
-  std::string blob(nasdqn::policy_blob_size(t.online.arch), '\0');
+// `net` as a policy blob in `blob`, and its greedy evaluation: the policy
+// is loaded back from the blob, so the numbers are those of the file
+// `nasdqn evaluate` reads.
+bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const nasdqn::MlpView& net,
+                            std::string* blob, nasdqn::ReturnStats* greedy, std::string* error) {
+  blob->assign(nasdqn::policy_blob_size(net.arch), '\0');
   std::size_t written = 0;
-  nasdqn::Status s =
-      nasdqn::policy_blob_save(t.online, reinterpret_cast<std::uint8_t*>(&blob[0]), blob.size(), &written);
-  std::vector<float> storage(nasdqn::policy_storage_bytes(t.online.arch) / sizeof(float));
+  nasdqn::Status s = nasdqn::policy_blob_save(net, reinterpret_cast<std::uint8_t*>(&(*blob)[0]), blob->size(), &written);
+  std::vector<float> storage(nasdqn::policy_storage_bytes(net.arch) / sizeof(float));
   nasdqn::Policy policy;
   if (s.ok()) {
-    s = nasdqn::policy_init_from_blob(&policy, reinterpret_cast<const std::uint8_t*>(blob.data()), blob.size(),
+    s = nasdqn::policy_init_from_blob(&policy, reinterpret_cast<const std::uint8_t*>(blob->data()), blob->size(),
                                       storage.data(), storage.size() * sizeof(float));
   }
   nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
@@ -139,8 +153,25 @@ bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdq
     *error = "final policy of " + stem + ": " + s.message;
     return false;
   }
-  return nasdqn_host::make_dirs(spec.out_dir + "/policies", error) &&
-         nasdqn_host::write_file_atomic(policy_path(spec.out_dir, stem), blob, error);
+  return true;
+}
+
+// The network trained in the last interval as DIR/policies/<stem>.policy
+// (written atomically) with its greedy evaluation; when the update after
+// the final episode switched, the post-update online network too, as
+// <stem>-post-update.policy (see run_files.h).
+bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
+                       FinalPolicies* out, std::string* error) {
+  std::string blob;
+  if (!policy_blob_and_greedy(spec, stem, nasdqn::trainer_trained_network(t), &blob, &out->trained, error) ||
+      !nasdqn_host::make_dirs(spec.out_dir + "/policies", error) ||
+      !nasdqn_host::write_file_atomic(policy_path(spec.out_dir, stem), blob, error)) {
+    return false;
+  }
+  out->final_switch = t.deploy_previous;
+  if (!t.deploy_previous) return true;
+  return policy_blob_and_greedy(spec, stem, t.online, &blob, &out->post_update, error) &&
+         nasdqn_host::write_file_atomic(post_update_policy_path(spec.out_dir, stem), blob, error);
 }
 
 }  // namespace
@@ -367,12 +398,12 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   std::fflush(decisions.get());
   // The final state is checkpointed too: an interrupted run resumes from
   // here, a finished one keeps its final networks on disk.
-  nasdqn::ReturnStats greedy;
+  FinalPolicies policies;
   const bool finished = nasdqn::trainer_finished(trainer);
   if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
-      (finished && !save_final_policy(spec, stem, trainer, &greedy, &error)) ||
+      (finished && !save_final_policy(spec, stem, trainer, &policies, &error)) ||
       !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
-                                      run_json(spec, trainer, result, finished ? &greedy : nullptr), &error)) {
+                                      run_json(spec, trainer, result, finished ? &policies : nullptr), &error)) {
     result.error = error;
     return result;
   }

@@ -136,15 +136,17 @@ TEST_CASE("a finished run exports its policy as a blob and as a header that comp
     CHECK(line_value(ev.out, "mean_return") == json_text(json, "greedy_mean"));
     CHECK(line_value(ev.out, "std_return") == json_text(json, "greedy_std"));
     CHECK(ev.out.find("episodes: 100 greedy, seed 1, horizon 30") != std::string::npos);
-    // The report carries it in the last column of summary.csv.
+    // The report carries it in summary.csv's greedy_mean column (the ninth;
+    // later columns are appended after it).
     const std::string csv = slurp(dir + "/x/summary.csv");
     CHECK(csv.rfind("agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,"
-                    "greedy_mean\n", 0) == 0);
+                    "greedy_mean,", 0) == 0);
     const std::string agent = std::string(stem).substr(0, std::string(stem).find('-'));
     const std::size_t row = csv.find("\n" + agent + ",1,");
     REQUIRE(row != std::string::npos);
-    const std::string line = csv.substr(row + 1, csv.find('\n', row + 1) - row - 1);
-    CHECK(line.substr(line.rfind(',') + 1) == line_value(ev.out, "mean_return"));
+    std::string line = csv.substr(row + 1, csv.find('\n', row + 1) - row - 1);
+    for (int column = 0; column < 8; ++column) line.erase(0, line.find(',') + 1);
+    CHECK(line.substr(0, line.find(',')) == line_value(ev.out, "mean_return"));
   }
 
   // Both formats.

@@ -2,6 +2,7 @@
 // rules on crafted summaries.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -70,10 +71,15 @@ void write_episodes(const fs::path& dir, const std::string& agent, unsigned seed
 
 void write_decision(const fs::path& dir, const std::string& agent, unsigned seed, unsigned episode,
                     const std::string& previous, const std::string& chosen) {
-  const std::string row = "1," + std::to_string(episode) + "," + previous + ",81,1,1,0.5,1,0.3," + previous +
-                          ",81,0,1," + chosen + "," + (previous == chosen ? "0" : "1") +
-                          ",0.95,0.1,0.05,12000,3000\n";
-  write_text(decisions_csv_path(dir.string(), run_stem(agent, seed)), std::string(kDecisionCsvHeader) + "\n" + row);
+  std::string row = "1," + std::to_string(episode) + "," + previous + ",81,1,1,0.5,1,0.3," + previous + ",81,0,1," +
+                    chosen + "," + (previous == chosen ? "0" : "1") + ",0.95,0.1,0.05,12000,3000";
+  // Columns the format gains after these twenty (transfer mode, drift after
+  // distillation, ...) are filled with 0, so the row always matches the
+  // header the run loop writes.
+  const std::string header = kDecisionCsvHeader;
+  const auto commas = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
+  for (auto n = commas(row); n < commas(header); ++n) row += ",0";
+  write_text(decisions_csv_path(dir.string(), run_stem(agent, seed)), header + "\n" + row + "\n");
 }
 
 // `greedy` > 0 adds the final policy's greedy evaluation (mean, std 2.5).
@@ -343,7 +349,7 @@ TEST_CASE("build_report writes every output with the expected numbers") {
   }
   const std::set<std::string> expected_figures = {
       "learning_curves.svg",    "final_performance.svg",      "episodes_to_threshold.svg",
-      "stability.svg",          "compute_cost.svg",           "architecture_frequency.svg",
+      "stability.svg",          "compute_cost.svg",           "architecture_frequency.svg", "switch_dip.svg",
       "architecture_over_time_nas-seed1.svg", "architecture_over_time_nas-seed2.svg"};
   std::set<std::string> figures;
   for (const auto& entry : fs::directory_iterator(dir / "figures")) figures.insert(entry.path().filename().string());
@@ -353,10 +359,11 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     const std::vector<std::string> lines = split(read_text(dir / "summary.csv"), '\n');
     REQUIRE(lines.size() == 6);  // header, 4 runs, final newline
     CHECK(lines[0] ==
-          "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean");
+          "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean,"
+          "switches_counted,switch_dip_mean,switch_ratio,switch_recovery_median,switch_never_recovered");
     CHECK(lines[5].empty());
     const std::vector<std::string> nas1 = split(lines[1], ',');
-    REQUIRE(nas1.size() == 9);
+    REQUIRE(nas1.size() == 14);
     CHECK(nas1[0] == "nas");
     CHECK(nas1[1] == "1");
     CHECK(std::stod(nas1[2]) == doctest::Approx(141.0));  // mean of 2*(21..120)
@@ -366,9 +373,18 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     CHECK(nas1[6] == "10.5");
     CHECK(nas1[7] == "0.25");
     CHECK(nas1[8] == "187.5");  // greedy_mean from run.json
-    CHECK(lines[2] == "nas,2,200,0,200,50,12,0.5,");  // no greedy evaluation recorded: empty
-    CHECK(lines[3] == "small,1,100,0,100,,8,0,");
-    CHECK(lines[4] == "small,2,100,10,110,,,,");  // no run.json: times empty
+    // The switch after episode 60: before = 2*mean(41..60) = 101, after =
+    // 2*mean(61..80) = 141; episode 61 alone (122) is already back.
+    CHECK(nas1[9] == "1");
+    CHECK(std::stod(nas1[10]) == doctest::Approx(40.0));
+    CHECK(std::stod(nas1[11]) == doctest::Approx(141.0 / 101.0));
+    CHECK(nas1[12] == "1");
+    CHECK(nas1[13] == "0");
+    // No greedy evaluation recorded: empty; a decisions file without a
+    // switch: 0 counted, the rest empty.
+    CHECK(lines[2] == "nas,2,200,0,200,50,12,0.5,,0,,,,");
+    CHECK(lines[3] == "small,1,100,0,100,,8,0,,,,,,");    // no decisions file: all switch cells empty
+    CHECK(lines[4] == "small,2,100,10,110,,,,,,,,,");  // no run.json: times empty
   }
 
   SUBCASE("summary.json is valid JSON with the per-agent numbers") {
@@ -525,6 +541,8 @@ TEST_CASE("run files: names, torn lines and architecture names") {
 
   CHECK(ordered_agents({"zeta", "large", "alpha", "nas", "small", "random", "medium", "nas"}) ==
         std::vector<std::string>{"nas", "random", "small", "medium", "large", "alpha", "zeta"});
+  CHECK(ordered_agents({"random-fp", "large", "nas-fp", "random", "nas", "alpha"}) ==
+        std::vector<std::string>{"nas", "nas-fp", "random", "random-fp", "large", "alpha"});
 }
 
 TEST_CASE("json_mini accepts valid JSON and rejects what is not") {
