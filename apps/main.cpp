@@ -19,7 +19,8 @@ const char* const kHelp =
     "  footprint  memory the trainer needs for a configuration\n"
     "  params     every parameter settable with --set name=value\n"
     "  export     a finished run's final policy as a blob or a C++ header\n"
-    "  evaluate   greedy rollouts of a policy blob: mean/std/min/max return\n";
+    "  evaluate   greedy rollouts of a policy blob: mean/std/min/max return\n"
+    "  optimal    the pendulum's optimal expected return by dynamic programming\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   if (command == "params") return cmd_params(argc, argv, 2);
   if (command == "export") return cmd_export(argc, argv, 2);
   if (command == "evaluate") return cmd_evaluate(argc, argv, 2);
+  if (command == "optimal") return cmd_optimal(argc, argv, 2);
   std::fprintf(stderr, "nasdqn: unknown command '%s' (see nasdqn --help)\n", command.c_str());
   return kExitUsage;
 }
