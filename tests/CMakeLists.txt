@@ -50,6 +50,8 @@ add_executable(golden_print golden_print.cpp support/golden_text.cpp)
 target_link_libraries(golden_print PRIVATE nasdqn::nasdqn)
 target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 nasdqn_add_suite(learning LABELS slow)
+nasdqn_add_suite(distill_pairs LABELS slow)
+set_tests_properties(distill_pairs PROPERTIES TIMEOUT 1200)
 set_tests_properties(learning PROPERTIES TIMEOUT 1200)
 
 # No allocation after init: global operator new/delete replaced and the C

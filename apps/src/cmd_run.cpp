@@ -11,6 +11,7 @@
 #include "run_reader.h"
 #include "run_files.h"
 #include "scheduler.h"
+#include "switch_summary.h"
 #include "text_parse.h"
 
 namespace nasdqn_app {
@@ -149,7 +150,15 @@ int execute(const std::string& command, ExperimentOptions& o, const RunOptions& 
     return kExitFailure;
   }
   if (!r.all_ok) return kExitFailure;
-  if (!shared_dir) {
+  if (shared_dir) {
+    // One run: what each of its switches kept and cost (the full report's
+    // "Cost of a switch" table is per agent; this is the run's own record).
+    for (const RunSpec& s : specs) {
+      const std::string text = switch_summary_text(read_run(o.out_dir, s.agent, static_cast<unsigned>(s.seed)));
+      if (!text.empty()) std::fprintf(stderr, "switches of %s seed %llu:\n%s", s.agent.c_str(),
+                                      static_cast<unsigned long long>(s.seed), text.c_str());
+    }
+  } else {
     if (!build_report(o.out_dir, &error)) {
       std::fprintf(stderr, "nasdqn %s: report failed: %s\n", command.c_str(), error.c_str());
       return kExitFailure;

@@ -1,6 +1,7 @@
 #include "report_html.h"
 
 #include "report_format.h"
+#include "transfer_table.h"
 #include "report_tables.h"
 
 namespace nasdqn_app {
@@ -94,6 +95,11 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   out += "<h3 id=\"switch-cost\">Cost of a switch</h3>\n<p>" + html_escape(switch_cost_note(report.options)) +
          " Figure: <a href=\"#switch_dip.svg\">switch_dip.svg</a>.</p>\n";
   out += table(switch_cost_table_header(), switch_cost_table_rows(report));
+  const std::vector<std::vector<std::string>> transfers = transfer_table_rows(report);
+  if (!transfers.empty()) {
+    out += "<h3 id=\"transfer\">Transfer on a switch</h3>\n<p>" + html_escape(kTransferTableNote) + "</p>\n";
+    out += table(transfer_table_header(), transfers);
+  }
 
   out += "<h2 id=\"runs\">Runs</h2>\n";
   out += table(run_table_header(), run_table_rows(report));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "report_format.h"
+#include "transfer_table.h"
 
 namespace nasdqn_app {
 namespace {
@@ -151,6 +152,11 @@ std::string summary_markdown(const ReportContents& report) {
 
   out += "\n### Cost of a switch\n\n" + switch_cost_note(report.options) + "\n\n";
   out += md_table(switch_cost_table_header(), switch_cost_table_rows(report));
+  const std::vector<std::vector<std::string>> transfers = transfer_table_rows(report);
+  if (!transfers.empty()) {
+    out += "\n### Transfer on a switch\n\n" + std::string(kTransferTableNote) + "\n\n";
+    out += md_table(transfer_table_header(), transfers);
+  }
 
   out += "\n## Runs\n\n";
   out += md_table(run_table_header(), run_table_rows(report));

@@ -160,6 +160,15 @@ void read_decisions(const std::string& path, const std::string& file_name, RunDa
   const int c_chosen = column(header, "chosen");
   const int c_explored = column(header, "explored");
   const int c_switched = column(header, "switched");
+  const int c_mode = column(header, "transfer_mode");
+  const int c_exact = column(header, "transfer_exact");
+  const int c_drift_max = column(header, "q_drift_max");
+  const int c_rel = column(header, "q_drift_rel_rmse");
+  const int c_agree = column(header, "greedy_agreement");
+  const int c_steps = column(header, "distill_steps");
+  const int c_rel_after = column(header, "q_drift_rel_rmse_after");
+  const int c_agree_after = column(header, "greedy_agreement_after");
+  const int c_refused = column(header, "refused");
   if (c_episode < 0) {
     run->warnings.push_back(file_name + ": no 'episode' column in the header; decisions ignored");
     run->has_decisions = false;
@@ -184,6 +193,18 @@ void read_decisions(const std::string& path, const std::string& file_name, RunDa
     d.chosen = field(row, c_chosen);
     d.explored = to_flag(field(row, c_explored));
     d.switched = to_flag(field(row, c_switched));
+    if (c_mode >= 0) d.transfer_mode = field(row, c_mode);
+    d.transfer_exact = to_flag(field(row, c_exact));
+    d.refused = to_flag(field(row, c_refused));
+    if (c_steps >= 0 && !to_unsigned(field(row, c_steps), &d.distill_steps)) d.distill_steps = 0;
+    const std::pair<int, double*> numbers[] = {{c_drift_max, &d.q_drift_max},
+                                               {c_rel, &d.q_drift_rel_rmse},
+                                               {c_agree, &d.greedy_agreement},
+                                               {c_rel_after, &d.q_drift_rel_rmse_after},
+                                               {c_agree_after, &d.greedy_agreement_after}};
+    for (const auto& n : numbers) {
+      if (n.first >= 0 && !to_double(field(row, n.first), n.second)) *n.second = RunSummaryFile::kMissing;
+    }
     run->decisions.push_back(d);
   }
   warn.finish();
@@ -207,6 +228,10 @@ void read_run_json(const std::string& path, const std::string& file_name, RunDat
   json_member_number(v, "switch_seconds", &s.switch_seconds);
   json_member_number(v, "switches", &s.switches);
   json_member_number(v, "greedy_mean", &s.greedy_mean);
+  json_member_number(v, "greedy_mean_post_update", &s.greedy_mean_post_update);
+  if (const JsonValue* fs = json_member(v, "final_switch"); fs != nullptr && fs->kind == JsonKind::kBool) {
+    s.final_switch = fs->boolean;
+  }
   json_member_number(v, "greedy_std", &s.greedy_std);
   if (const JsonValue* f = json_member(v, "finished"); f != nullptr && f->kind == JsonKind::kBool) {
     s.finished = f->boolean;

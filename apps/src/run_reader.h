@@ -23,6 +23,17 @@ struct DecisionRow {
   std::string chosen;
   bool explored = false;
   bool switched = false;
+  // The transfer of a switch (files written before the transfer modes have
+  // no such columns: overlap, NaN drifts, 0 steps).
+  std::string transfer_mode = "overlap";
+  bool transfer_exact = false;
+  double q_drift_max = std::numeric_limits<double>::quiet_NaN();
+  double q_drift_rel_rmse = std::numeric_limits<double>::quiet_NaN();
+  double greedy_agreement = std::numeric_limits<double>::quiet_NaN();
+  unsigned distill_steps = 0;
+  double q_drift_rel_rmse_after = std::numeric_limits<double>::quiet_NaN();
+  double greedy_agreement_after = std::numeric_limits<double>::quiet_NaN();
+  bool refused = false;
 };
 
 // <agent>-seed<K>-run.json; NaN for every number the file does not have.
@@ -35,6 +46,8 @@ struct RunSummaryFile {
   double switches = kMissing;
   double greedy_mean = kMissing;  // final policy's greedy evaluation (finished runs)
   double greedy_std = kMissing;
+  bool final_switch = false;               // the update after the last episode switched
+  double greedy_mean_post_update = kMissing;  // that update's network (final_switch only)
   bool finished = false;
   bool has_finished = false;
 };

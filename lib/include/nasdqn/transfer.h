@@ -46,7 +46,13 @@ enum class TransferMode : std::uint8_t {
 
 constexpr int kTransferModeCount = 4;
 
-// Every parameter of the transfer, with its default and unit.
+// Every parameter of the transfer, with its default and unit. The
+// distillation defaults come from a small sweep on one NAS-DQN run (seed 1,
+// its two switches at episodes 400 and 600, step size {1e-3, 3e-3} x
+// advantage weight {10, 30, 100}, plain SGD tried first): plain SGD left
+// the relative RMSE at 0.10-0.38 after 2000 steps; Adam reached <= 1.4%
+// everywhere, and the advantage term moved greedy agreement from 0.80-0.92
+// to 0.97-1.0. README "Switches that keep what was learned" has the numbers.
 struct TransferConfig {
   TransferMode mode = TransferMode::kOverlap;
   // Distillation (modes distill and preserve+distill). It stops as soon as
@@ -56,7 +62,7 @@ struct TransferConfig {
   float distill_agreement = 0.99f;    // fraction of probes with the same greedy action, [0, 1]
   std::uint32_t distill_max_steps = 2000;   // step cap, 1..1000000
   std::uint32_t distill_check_every = 25;   // steps between probe checks, >= 1
-  float distill_learning_rate = 1e-3f;      // Adam step size on the distillation loss, > 0
+  float distill_learning_rate = 3e-3f;      // Adam step size on the distillation loss, > 0
   float distill_grad_clip = 10.0f;          // element-wise gradient clip, > 0
   // Share of each distillation batch drawn uniformly from the probe box
   // (probe_theta, probe_omega) instead of the replay memory, [0, 1]. The
@@ -67,7 +73,7 @@ struct TransferConfig {
   // Weight of the advantage term of the loss (see distill.cpp): the greedy
   // action follows the small differences between the three Q-values, not
   // their level, >= 0.
-  float distill_advantage_weight = 10.0f;
+  float distill_advantage_weight = 30.0f;
   // Guard (any mode): refuse a switch whose transfer (and distillation)
   // still leaves the relative RMSE on the probes above this bound; the old
   // network stays and the replay is not pruned.
