@@ -1,5 +1,7 @@
 #include "nasdqn/trainer.h"
 
+#include <new>
+
 #include "arena.h"
 #include "checks.h"
 #include "distill.h"
@@ -249,7 +251,9 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
                       "trainer storage is smaller than trainer_storage_bytes() reports");
   }
 
-  *t = Trainer{};
+  // Constructed in place: `*t = Trainer{}` builds a temporary Trainer on
+  // the stack first (2.7 KiB of the Cortex-M4F's worst-case stack).
+  ::new (static_cast<void*>(t)) Trainer();
   t->config = config;
   t->space = effective_space(config);
   Arena arena;
