@@ -151,8 +151,10 @@ int cmd_footprint(int argc, char** argv, int first) {
   std::printf("| component | bytes |\n|---|---:|\n");
   std::printf("| networks pool | %zu |\n| gradient buffer | %zu |\n| activations | %zu |\n", fp.networks,
               fp.gradients, fp.activations);
-  std::printf("| replay ring | %zu |\n| probes | %zu |\n| **storage total** | **%zu** |\n", fp.replay, fp.probes,
-              fp.total);
+  std::printf("| replay ring | %zu |\n| probes | %zu |\n", fp.replay, fp.probes);
+  // Only a distilling transfer mode carves Adam's moments.
+  if (fp.distillation > 0) std::printf("| distillation (Adam moments) | %zu |\n", fp.distillation);
+  std::printf("| **storage total** | **%zu** |\n", fp.total);
   std::printf("| Trainer struct | %zu |\n", sizeof(nasdqn::Trainer));
   std::printf("| largest network (floats) | %zu |\n", fp.max_params);
   return kExitOk;

@@ -48,11 +48,10 @@ constexpr int kTransferModeCount = 4;
 
 // Every parameter of the transfer, with its default and unit. The
 // distillation defaults come from a small sweep on one NAS-DQN run (seed 1,
-// its two switches at episodes 400 and 600, step size {1e-3, 3e-3} x
-// advantage weight {10, 30, 100}, plain SGD tried first): plain SGD left
-// the relative RMSE at 0.10-0.38 after 2000 steps; Adam reached <= 1.4%
-// everywhere, and the advantage term moved greedy agreement from 0.80-0.92
-// to 0.97-1.0. README "Switches that keep what was learned" has the numbers.
+// its switches at episodes 400 and 600; README "Switches that keep what was
+// learned" has the numbers): plain SGD left the relative RMSE at 0.10-0.38
+// after 2000 steps, Adam reached 0.4-1.4% in every setting, and step 3e-3
+// with advantage weight 30 gave the best greedy agreement.
 struct TransferConfig {
   TransferMode mode = TransferMode::kOverlap;
   // Distillation (modes distill and preserve+distill). It stops as soon as
