@@ -374,9 +374,7 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
       result.interrupted = true;
       break;
     }
-    const std::uint32_t before = trainer.episodes_done;
-    nasdqn::trainer_step(trainer, &sink);
-    if (trainer.episodes_done == before) continue;
+    if (!nasdqn::trainer_step(trainer, &sink).episode_ended) continue;
     // An episode ended: the test hook, the periodic checkpoint, the early
     // memory sample.
     const std::uint32_t episode = trainer.episodes_done;

@@ -349,9 +349,7 @@ int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended) {
   if (trainer == nullptr) return kNull;
   nasdqn::Trainer& t = trainer->trainer;
   if (nasdqn::trainer_finished(t)) return NASDQN_FAILED_PRECONDITION;
-  const std::uint32_t before = t.episodes_done;
-  nasdqn::trainer_step(t, nullptr);
-  if (t.episodes_done != before) {
+  if (nasdqn::trainer_step(t, nullptr).episode_ended) {
     // G stays in episode_return until the next step starts an episode.
     trainer->last_return = t.episode_return;
     if (episode_ended != nullptr) *episode_ended = 1;

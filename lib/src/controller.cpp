@@ -1,6 +1,7 @@
 #include "nasdqn/controller.h"
 
 #include "checks.h"
+#include "epsilon.h"
 #include "float_env.h"
 #include "nasdqn/dmath.h"
 
@@ -179,8 +180,7 @@ void controller_update_score(Controller& ctl, std::uint16_t index, float score) 
   e.sum = e.sum + score;
   e.evaluations += 1u;
   rebuild_best(ctl);
-  const float decayed = ctl.epsilon * ctl.config.epsilon_decay;
-  ctl.epsilon = decayed > ctl.config.epsilon_min ? decayed : ctl.config.epsilon_min;
+  ctl.epsilon = decay_epsilon(ctl.epsilon, ctl.config.epsilon_decay, ctl.config.epsilon_min);
 }
 
 }  // namespace nasdqn

@@ -2,10 +2,13 @@
 
 #include <new>
 
+#include "architecture_update.h"
 #include "arena.h"
 #include "checks.h"
-#include "distill.h"
+#include "epsilon.h"
 #include "float_env.h"
+#include "params_copy.h"
+#include "sink_notify.h"
 
 namespace nasdqn {
 namespace {
@@ -106,86 +109,76 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   fp.total = arena.used;
 }
 
-void copy_params(const float* from, float* to, std::size_t count) {
-  for (std::size_t k = 0; k < count; ++k) to[k] = from[k];
+
+// Lines 6-7: reset the environment and G at the start of an episode.
+void begin_episode(Trainer& t) {
+  t.env = pendulum_reset(t.config.env, t.env_rng);
+  pendulum_observe(t.env, t.observation);
+  t.episode_return = 0.0f;
+  t.episode_updates = 0;
 }
 
-// The probes' view of the trainer's buffers: Q_old of the network being
-// replaced in probe_q_old, the candidate's in probe_q_new.
-ProbeSet trainer_probes(const Trainer& t) {
-  ProbeSet p;
-  p.x = t.probe_x;
-  p.count = t.config.probe_states;
-  p.q_teacher = t.probe_q_old;
-  p.q_student = t.probe_q_new;
-  p.scratch_a = t.probe_scratch_a;
-  p.scratch_b = t.probe_scratch_b;
-  return p;
-}
-
-void record_fit_before(const ProbeFit& f, DecisionRecord& rec) {
-  rec.q_drift_max = f.max_abs;
-  rec.q_drift_mean = f.mean_abs;
-  rec.q_drift_rel_rmse = f.rel_rmse;
-  rec.greedy_agreement = f.agreement;
-}
-
-void record_fit_after(const ProbeFit& f, DecisionRecord& rec) {
-  rec.q_drift_max_after = f.max_abs;
-  rec.q_drift_mean_after = f.mean_abs;
-  rec.q_drift_rel_rmse_after = f.rel_rmse;
-  rec.greedy_agreement_after = f.agreement;
-}
-
-// Lines 24-28 of Algorithm 1: build Q' and Q'- in the idle pool slot,
-// transfer (and distil, per config.transfer), copy to the target, swap
-// references, prune D. Returns false when the guard refuses the switch: the
-// old networks and the whole replay memory stay as they were.
-bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& rec) {
-  const TransferConfig& tc = t.config.transfer;
-  const std::uint8_t slot = static_cast<std::uint8_t>(1u - t.active_slot);
-  const MlpView new_online{t.space.configs[new_index], t.slot_params[slot][0]};
-  const MlpView new_target{t.space.configs[new_index], t.slot_params[slot][1]};
-  // Q'- is not drawn from the init stream: line 25 overwrites it with Q'.
-  mlp_init(new_online, t.init_rng);
-  rec.transfer_mode = tc.mode;
-  if (transfer_preserves(tc.mode)) {
-    rec.transfer_exact = transfer_weights_preserve(t.online, new_online);
-  } else {
-    transfer_weights(t.online, new_online);
-    rec.transfer_exact = false;
+// Lines 9-14: act epsilon-greedily on Q_w(s_t, .), execute, store the
+// transition, then one Double-DQN minibatch update once D holds
+// learning_starts, and the periodic target sync. Returns whether the
+// episode ended with this step.
+bool act_and_learn(Trainer& t) {
+  const TrainerConfig& cfg = t.config;
+  const std::uint32_t action = dqn_select_action(t.online, t.observation, t.epsilon, t.explore_rng,
+                                                 t.work.scratch_a, t.work.scratch_b, t.work.q);
+  const PendulumStep out = pendulum_step_unchecked(cfg.env, &t.env, action);
+  Transition tr;
+  for (int d = 0; d < kObservationSize; ++d) {
+    tr.state[d] = t.observation[d];
+    tr.next_state[d] = out.observation[d];
   }
-  const ProbeSet probes = trainer_probes(t);
-  mlp_forward(t.online, probes.x, probes.count, t.probe_scratch_a, t.probe_scratch_b, t.probe_q_old);
-  const ProbeFit before = measure_probe_fit(new_online, probes);
-  record_fit_before(before, rec);
-  ProbeFit after = before;
-  // D is never empty here (every episode pushes), but distillation must not
-  // sample an empty ring even if a caller configures one oddly.
-  if (transfer_distills(tc.mode) && t.replay.size > 0u) {
-    DistillMemory mem;
-    mem.adam_m = t.distill_m;
-    mem.adam_v = t.distill_v;
-    mem.box.theta = t.config.probe_theta;
-    mem.box.omega = t.config.probe_omega;
-    const DistillResult d = distill(tc, t.online, new_online, t.replay, t.config.dqn.batch_size,
-                                    t.distill_rng, t.work, mem, probes);
-    rec.distill_steps = d.steps;
-    after = d.fit;
+  tr.reward = out.reward;
+  tr.action = static_cast<std::uint8_t>(action);
+  tr.done = (out.done && !cfg.dqn.bootstrap_on_time_limit) ? 1u : 0u;
+  replay_push(t.replay, tr);
+  for (int d = 0; d < kObservationSize; ++d) t.observation[d] = out.observation[d];
+  t.episode_return = t.episode_return + out.reward;
+  t.episode_step += 1u;
+  t.total_steps += 1u;
+  if (t.replay.size >= cfg.dqn.learning_starts) {
+    dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
+    t.total_updates += 1u;
+    t.episode_updates += 1u;
   }
-  record_fit_after(after, rec);
-  if (tc.guard && !(after.rel_rmse <= tc.guard_max_relative_drift)) {
-    rec.refused = true;
+  if (t.total_steps % cfg.dqn.target_sync_steps == 0u) {
+    copy_params(t.online.params, t.target.params, param_count(t.online.arch));
+  }
+  return out.done;
+}
+
+// Lines 15-17: report the episode, decay epsilon-greedy's epsilon (once per
+// episode), add G to R_interval, ep_interval += 1.
+void end_episode(Trainer& t, const TrainerSink* sink) {
+  t.episodes_done += 1u;
+  EpisodeRecord er;
+  er.episode = t.episodes_done;
+  er.episode_return = t.episode_return;
+  er.arch_index = t.current;
+  er.arch = trainer_current_arch(t);
+  er.steps = t.episode_step;
+  er.updates = t.episode_updates;
+  er.epsilon = t.epsilon;
+  notify_episode(sink, er);
+  t.epsilon = decay_epsilon(t.epsilon, t.config.dqn.epsilon_decay, t.config.dqn.epsilon_min);
+  t.episode_step = 0;
+  t.interval_return_sum = t.interval_return_sum + t.episode_return;
+  t.interval_episodes += 1u;
+}
+
+// Line 18: ep_interval = M. After the final episode with
+// final_architecture_update = false the interval closes without an update.
+bool interval_complete(Trainer& t) {
+  if (t.interval_episodes < t.config.interval_episodes) return false;
+  if (!t.config.final_architecture_update && trainer_finished(t)) {
+    t.interval_return_sum = 0.0f;
+    t.interval_episodes = 0;
     return false;
   }
-  copy_params(new_online.params, new_target.params, param_count(new_online.arch));
-  t.active_slot = slot;
-  t.online = new_online;
-  t.target = new_target;
-  rec.replay_before = t.replay.size;
-  replay_keep_newest(t.replay, t.config.prune_keep_fraction);
-  rec.replay_after = t.replay.size;
-  t.switches += 1u;
   return true;
 }
 
@@ -294,116 +287,17 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
 
 bool trainer_finished(const Trainer& t) { return t.episodes_done >= t.config.total_episodes; }
 
-void trainer_step(Trainer& t, const TrainerSink* sink) {
-  if (trainer_finished(t)) return;
-  const TrainerConfig& cfg = t.config;
-
-  // Lines 6-7: reset the environment and G at the start of an episode.
-  if (t.episode_step == 0u) {
-    t.env = pendulum_reset(cfg.env, t.env_rng);
-    pendulum_observe(t.env, t.observation);
-    t.episode_return = 0.0f;
-    t.episode_updates = 0;
-  }
-
-  // Line 9: epsilon-greedy action on Q_w(s_t, .).
-  const std::uint32_t action = dqn_select_action(t.online, t.observation, t.epsilon, t.explore_rng,
-                                                 t.work.scratch_a, t.work.scratch_b, t.work.q);
-  // Line 10: execute, observe r_t, s_{t+1}, done.
-  const PendulumStep out = pendulum_step_unchecked(cfg.env, &t.env, action);
-  // Line 11: store the transition.
-  Transition tr;
-  for (int d = 0; d < kObservationSize; ++d) {
-    tr.state[d] = t.observation[d];
-    tr.next_state[d] = out.observation[d];
-  }
-  tr.reward = out.reward;
-  tr.action = static_cast<std::uint8_t>(action);
-  tr.done = (out.done && !cfg.dqn.bootstrap_on_time_limit) ? 1u : 0u;
-  replay_push(t.replay, tr);
-  // Lines 12-13.
-  for (int d = 0; d < kObservationSize; ++d) t.observation[d] = out.observation[d];
-  t.episode_return = t.episode_return + out.reward;
-  t.episode_step += 1u;
-  t.total_steps += 1u;
-  // Line 14: one Double-DQN minibatch update, once D holds learning_starts.
-  if (t.replay.size >= cfg.dqn.learning_starts) {
-    dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
-    t.total_updates += 1u;
-    t.episode_updates += 1u;
-  }
-  if (t.total_steps % cfg.dqn.target_sync_steps == 0u) {
-    copy_params(t.online.params, t.target.params, param_count(t.online.arch));
-  }
-  if (!out.done) return;
-
-  // End of episode. Report it, then decay epsilon-greedy's epsilon.
-  t.episodes_done += 1u;
-  EpisodeRecord er;
-  er.episode = t.episodes_done;
-  er.episode_return = t.episode_return;
-  er.arch_index = t.current;
-  er.arch = trainer_current_arch(t);
-  er.steps = t.episode_step;
-  er.updates = t.episode_updates;
-  er.epsilon = t.epsilon;
-  if (sink != nullptr && sink->on_episode != nullptr) sink->on_episode(sink->context, er);
-  const float decayed = t.epsilon * cfg.dqn.epsilon_decay;
-  t.epsilon = decayed > cfg.dqn.epsilon_min ? decayed : cfg.dqn.epsilon_min;
-  t.episode_step = 0;
-
-  // Lines 16-17: add G to R_interval, ep_interval += 1.
-  t.interval_return_sum = t.interval_return_sum + t.episode_return;
-  t.interval_episodes += 1u;
-  if (t.interval_episodes < cfg.interval_episodes) return;
-  if (!cfg.final_architecture_update && trainer_finished(t)) {
-    t.interval_return_sum = 0.0f;  // the interval closes without an update
-    t.interval_episodes = 0;
-    return;
-  }
-
-  // Lines 19-31: the architecture update. The sink's bracket covers all of
-  // it (controller, build, transfer, distillation, prune) so a host can time
-  // what an update costs.
-  if (sink != nullptr && sink->on_switch_begin != nullptr) sink->on_switch_begin(sink->context);
-  t.arch_updates += 1u;
-  DecisionRecord rec;
-  rec.update = t.arch_updates;
-  rec.episode = t.episodes_done;
-  rec.previous_index = t.current;
-  rec.interval_episodes = t.interval_episodes;
-  rec.transfer_mode = cfg.transfer.mode;
-  // Line 20: S(c_current) = mean(R_interval).
-  rec.interval_score = t.interval_return_sum / static_cast<float>(t.interval_episodes);
-  // Line 21: UpdateScore, skipped for Random-NAS.
-  if (cfg.agent != AgentKind::kRandomNas) {
-    controller_update_score(t.controller, t.current, rec.interval_score);
-    rec.score_updated = true;
-  }
-  // Line 22: c_new = SampleArchitecture().
-  const std::uint16_t c_new = controller_sample(t.controller, t.controller_rng, &rec.sample);
-  rec.epsilon_after = t.controller.epsilon;
-  // Lines 23-29: switch when the configuration changes (unless the guard
-  // refuses it: then c_current stays).
-  rec.replay_before = t.replay.size;
-  rec.replay_after = t.replay.size;
-  t.deploy_previous = false;
-  if (c_new != t.current && switch_architecture(t, c_new, rec)) {
-    rec.switched = true;
-    // Algorithm 1 updates after the final episode too; the network trained
-    // in the last interval stays in the idle slot for deployment.
-    if (trainer_finished(t)) {
-      t.deploy_previous = true;
-      t.previous_index = t.current;
-    }
-    // Line 30: c_current = c_new.
-    t.current = c_new;
-  }
-  // Line 31: reset the interval.
-  t.interval_return_sum = 0.0f;
-  t.interval_episodes = 0;
-  if (sink != nullptr && sink->on_switch_end != nullptr) sink->on_switch_end(sink->context);
-  if (sink != nullptr && sink->on_decision != nullptr) sink->on_decision(sink->context, rec);
+StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
+  StepEvents events;
+  if (trainer_finished(t)) return events;
+  if (t.episode_step == 0u) begin_episode(t);     // lines 6-7
+  if (!act_and_learn(t)) return events;            // lines 9-14
+  events.episode_ended = true;
+  end_episode(t, sink);                            // lines 15-17
+  if (!interval_complete(t)) return events;        // line 18
+  events.architecture_updated = true;
+  events.switched = update_architecture(t, sink);  // lines 19-31
+  return events;
 }
 
 void trainer_run_episode(Trainer& t, const TrainerSink* sink) {

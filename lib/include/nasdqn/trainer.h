@@ -136,9 +136,16 @@ Status trainer_init(Trainer* trainer, const TrainerConfig& config, void* storage
 
 bool trainer_finished(const Trainer& trainer);
 
+// What one trainer_step did, so a caller need not compare counters.
+struct StepEvents {
+  bool episode_ended = false;         // the step ended an episode (lines 15-17 ran)
+  bool architecture_updated = false;  // and closed an interval: lines 19-31 ran
+  bool switched = false;              // and the update switched the network
+};
+
 // One environment step of Algorithm 1 (with episode end and architecture
 // update when they fall due). A no-op once finished. `sink` may be null.
-void trainer_step(Trainer& trainer, const TrainerSink* sink);
+StepEvents trainer_step(Trainer& trainer, const TrainerSink* sink);
 
 // Steps until the episode in progress (or the next one) has ended.
 void trainer_run_episode(Trainer& trainer, const TrainerSink* sink);
