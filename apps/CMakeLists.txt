@@ -2,10 +2,60 @@
 # Host code may allocate; the library it drives does not after init.
 #
 # Everything except main.cpp goes into nasdqn_app_core so the app's tests
-# (tests/app/) link the same code the binary runs. Sources are globbed so
-# that a new module needs no edit here.
-file(GLOB NASDQN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(nasdqn_app_core STATIC ${NASDQN_APP_SOURCES})
+# (tests/app/) link the same code the binary runs. Sources are listed by
+# folder (one folder per part of the app); includes name the folder, e.g.
+# "report/report.h", relative to src/. Files, directories, the clock, the
+# environment and signals are reached only through platform/host.
+add_library(nasdqn_app_core STATIC
+  # cli/: main's commands (one cmd_*.cpp each), their argument parsing, the
+  # parameter table, live progress on stderr
+  src/cli/cli_common.cpp
+  src/cli/cmd_bench.cpp
+  src/cli/cmd_evaluate.cpp
+  src/cli/cmd_export.cpp
+  src/cli/cmd_optimal.cpp
+  src/cli/cmd_run.cpp
+  src/cli/cmd_tools.cpp
+  src/cli/param_table.cpp
+  src/cli/progress.cpp
+  src/cli/text_parse.cpp
+  # run/: one training run and the files it writes (run_files.h), the
+  # worker-thread scheduler, the agents, policy files, the end-of-run lines
+  src/run/agents.cpp
+  src/run/owned_trainer.cpp
+  src/run/policy_file.cpp
+  src/run/run_one.cpp
+  src/run/scheduler.cpp
+  src/run/switch_summary.cpp
+  # report/: run files read back, per-run metrics and statistics across
+  # seeds, the claims, and the writers of summary.* and report.html
+  src/report/json_mini.cpp
+  src/report/report.cpp
+  src/report/report_agents.cpp
+  src/report/report_claims.cpp
+  src/report/report_contents.cpp
+  src/report/report_figures.cpp
+  src/report/report_format.cpp
+  src/report/report_html.cpp
+  src/report/report_json.cpp
+  src/report/report_summaries.cpp
+  src/report/report_tables.cpp
+  src/report/return_metrics.cpp
+  src/report/run_reader.cpp
+  src/report/stats.cpp
+  src/report/switch_cost.cpp
+  src/report/transfer_table.cpp
+  # svg/: the drawing primitives and chart kinds of the report's figures
+  src/svg/svg_axes.cpp
+  src/svg/svg_canvas.cpp
+  src/svg/svg_plot.cpp
+  src/svg/svg_strip.cpp
+  # bench/: what `nasdqn bench` times: the shapes, policy_act, peak FLOP/s
+  src/bench/bench_act.cpp
+  src/bench/bench_shapes.cpp
+  src/bench/peak_flops.cpp
+  # optimal/: `nasdqn optimal`, the pendulum's optimal return by DP
+  src/optimal/optimal_return.cpp)
 target_include_directories(nasdqn_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nasdqn_app_core PUBLIC nasdqn::nasdqn nasdqn_host PRIVATE nasdqn_warnings)
 target_compile_features(nasdqn_app_core PUBLIC cxx_std_17)

@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <string>
 
-#include "cli_common.h"
-#include "commands.h"
+#include "cli/cli_common.h"
+#include "cli/commands.h"
 
 namespace {
 const char* const kHelp =

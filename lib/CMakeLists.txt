@@ -9,6 +9,7 @@ add_library(nasdqn STATIC
   src/dmath_lanes.cpp
   src/distill.cpp
   src/dqn.cpp
+  src/float_env.cpp
   src/golden.cpp
   src/hash.cpp
   src/kernels_fast.cpp

@@ -1,7 +1,5 @@
 #include "nasdqn/arch.h"
 
-#include "float_env.h"
-
 namespace nasdqn {
 
 Status arch_validate(const ArchConfig& c) {

@@ -1,7 +1,6 @@
 #include "architecture_update.h"
 
 #include "distill.h"
-#include "float_env.h"
 #include "params_copy.h"
 #include "sink_notify.h"
 

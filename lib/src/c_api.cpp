@@ -6,7 +6,6 @@
 
 #include <new>
 
-#include "float_env.h"
 #include "nasdqn/mcu_profile.h"
 #include "nasdqn/policy.h"
 #include "nasdqn/trainer.h"

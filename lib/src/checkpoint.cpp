@@ -2,7 +2,6 @@
 
 #include "bytes.h"
 #include "checks.h"
-#include "float_env.h"
 
 namespace nasdqn {
 namespace {
@@ -288,15 +287,6 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
 }
 
 }  // namespace
-
-std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
-  std::uint32_t crc = 0xFFFFFFFFu;
-  for (std::size_t k = 0; k < size; ++k) {
-    crc ^= data[k];
-    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-  }
-  return ~crc;
-}
 
 Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   TrainerFootprint fp;

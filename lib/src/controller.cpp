@@ -2,7 +2,6 @@
 
 #include "checks.h"
 #include "epsilon.h"
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {
@@ -22,7 +21,7 @@ Status controller_config_validate(const ControllerConfig& c) {
   if (c.top_k < 1u || c.top_k > kMaxTopK) {
     return make_error(StatusCode::kInvalidArgument, "controller.top_k must be in 1..16");
   }
-  if (static_cast<int>(c.score_rule) > 2) {
+  if (static_cast<int>(c.score_rule) >= kScoreRuleCount) {
     return make_error(StatusCode::kInvalidArgument, "controller.score_rule must be latest, mean or best");
   }
   return ok_status();
@@ -34,7 +33,7 @@ Status controller_init(Controller* ctl, ControllerKind kind, const ControllerCon
   if (space_size == 0u || space_size > kMaxSearchSpace) {
     return make_error(StatusCode::kInvalidArgument, "controller search space size must be in 1..64");
   }
-  if (static_cast<int>(kind) > 2) {
+  if (static_cast<int>(kind) >= kControllerKindCount) {
     return make_error(StatusCode::kInvalidArgument, "controller kind must be learned, random or fixed");
   }
   if (fixed_index >= space_size) {

@@ -1,6 +1,5 @@
 #include "distill.h"
 
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {

@@ -12,7 +12,6 @@
 #include <cstring>
 
 #include "dmath_core.h"
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 #include "simd.h"
 

@@ -1,7 +1,6 @@
 #include "nasdqn/dqn.h"
 
 #include "checks.h"
-#include "float_env.h"
 
 namespace nasdqn {
 

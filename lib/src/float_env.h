@@ -1,5 +1,6 @@
 // Compile-time checks of the floating-point environment every lib/ source
-// relies on. Included first by each lib/ translation unit.
+// relies on. Compiled in one place, lib/src/float_env.cpp (see there why
+// one translation unit speaks for all).
 #pragma once
 
 #include <cfloat>

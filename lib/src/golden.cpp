@@ -1,6 +1,5 @@
 #include "nasdqn/golden.h"
 
-#include "float_env.h"
 #include "golden_run.h"
 #include "nasdqn/hash.h"
 

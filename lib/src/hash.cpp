@@ -1,8 +1,8 @@
 #include "nasdqn/hash.h"
 
-#include <cstring>
+#include "nasdqn/crc32.h"
 
-#include "float_env.h"
+#include <cstring>
 
 namespace nasdqn {
 
@@ -91,6 +91,17 @@ void hash_decision(Hasher& h, const DecisionRecord& r) {
     hash_f32(h, r.greedy_agreement_after);
     hash_u8(h, r.refused ? 1u : 0u);
   }
+}
+
+// Bit by bit, no table: 1 KiB less flash on a microcontroller, and a
+// checkpoint or blob is checked once per load.
+std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t k = 0; k < size; ++k) {
+    crc ^= data[k];
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
 }
 
 }  // namespace nasdqn

@@ -11,7 +11,6 @@
 #include "kernels.h"
 
 #include "dmath_lanes.h"
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 #include "simd.h"
 
@@ -185,7 +184,6 @@ void scale_by_derivative(Activation act, const float* __restrict h, float* __res
   // definition says, as the reference does.
   for (std::size_t k = 0; k < count; ++k) e[k] = e[k] * derivative_from_output(act, h[k]);
 }
-
 
 }  // namespace
 

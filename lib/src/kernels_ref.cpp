@@ -3,7 +3,6 @@
 // vectorise across outputs without touching any sum's order.
 #include "kernels.h"
 
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {
@@ -55,7 +54,6 @@ void dense_grad(const float* __restrict x, const float* __restrict d,
     for (std::size_t j = 0; j < n_out; ++j) gb[j] = gb[j] + dn[j];
   }
 }
-
 
 void dense_backprop(const float* __restrict w, const float* __restrict d,
                     const float* __restrict h_prev, Activation act,

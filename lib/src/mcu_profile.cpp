@@ -1,6 +1,5 @@
 #include "nasdqn/mcu_profile.h"
 
-#include "float_env.h"
 #include "golden_run.h"
 
 namespace nasdqn {

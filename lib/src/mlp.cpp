@@ -1,6 +1,6 @@
 #include "nasdqn/mlp.h"
 
-#include "float_env.h"
+#include "dassert.h"
 #include "kernels.h"
 #include "nasdqn/dmath.h"
 
@@ -34,8 +34,10 @@ void forward_layers(const MlpView& net, const float* x, std::uint32_t batch, flo
                     HiddenOut hidden_out, ScratchFor scratch_for) {
   const ArchConfig& a = net.arch;
   const float* in = x;
+  std::size_t consumed = 0;  // parameters the layers so far have read
   for (std::size_t l = 0; l <= a.layers; ++l) {
     const float* w = net.params + layer_param_offset(a, l);
+    NASDQN_DASSERT(w == net.params + consumed);  // layers follow each other without gaps
     const std::size_t n_in = layer_inputs(a, l);
     const std::size_t n_out = layer_outputs(a, l);
     const bool is_output = l == a.layers;
@@ -43,7 +45,11 @@ void forward_layers(const MlpView& net, const float* x, std::uint32_t batch, flo
     kernels::dense_forward(w, w + n_in * n_out, in, out, batch, n_in, n_out, scratch_for(l, is_output));
     if (!is_output) kernels::activate(a.activation, out, batch * n_out);
     in = out;
+    consumed += n_in * n_out + n_out;
   }
+  // The pass read exactly the network's parameters (genann's check).
+  NASDQN_DASSERT(consumed == param_count(a));
+  (void)consumed;
 }
 }  // namespace
 

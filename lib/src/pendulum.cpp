@@ -1,7 +1,6 @@
 #include "nasdqn/pendulum.h"
 
 #include "checks.h"
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {

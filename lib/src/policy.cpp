@@ -1,10 +1,8 @@
 #include "nasdqn/policy.h"
 
-#include "float_env.h"
-
 #include "bytes.h"
 #include "checks.h"
-#include "nasdqn/checkpoint.h"
+#include "nasdqn/crc32.h"
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {

@@ -1,6 +1,6 @@
 #include "nasdqn/replay.h"
 
-#include "float_env.h"
+#include "dassert.h"
 
 namespace nasdqn {
 
@@ -34,6 +34,7 @@ const Transition& replay_at(const ReplayBuffer& r, std::uint32_t i) {
 }
 
 std::uint32_t replay_sample_index(const ReplayBuffer& r, Rng& rng) {
+  NASDQN_DASSERT(r.size > 0u);  // rng_below(0) is undefined; the trainer samples only once D holds learning_starts >= 1
   return rng_below(rng, r.size);
 }
 

@@ -1,6 +1,5 @@
 #include "nasdqn/rng.h"
 
-#include "float_env.h"
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {

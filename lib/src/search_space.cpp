@@ -1,7 +1,5 @@
 #include "nasdqn/search_space.h"
 
-#include "float_env.h"
-
 namespace nasdqn {
 
 Status search_space_validate(const SearchSpace& space) {

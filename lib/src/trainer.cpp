@@ -5,8 +5,8 @@
 #include "architecture_update.h"
 #include "arena.h"
 #include "checks.h"
+#include "dassert.h"
 #include "epsilon.h"
-#include "float_env.h"
 #include "params_copy.h"
 #include "sink_notify.h"
 
@@ -109,7 +109,6 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   fp.total = arena.used;
 }
 
-
 // Lines 6-7: reset the environment and G at the start of an episode.
 void begin_episode(Trainer& t) {
   t.env = pendulum_reset(t.config.env, t.env_rng);
@@ -185,7 +184,7 @@ bool interval_complete(Trainer& t) {
 }  // namespace
 
 Status trainer_config_validate(const TrainerConfig& c) {
-  if (static_cast<int>(c.agent) > 2) {
+  if (static_cast<int>(c.agent) >= kAgentKindCount) {
     return make_error(StatusCode::kInvalidArgument, "agent must be nas, random or fixed");
   }
   if (c.agent == AgentKind::kFixed) {
@@ -253,6 +252,8 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   arena.base = static_cast<std::uint8_t*>(storage);
   arena.capacity = storage_bytes;
   carve(config, t->space, arena, *t, t->footprint);
+  // The block is carved exactly as the footprint measured it, within it.
+  NASDQN_DASSERT(arena.used == fp.total && arena.used <= storage_bytes);
   Transition* slots = t->replay.slots;
   NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, slots, config.dqn.replay_capacity));
 

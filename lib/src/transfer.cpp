@@ -1,5 +1,3 @@
-#include "float_env.h"
-
 #include "nasdqn/transfer.h"
 
 #include "checks.h"

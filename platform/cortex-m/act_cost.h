@@ -6,7 +6,7 @@
 // so the three cannot drift apart.
 //
 // The shapes, the weights and the observations are those of
-// `nasdqn bench --act` (apps/src/bench_act.cpp): the 9 ReLU shapes
+// `nasdqn bench --act` (apps/src/bench/bench_act.cpp): the 9 ReLU shapes
 // L in {2,3,4} x U in {32,64,128}, weights from mlp_init with
 // rng_from_seed(1), then from the same generator a ring of 64 observations
 // near upright (theta ~ U(-0.5, 0.5), omega ~ U(-1, 1)). Only the shape

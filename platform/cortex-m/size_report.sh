@@ -27,8 +27,8 @@ current() {
 # Written by tools/update-size. The m4_size test fails when flash
 # (text + data) or RAM (data + bss + stack) grows more than 3% over these.
 # stack is the worst case from -fstack-usage/-fcallgraph-info (see
-# platform/cortex-m/stack_usage.awk); bss includes the 97,536-byte storage
-# block and the Trainer.
+# platform/cortex-m/stack_usage.awk); bss includes the storage block
+# (nasdqn::kMcuStorageBytes) and the Trainer.
 arm-none-eabi-gcc $compiler
 text $text
 data $data

@@ -1,5 +1,6 @@
 #include "host.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -9,7 +10,10 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -21,6 +25,8 @@ double monotonic_seconds() {
   using clock = std::chrono::steady_clock;
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
+
+void sleep_milliseconds(unsigned ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
 bool path_exists(const std::string& path) {
   struct stat st;
@@ -107,6 +113,90 @@ bool write_file_atomic(const std::string& path, const void* bytes, std::size_t s
   return true;
 }
 
+bool list_files(const std::string& dir, std::vector<std::string>* names, std::string* error) {
+  names->clear();
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) {
+    *error = "cannot list " + dir + ": " + std::strerror(errno);
+    return false;
+  }
+  const std::string prefix = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  while (true) {
+    errno = 0;
+    const dirent* e = ::readdir(d);
+    if (e == nullptr) break;
+    const std::string name = e->d_name;
+    if (name == "." || name == "..") continue;
+    struct stat st;
+    if (::stat((prefix + name).c_str(), &st) == 0 && S_ISREG(st.st_mode)) names->push_back(name);
+  }
+  const int read_errno = errno;
+  ::closedir(d);
+  if (read_errno != 0) {
+    *error = "cannot list " + dir + ": " + std::strerror(read_errno);
+    return false;
+  }
+  return true;
+}
+
+namespace {
+bool set_error(std::string* error, const std::string& what) {
+  if (error != nullptr) *error = what + ": " + std::strerror(errno);
+  return false;
+}
+}  // namespace
+
+OutputFile::~OutputFile() { close(nullptr); }
+
+bool OutputFile::open(const std::string& path, Mode mode, std::string* error) {
+  close(nullptr);
+  path_ = path;
+  file_ = std::fopen(path.c_str(), mode == Mode::kAppend ? "a" : "w");
+  return file_ != nullptr || set_error(error, "cannot open " + path);
+}
+
+bool OutputFile::write(const std::string& text, std::string* error) {
+  if (file_ == nullptr) {
+    errno = EBADF;
+    return set_error(error, "cannot write " + path_);
+  }
+  return std::fwrite(text.data(), 1, text.size(), file_) == text.size() || set_error(error, "write failed on " + path_);
+}
+
+bool OutputFile::print(std::string* error, const char* format, ...) {
+  if (file_ == nullptr) {
+    errno = EBADF;
+    return set_error(error, "cannot write " + path_);
+  }
+  va_list args;
+  va_start(args, format);
+  const int n = std::vfprintf(file_, format, args);
+  va_end(args);
+  return n >= 0 || set_error(error, "write failed on " + path_);
+}
+
+bool OutputFile::flush(std::string* error) {
+  if (file_ == nullptr) {
+    errno = EBADF;
+    return set_error(error, "cannot flush " + path_);
+  }
+  return std::fflush(file_) == 0 || set_error(error, "write failed on " + path_);
+}
+
+bool OutputFile::close(std::string* error) {
+  if (file_ == nullptr) return true;
+  const int rc = std::fclose(file_);
+  file_ = nullptr;
+  return rc == 0 || set_error(error, "close failed on " + path_);
+}
+
+bool get_env(const char* name, std::string* value) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return false;
+  *value = text;
+  return true;
+}
+
 namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
@@ -123,6 +213,7 @@ void install_stop_handlers() {
 
 bool stop_requested() { return g_stop.load(); }
 void request_stop() { g_stop.store(true); }
+void raise_interrupt() { std::raise(SIGINT); }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 

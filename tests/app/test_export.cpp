@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "cli_harness.h"
-#include "json_mini.h"
+#include "report/json_mini.h"
 #include "nasdqn/policy.h"
-#include "policy_file.h"
+#include "run/policy_file.h"
 
 using namespace nasdqn_app_test;
 namespace fs = std::filesystem;

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "cli_harness.h"
-#include "json_mini.h"
+#include "report/json_mini.h"
 
 using namespace nasdqn_app_test;
 

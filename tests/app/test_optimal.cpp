@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli_harness.h"
-#include "optimal_return.h"
+#include "optimal/optimal_return.h"
 
 using namespace nasdqn_app;
 

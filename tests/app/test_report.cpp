@@ -1,30 +1,28 @@
-// build_report end to end on a tiny synthetic run directory, plus the claim
-// rules on crafted summaries.
+// build_report end to end on a tiny synthetic run directory: every output
+// written with the expected numbers, the failure without runs, odd agent
+// names. The claim rules are in test_claims.cpp, run-file names in
+// test_run_files.cpp.
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "json_mini.h"
-#include "report.h"
-#include "report_agents.h"
-#include "report_claims.h"
-#include "report_figures.h"
-#include "report_model.h"
-#include "run_files.h"
-#include "run_reader.h"
-#include "svg_axes.h"
-#include "svg_plot.h"
+#include "markup_check.h"
+#include "report/json_mini.h"
+#include "report/report.h"
+#include "report/run_reader.h"
+#include "run/run_files.h"
 
 using namespace nasdqn_app;
+using markup_check::check_markup;
+using markup_check::check_svg;
+using markup_check::XmlResult;
 namespace fs = std::filesystem;
 
 namespace {
@@ -141,200 +139,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
-
-// --- a small well-formedness checker ---------------------------------------
-// Every opened tag closed in order, attribute values quoted, entities well
-// formed, one root. In HTML mode the doctype and void elements are allowed
-// and <style> content is raw text.
-
-struct XmlResult {
-  bool ok = false;
-  std::string error;
-  std::string root;
-  std::string root_xmlns;
-  std::size_t elements = 0;
-};
-
-bool is_name_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == ':' || c == '.';
-}
-
-bool entity_ok(const std::string& s, std::size_t amp) {
-  const std::size_t semi = s.find(';', amp);
-  if (semi == std::string::npos || semi == amp + 1 || semi - amp > 10) return false;
-  const std::string body = s.substr(amp + 1, semi - amp - 1);
-  if (body[0] == '#') {
-    if (body.size() < 2) return false;
-    const bool hex = body[1] == 'x';
-    for (std::size_t i = hex ? 2 : 1; i < body.size(); ++i) {
-      if (hex ? std::isxdigit(static_cast<unsigned char>(body[i])) == 0
-              : std::isdigit(static_cast<unsigned char>(body[i])) == 0) {
-        return false;
-      }
-    }
-    return true;
-  }
-  for (const char c : body) {
-    if (std::isalpha(static_cast<unsigned char>(c)) == 0) return false;
-  }
-  return true;
-}
-
-XmlResult check_markup(const std::string& s, bool html) {
-  static const std::set<std::string> kVoid = {"meta", "link", "br", "img", "hr", "input"};
-  XmlResult r;
-  std::vector<std::string> stack;
-  bool root_closed = false;
-  auto fail = [&](const std::string& why, std::size_t at) {
-    r.error = why + " at offset " + std::to_string(at);
-    return r;
-  };
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const char c = s[i];
-    if (c != '<') {
-      if (c == '&' && !entity_ok(s, i)) return fail("bad entity", i);
-      if (stack.empty() && std::isspace(static_cast<unsigned char>(c)) == 0) return fail("text outside the root", i);
-      ++i;
-      continue;
-    }
-    if (s.compare(i, 4, "<!--") == 0) {
-      const std::size_t end = s.find("-->", i);
-      if (end == std::string::npos) return fail("unterminated comment", i);
-      i = end + 3;
-      continue;
-    }
-    if (s.compare(i, 2, "<!") == 0) {
-      if (!html || !stack.empty()) return fail("unexpected <!", i);
-      i = s.find('>', i) + 1;
-      continue;
-    }
-    if (s.compare(i, 2, "</") == 0) {
-      const std::size_t end = s.find('>', i);
-      if (end == std::string::npos) return fail("unterminated end tag", i);
-      const std::string name = s.substr(i + 2, end - i - 2);
-      if (stack.empty() || stack.back() != name) {
-        return fail("</" + name + "> does not close <" + (stack.empty() ? "" : stack.back()) + ">", i);
-      }
-      stack.pop_back();
-      if (stack.empty()) root_closed = true;
-      i = end + 1;
-      continue;
-    }
-    std::size_t p = i + 1;
-    while (p < s.size() && is_name_char(s[p])) ++p;
-    const std::string name = s.substr(i + 1, p - i - 1);
-    if (name.empty()) return fail("empty tag name", i);
-    if (stack.empty() && root_closed) return fail("second root element", i);
-    const bool is_root = stack.empty() && r.root.empty();
-    if (is_root) r.root = name;
-    ++r.elements;
-    std::set<std::string> seen;
-    bool self_closing = false;
-    while (true) {
-      while (p < s.size() && std::isspace(static_cast<unsigned char>(s[p])) != 0) ++p;
-      if (p >= s.size()) return fail("unterminated tag <" + name, i);
-      if (s.compare(p, 2, "/>") == 0) {
-        self_closing = true;
-        p += 2;
-        break;
-      }
-      if (s[p] == '>') {
-        ++p;
-        break;
-      }
-      const std::size_t a0 = p;
-      while (p < s.size() && is_name_char(s[p])) ++p;
-      const std::string attr = s.substr(a0, p - a0);
-      if (attr.empty()) return fail("bad attribute in <" + name, p);
-      if (!seen.insert(attr).second) return fail("duplicate attribute " + attr, p);
-      if (p >= s.size() || s[p] != '=') return fail("attribute " + attr + " without value", p);
-      ++p;
-      if (p >= s.size() || (s[p] != '"' && s[p] != '\'')) return fail("unquoted attribute " + attr, p);
-      const char quote = s[p];
-      const std::size_t close = s.find(quote, p + 1);
-      if (close == std::string::npos) return fail("unbalanced quote in " + attr, p);
-      const std::string value = s.substr(p + 1, close - p - 1);
-      if (value.find('<') != std::string::npos) return fail("'<' in attribute " + attr, p);
-      for (std::size_t k = 0; k < value.size(); ++k) {
-        if (value[k] == '&' && !entity_ok(value, k)) return fail("bad entity in attribute " + attr, p);
-      }
-      if (is_root && attr == "xmlns") r.root_xmlns = value;
-      p = close + 1;
-    }
-    i = p;
-    if (self_closing || (html && kVoid.count(name) > 0)) {
-      if (stack.empty()) root_closed = true;
-      continue;
-    }
-    if (html && (name == "style" || name == "script")) {
-      const std::size_t end = s.find("</" + name + ">", i);
-      if (end == std::string::npos) return fail("unterminated <" + name + ">", i);
-      i = end + name.size() + 3;
-      continue;
-    }
-    stack.push_back(name);
-  }
-  if (!stack.empty()) return fail("<" + stack.back() + "> never closed", s.size());
-  if (r.root.empty()) return fail("no root element", 0);
-  r.ok = true;
-  return r;
-}
-
-void check_svg(const std::string& svg, const std::string& what) {
-  INFO(what);
-  const XmlResult x = check_markup(svg, false);
-  INFO(x.error);
-  CHECK(x.ok);
-  CHECK(x.root == "svg");
-  CHECK(x.root_xmlns == "http://www.w3.org/2000/svg");
-  CHECK(x.elements > 10);
-}
-
-// --- claims on crafted runs --------------------------------------------------
-
-RunMetrics run(const std::string& agent, unsigned seed, double final_mean, double final_std, double ett,
-               double train, double sw) {
-  RunMetrics m;
-  m.agent = agent;
-  m.seed = seed;
-  m.episodes = 2000;
-  m.final_mean = final_mean;
-  m.final_std = final_std;
-  m.peak = final_mean + 10.0;
-  if (ett > 0.0) m.episodes_to_threshold = static_cast<std::size_t>(ett);
-  m.train_seconds = train;
-  m.switch_seconds = sw;
-  return m;
-}
-
-// Three seeds per agent; `values` are the per-seed final means.
-void add(std::vector<RunMetrics>* runs, const std::string& agent, std::vector<double> means, double stdev,
-         double ett, double train, double sw) {
-  for (unsigned k = 0; k < means.size(); ++k) runs->push_back(run(agent, k + 1, means[k], stdev + k, ett, train + k, sw));
-}
-
-std::vector<RunMetrics> paper_like_runs() {
-  std::vector<RunMetrics> r;
-  add(&r, "nas", {200, 210, 205}, 5.0, 100, 100.0, 1.0);
-  add(&r, "random", {150, 140, 145}, 20.0, 1000, 98.0, 1.0);
-  add(&r, "small", {100, 110, 105}, 20.0, 300, 50.0, 0.0);
-  add(&r, "medium", {150, 160, 155}, 20.0, 250, 80.0, 0.0);
-  add(&r, "large", {50, 60, 55}, 20.0, 0, 99.0, 0.0);  // never reaches the threshold
-  return r;
-}
-
-const ClaimResult& claim(const std::vector<ClaimResult>& claims, const char* id) {
-  for (const ClaimResult& c : claims) {
-    if (c.id == id) return c;
-  }
-  FAIL("no claim " << id);
-  return claims.front();
-}
-
-std::vector<ClaimResult> judge(const std::vector<RunMetrics>& runs) {
-  return judge_claims(summarise_agents(runs, BootstrapConfig{}), ClaimRules{});
-}
 
 }  // namespace
 
@@ -510,139 +314,4 @@ TEST_CASE("odd agent names are escaped everywhere and runs with one file still c
   const std::string csv = read_text(dir / "summary.csv");
   CHECK(contains(csv, "nas,3,,,,,5,0.1,"));
   CHECK(contains(csv, "\"a<b&\"\"c'\",1,"));
-}
-
-TEST_CASE("run files: names, torn lines and architecture names") {
-  std::string agent;
-  unsigned seed = 0;
-  RunFileKind kind = RunFileKind::kEpisodes;
-  REQUIRE(parse_run_file_name("nas-seed12.csv", &agent, &seed, &kind));
-  CHECK(agent == "nas");
-  CHECK(seed == 12);
-  CHECK(kind == RunFileKind::kEpisodes);
-  REQUIRE(parse_run_file_name("my-agent-seed3-decisions.csv", &agent, &seed, &kind));
-  CHECK(agent == "my-agent");
-  CHECK(seed == 3);
-  CHECK(kind == RunFileKind::kDecisions);
-  REQUIRE(parse_run_file_name("large-seed1-run.json", &agent, &seed, &kind));
-  CHECK(kind == RunFileKind::kRunJson);
-  CHECK_FALSE(parse_run_file_name("summary.csv", &agent, &seed, &kind));
-  CHECK_FALSE(parse_run_file_name("nas-seed.csv", &agent, &seed, &kind));
-  CHECK_FALSE(parse_run_file_name("nas-seed01.csv", &agent, &seed, &kind));
-  CHECK(run_arch_name("4", "128", "leaky_relu") == "4x128-lrelu");
-
-  const std::vector<std::string> names = paper_arch_names();
-  REQUIRE(names.size() == 27);
-  CHECK(names[0] == "2x32-relu");
-  CHECK(names[1] == "2x32-tanh");
-  CHECK(names[2] == "2x32-lrelu");
-  CHECK(names[3] == "2x64-relu");
-  CHECK(names[26] == "4x128-lrelu");
-
-  CHECK(ordered_agents({"zeta", "large", "alpha", "nas", "small", "random", "medium", "nas"}) ==
-        std::vector<std::string>{"nas", "random", "small", "medium", "large", "alpha", "zeta"});
-  CHECK(ordered_agents({"random-fp", "large", "nas-fp", "random", "nas", "alpha"}) ==
-        std::vector<std::string>{"nas", "nas-fp", "random", "random-fp", "large", "alpha"});
-}
-
-TEST_CASE("json_mini accepts valid JSON and rejects what is not") {
-  JsonValue v;
-  std::string error;
-  CHECK(parse_json("{\"a\": [1, -2.5e3, true, null, \"x\\u00e9\\ud83d\\ude00\"], \"b\": {}}", &v, &error));
-  CHECK(json_member(v, "a")->items[4].text == "x\xc3\xa9\xf0\x9f\x98\x80");
-  for (const char* bad : {"", "{", "[1,]", "{\"a\" 1}", "01", "1.", "NaN", "[1] 2", "\"\x01\"", "{'a': 1}",
-                          "\"\\ud800\""}) {
-    INFO(bad);
-    CHECK_FALSE(parse_json(bad, &v, &error));
-  }
-  CHECK(json_number_literal(std::nan("")) == "null");
-  CHECK(json_string_literal("a\"b\\\n\x01") == "\"a\\\"b\\\\\\n\\u0001\"");
-}
-
-TEST_CASE("claims: paper-like runs support all four claims") {
-  const std::vector<ClaimResult> c = judge(paper_like_runs());
-  for (const char* id : {"a", "b", "c", "d"}) {
-    INFO(claim(c, id).evidence);
-    CHECK(claim(c, id).verdict == Verdict::kSupported);
-  }
-  // The never-converging large agent gives only a lower bound on the speed-up.
-  CHECK(contains(claim(c, "b").evidence, "speed-up >= "));
-}
-
-TEST_CASE("claims: contrary runs are reported as not supported") {
-  std::vector<RunMetrics> r = paper_like_runs();
-  for (RunMetrics& m : r) {
-    if (m.agent == "medium") m.final_mean += 100.0;                          // medium now beats nas
-    if (m.agent == "random") m.episodes_to_threshold = 500;                  // only 5x slower
-    if (m.agent == "small") m.final_std = 1.0;                               // small steadier than nas
-    if (m.agent == "nas") m.switch_seconds = 10.0;                           // 10% of training time
-  }
-  const std::vector<ClaimResult> c = judge(r);
-  for (const char* id : {"a", "b", "c", "d"}) {
-    INFO(claim(c, id).evidence);
-    CHECK(claim(c, id).verdict == Verdict::kNotSupported);
-  }
-}
-
-TEST_CASE("claims: overlapping seeds, missing agents and single runs are inconclusive") {
-  std::vector<RunMetrics> r = paper_like_runs();
-  // medium {204, 206, 190} vs nas {200, 210, 205}: nas mean higher, but
-  // P(beat) = 6/9 < 0.75.
-  const double medium[] = {204, 206, 190};
-  for (RunMetrics& m : r) {
-    if (m.agent == "medium") m.final_mean = medium[m.seed - 1];
-  }
-  std::vector<ClaimResult> c = judge(r);
-  CHECK(claim(c, "a").verdict == Verdict::kInconclusive);
-  CHECK(claim(c, "a").qualifier == "differences within seed noise");
-
-  std::vector<RunMetrics> no_large;
-  for (const RunMetrics& m : paper_like_runs()) {
-    if (m.agent != "large") no_large.push_back(m);
-  }
-  c = judge(no_large);
-  for (const char* id : {"a", "b", "c", "d"}) {
-    CHECK(claim(c, id).verdict == Verdict::kInconclusive);
-    CHECK(claim(c, id).qualifier == "agent large not run");
-  }
-  CHECK(claim_line(claim(c, "a")).find("inconclusive (agent large not run)") != std::string::npos);
-
-  std::vector<RunMetrics> one_seed;
-  for (const RunMetrics& m : paper_like_runs()) {
-    if (m.seed == 1) one_seed.push_back(m);
-  }
-  c = judge(one_seed);
-  CHECK(claim(c, "a").verdict == Verdict::kInconclusive);  // 1 run per agent cannot support
-
-  std::vector<RunMetrics> nas_never;
-  for (RunMetrics m : paper_like_runs()) {
-    if (m.agent == "nas") m.episodes_to_threshold.reset();
-    nas_never.push_back(m);
-  }
-  CHECK(claim(judge(nas_never), "b").verdict == Verdict::kNotSupported);
-}
-
-TEST_CASE("axes: nice ticks, and no stall on ranges of a few ulps or non-finite ranges") {
-  const Ticks t = nice_ticks(1.0, 2000.0, 8);
-  CHECK(t.lo == 0.0);
-  CHECK(t.hi == 2000.0);
-  CHECK(t.step == 200.0);
-  CHECK(t.values.size() == 11);
-  CHECK(tick_label(0.25, 0.05) == "0.25");
-  CHECK(tick_label(-0.0, 0.5) == "0.0");
-  const Ticks tiny = nice_ticks(1.0, std::nextafter(1.0, 2.0), 6);
-  CHECK(tiny.values.size() < 20);
-  CHECK(nice_ticks(-1e308, 1e308, 6).values.size() < 20);
-  CHECK(nice_ticks(std::nan(""), 1.0, 6).values.size() < 20);
-
-  // A rolling mean of a constant 0.1 differs from 0.1 in the last bits.
-  LineChart chart;
-  chart.frame.title = "flat";
-  LineSeries s;
-  s.label = "flat";
-  s.colour = "#000000";
-  for (int e = 1; e <= 300; ++e) s.x.push_back(e);
-  s.y = rolling_mean(std::vector<double>(300, 0.1), 50);
-  chart.series.push_back(s);
-  check_svg(render_line_chart(chart), "flat line chart");
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "stats.h"
+#include "report/stats.h"
 
 using namespace nasdqn_app;
 

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "json_mini.h"
-#include "report.h"
-#include "report_agents.h"
-#include "report_model.h"
-#include "run_reader.h"
-#include "stats.h"
-#include "switch_cost.h"
+#include "report/json_mini.h"
+#include "report/report.h"
+#include "report/report_agents.h"
+#include "report/report_summaries.h"
+#include "report/run_reader.h"
+#include "report/stats.h"
+#include "report/switch_cost.h"
 
 using namespace nasdqn_app;
 namespace fs = std::filesystem;

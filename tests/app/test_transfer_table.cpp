@@ -2,8 +2,8 @@
 // of an agent, rows only for agents that switched.
 #include <doctest/doctest.h>
 
-#include "report_contents.h"
-#include "transfer_table.h"
+#include "report/report_contents.h"
+#include "report/transfer_table.h"
 
 using namespace nasdqn_app;
 

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "nasdqn/crc32.h"  // the frame's integrity check
 #include "nasdqn/status.h"
 #include "nasdqn/trainer.h"
 
@@ -50,7 +51,5 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
 // frame and CRC), e.g. to initialise a trainer to load it into.
 Status checkpoint_read_config(const std::uint8_t* data, std::size_t size, TrainerConfig* config);
 
-// CRC-32 (reflected polynomial 0xEDB88320), as used by zlib and PNG.
-std::uint32_t crc32(const std::uint8_t* data, std::size_t size);
 
 }  // namespace nasdqn

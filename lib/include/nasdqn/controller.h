@@ -24,6 +24,7 @@ namespace nasdqn {
 constexpr std::uint32_t kMaxTopK = 16;
 
 enum class ControllerKind : std::uint8_t { kLearned = 0, kRandom = 1, kFixed = 2 };
+constexpr int kControllerKindCount = 3;
 
 // How a configuration evaluated more than once is scored.
 //   kLatest: the mean return of its most recent interval (default). Training
@@ -35,6 +36,7 @@ enum class ControllerKind : std::uint8_t { kLearned = 0, kRandom = 1, kFixed = 2
 //     tried while the agent was still untrained).
 //   kBest: its best interval ever (optimistic; never forgets a lucky run).
 enum class ScoreRule : std::uint8_t { kLatest = 0, kMean = 1, kBest = 2 };
+constexpr int kScoreRuleCount = 3;
 
 struct ControllerConfig {
   float epsilon_start = 1.0f;   // eps_0, [0, 1]

@@ -5,12 +5,12 @@
 // the exact bits a microcontroller produces (platform/cortex-m runs the same
 // golden run under qemu-system-arm and must print the same hash).
 //
-// Memory of the profile (trainer_footprint, bytes; identical on every target
-// because the storage block holds floats and fixed-layout transitions only):
-//   networks 20,736 + gradients and transposed weights 9,280 + activations
-//   18,944 + replay 48,000 + probes 4,672 = 101,632 = kMcuStorageBytes
-// plus sizeof(Trainer) (2,456 bytes on the Cortex-M4F, 2.6 KiB on a 64-bit
-// host) and the stack (the reference firmware's worst case is 5,132 bytes).
+// Memory of the profile: the storage block (trainer_footprint; identical on
+// every target because it holds floats and fixed-layout transitions only;
+// its total is kMcuStorageBytes, pinned by tests/test_mcu_profile.cpp), plus
+// the Trainer and the stack. The measured sizes (the Trainer's bss share,
+// the reference firmware's worst-case stack) are in tests/golden/size.txt,
+// written by tools/update-size; `nasdqn footprint` prints the block's parts.
 #pragma once
 
 #include <cstddef>

@@ -30,6 +30,7 @@ enum class AgentKind : std::uint8_t {
   kRandomNas = 1,  // uniform controller over `space`
   kFixed = 2,      // `fixed_arch` for the whole run
 };
+constexpr int kAgentKindCount = 3;
 
 constexpr std::uint32_t kMaxProbeStates = 1024;
 

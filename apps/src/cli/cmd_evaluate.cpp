@@ -1,0 +1,78 @@
+// `nasdqn evaluate`: greedy rollouts of an exported policy on the pendulum.
+#include <cstdio>
+#include <string>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "cli/param_table.h"
+#include "run/policy_file.h"
+#include "cli/text_parse.h"
+
+namespace nasdqn_app {
+
+int cmd_evaluate(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  std::string file;
+  std::uint32_t episodes = nasdqn::kEvaluationEpisodes;
+  std::uint64_t seed = nasdqn::kEvaluationSeed;
+  nasdqn::TrainerConfig config;  // only its env is used
+  while (!args.done()) {
+    if (args.peek() == "--help" || args.peek() == "-h") {
+      std::fputs(
+          "usage: nasdqn evaluate --policy FILE [--episodes N] [--seed K] [--set env.NAME=V ...]\n"
+          "\n"
+          "Greedy rollouts (epsilon = 0) of a policy blob (DIR/policies/*.policy, or the\n"
+          "output of nasdqn export --format blob) on the pendulum: episode e starts from\n"
+          "the e-th draw of pendulum_reset from rng_for_stream(K, RngStream::kEvaluation),\n"
+          "theta0, omega0 ~ U(-0.1, 0.1), and runs the whole horizon (200 steps). Prints\n"
+          "mean, population std, min and max of the returns (%.9g).\n"
+          "  --episodes N      rollouts (default 100)\n"
+          "  --seed K          evaluation seed (default 1, the fixed seed of the report's\n"
+          "                    greedy_mean column)\n"
+          "  --set env.NAME=V  a pendulum parameter (see nasdqn params), e.g. env.horizon=30\n",
+          stdout);
+      return kExitOk;
+    }
+    std::string v, error;
+    bool missing = false;
+    if (args.option("--policy", &v, &missing)) {
+      if (missing || v.empty()) return usage_error("evaluate", "--policy needs a file");
+      file = v;
+    } else if (args.option("--episodes", &v, &missing)) {
+      if (missing || !parse_count("--episodes", v, &episodes, &error)) {
+        return usage_error("evaluate", missing ? "--episodes needs a number" : error);
+      }
+    } else if (args.option("--seed", &v, &missing)) {
+      if (missing || !parse_u64(v, &seed)) {
+        return usage_error("evaluate", "--seed takes a whole number, got '" + (missing ? std::string() : v) + "'");
+      }
+    } else if (args.option("--set", &v, &missing)) {
+      if (missing || v.compare(0, 4, "env.") != 0) {
+        return usage_error("evaluate", "--set takes env.NAME=V (only pendulum parameters), got '" + v + "'");
+      }
+      if (!apply_set_arg(config, v, &error)) return usage_error("evaluate", error);
+    } else {
+      return usage_error("evaluate", "unknown option '" + args.peek() + "' (see nasdqn evaluate --help)");
+    }
+  }
+  if (file.empty()) return usage_error("evaluate", "--policy FILE is required");
+  LoadedPolicy policy;
+  std::string error;
+  if (!load_policy_file(file, &policy, &error)) return usage_error("evaluate", error);
+  nasdqn::Rng rng = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEvaluation);
+  nasdqn::ReturnStats stats;
+  const nasdqn::Status s = nasdqn::policy_evaluate(policy.policy, config.env, rng, episodes, &stats);
+  if (!s.ok()) return usage_error("evaluate", s.message);
+  char arch[24];
+  nasdqn::arch_name(policy.policy.net.arch, arch, sizeof arch);
+  std::printf("policy: %s (%s, %zu parameters)\n", file.c_str(), arch, nasdqn::param_count(policy.policy.net.arch));
+  std::printf("episodes: %u greedy, seed %llu, horizon %u\n", episodes, static_cast<unsigned long long>(seed),
+              config.env.horizon);
+  std::printf("mean_return: %s\n", format_float(stats.mean).c_str());
+  std::printf("std_return: %s\n", format_float(nasdqn::return_stats_std(stats)).c_str());
+  std::printf("min_return: %s\n", format_float(stats.min).c_str());
+  std::printf("max_return: %s\n", format_float(stats.max).c_str());
+  return kExitOk;
+}
+
+}  // namespace nasdqn_app

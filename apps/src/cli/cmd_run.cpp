@@ -1,0 +1,256 @@
+// `nasdqn run` and `nasdqn train`: the paper's protocol, or one run of it.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "host/host.h"
+#include "cli/param_table.h"
+#include "report/report.h"
+#include "report/run_reader.h"
+#include "run/run_files.h"
+#include "run/scheduler.h"
+#include "run/switch_summary.h"
+#include "cli/text_parse.h"
+
+namespace nasdqn_app {
+namespace {
+
+const char* const kRunHelp =
+    "usage: nasdqn run [--agents LIST] [--seeds N | a,b,c] [--episodes N] [--interval M]\n"
+    "                  [--jobs N] [--out DIR] [--set name=value ...] [--force]\n"
+    "\n"
+    "Runs the paper's protocol: every agent x every seed, then writes the report.\n"
+    "  --agents LIST   comma list of nas,random,small,medium,large (default: these five,\n"
+    "                  the paper's), and nas-fp,random-fp: NAS-DQN and Random-NAS whose\n"
+    "                  switches keep what was learned (transfer.mode=preserve+distill)\n"
+    "  --seeds N|LIST  N means seeds 1..N; or an explicit list (default 3)\n"
+    "  --episodes N    episodes per run (default 2000)\n"
+    "  --interval M    episodes between architecture updates (default 200)\n"
+    "  --jobs N        worker threads (default: all cores); longest runs start first\n"
+    "  --out DIR       output directory (default results)\n"
+    "  --set k=v       any library parameter (see `nasdqn params`)\n"
+    "  --force         overwrite existing run files in DIR\n"
+    "  --checkpoint-every N  checkpoint each run every N episodes (default 50; 0: only\n"
+    "                  when interrupted). SIGINT/SIGTERM finish the current step, write\n"
+    "                  checkpoints and exit; continue with --resume.\n"
+    "  --resume        continue the unfinished runs in --out DIR from their checkpoints,\n"
+    "                  with the parameters stored in DIR/config.json; finished runs are\n"
+    "                  left alone\n"
+    "Writes DIR/config.json, DIR/runs/*, DIR/summary.{csv,md,json}, DIR/figures/*.svg,\n"
+    "DIR/report.html.\n";
+
+const char* const kTrainHelp =
+    "usage: nasdqn train --agent NAME --seed K [--episodes N] [--interval M] --out DIR\n"
+    "                    [--set name=value ...] [--force] [--checkpoint-every N] [--resume]\n"
+    "\n"
+    "Agents as for `nasdqn run --agents`.\n"
+    "Exactly one run: the unit a cluster job executes. Many train jobs of one sweep\n"
+    "may share DIR; they must agree on DIR/config.json. `nasdqn report DIR` then\n"
+    "builds the summary from whatever runs are there.\n";
+
+struct RunOptions {
+  std::uint32_t checkpoint_every = 50;
+  bool resume = false;
+};
+
+// Parses the options only run/train have. *handled false: not one of them.
+bool parse_run_option(Args& args, RunOptions* r, bool* handled, std::string* error) {
+  std::string v;
+  bool missing = false;
+  *handled = true;
+  if (args.option("--checkpoint-every", &v, &missing)) {
+    if (missing) {
+      *error = "--checkpoint-every needs a value";
+      return false;
+    }
+    if (v == "0") {
+      r->checkpoint_every = 0;
+      return true;
+    }
+    return parse_count("--checkpoint-every", v, &r->checkpoint_every, error);
+  }
+  if (args.flag("--resume")) {
+    r->resume = true;
+    return true;
+  }
+  *handled = false;
+  return true;
+}
+
+// Everything that can be checked before anything is written.
+int prepare(const std::string& command, ExperimentOptions& o, const RunOptions& ro, std::vector<RunSpec>* specs) {
+  for (const std::string& agent : o.agents) {
+    for (std::uint64_t seed : o.seeds) {
+      RunSpec s;
+      s.agent = agent;
+      s.seed = seed;
+      s.config = run_config(o.base, agent, seed);
+      s.out_dir = o.out_dir;
+      s.checkpoint_every = ro.checkpoint_every;
+      s.resume = ro.resume;
+      const nasdqn::Status st = nasdqn::trainer_config_validate(s.config);
+      if (!st.ok()) return usage_error(command, std::string("invalid configuration: ") + st.message);
+      if (ro.resume) {
+        ResumeKind kind;
+        std::string error;
+        if (!check_resumable(s, &kind, &error)) return usage_error(command, error);
+      } else if (!o.force && run_outputs_exist(o.out_dir, agent, seed)) {
+        return usage_error(command, "run files for " + run_stem(agent, static_cast<unsigned>(seed)) +
+                                        " already exist in " + o.out_dir + "/runs (use --force to overwrite)");
+      }
+      specs->push_back(s);
+    }
+  }
+  if (nasdqn_host::path_exists(o.out_dir) && !nasdqn_host::is_writable_dir(o.out_dir)) {
+    return usage_error(command, "output directory " + o.out_dir + " is not a writable directory");
+  }
+  std::string error;
+  if (!nasdqn_host::make_dirs(o.out_dir + "/runs", &error)) return usage_error(command, error);
+  return kExitOk;
+}
+
+int execute(const std::string& command, ExperimentOptions& o, const RunOptions& ro, bool shared_dir) {
+  std::vector<RunSpec> specs;
+  const int rc = prepare(command, o, ro, &specs);
+  if (rc != kExitOk) return rc;
+
+  const std::string config_path = o.out_dir + "/config.json";
+  std::string error;
+  if (shared_dir) {
+    // Jobs of one sweep share DIR; their parameters (apart from agent and
+    // seed) must be the same, or the report would mix experiments.
+    ExperimentOptions probe = o;
+    probe.agents.clear();
+    probe.seeds.clear();
+    const std::string mine = config_json(probe);
+    std::string existing;
+    if (nasdqn_host::read_file(config_path, &existing)) {
+      if (existing != mine && !o.force) {
+        return usage_error(command, config_path + " holds other parameters than this job's (use --force)");
+      }
+    } else if (!nasdqn_host::write_file_atomic(config_path, mine, &error)) {
+      return usage_error(command, error);
+    }
+  } else if (!ro.resume && !nasdqn_host::write_file_atomic(config_path, config_json(o), &error)) {
+    return usage_error(command, error);
+  }
+
+  nasdqn_host::install_stop_handlers();
+  const unsigned jobs = o.jobs == 0 ? nasdqn_host::hardware_threads() : o.jobs;
+  const ScheduleResult r = run_all(specs, jobs);
+  for (const std::string& e : r.errors) std::fprintf(stderr, "nasdqn %s: %s\n", command.c_str(), e.c_str());
+  if (r.interrupted) {
+    std::fprintf(stderr,
+                 "nasdqn %s: interrupted; every run's state is checkpointed in %s/checkpoints.\n"
+                 "Continue with: nasdqn %s --resume --out %s%s\n",
+                 command.c_str(), o.out_dir.c_str(), command.c_str(), o.out_dir.c_str(),
+                 shared_dir ? " (and the same --agent/--seed/--set options)" : "");
+    return kExitFailure;
+  }
+  if (!r.all_ok) return kExitFailure;
+  if (shared_dir) {
+    // One run: what each of its switches kept and cost (the full report's
+    // "Cost of a switch" table is per agent; this is the run's own record).
+    for (const RunSpec& s : specs) {
+      const std::string text = switch_summary_text(read_run(o.out_dir, s.agent, static_cast<unsigned>(s.seed)));
+      if (!text.empty()) std::fprintf(stderr, "switches of %s seed %llu:\n%s", s.agent.c_str(),
+                                      static_cast<unsigned long long>(s.seed), text.c_str());
+    }
+  } else {
+    if (!build_report(o.out_dir, &error)) {
+      std::fprintf(stderr, "nasdqn %s: report failed: %s\n", command.c_str(), error.c_str());
+      return kExitFailure;
+    }
+    std::fprintf(stderr, "nasdqn %s: report written to %s/report.html\n", command.c_str(), o.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+// --resume: agents, seeds and every parameter from DIR/config.json.
+int load_saved_options(ExperimentOptions& o) {
+  std::vector<std::pair<std::string, std::string>> params;
+  std::string error;
+  if (!nasdqn_host::path_exists(o.out_dir + "/config.json")) {
+    return usage_error("run", "nothing to resume: " + o.out_dir + "/config.json does not exist");
+  }
+  if (!read_config_params(o.out_dir, &params, &error)) return usage_error("run", error);
+  for (const auto& kv : params) {
+    bool handled = true;
+    if (kv.first == "agents") {
+      if (!split_list(kv.second, &o.agents)) return usage_error("run", "config.json: malformed agents");
+    } else if (kv.first == "seeds") {
+      // Stored as the explicit list of seeds ("1,2,3"; one seed is "7").
+      std::vector<std::string> items;
+      if (!split_list(kv.second, &items)) return usage_error("run", "config.json: malformed seeds");
+      o.seeds.clear();
+      for (const std::string& item : items) {
+        std::uint64_t seed = 0;
+        if (!parse_u64(item, &seed)) return usage_error("run", "config.json: malformed seeds");
+        o.seeds.push_back(seed);
+      }
+    } else if (!set_param(o.base, kv.first, kv.second, &error)) {
+      handled = false;
+    }
+    if (!handled) return usage_error("run", "config.json: " + error);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  ExperimentOptions o;
+  o.agents = {"nas", "random", "small", "medium", "large"};
+  o.seeds = {1, 2, 3};
+  RunOptions ro;
+  bool shaped = false;  // an option that --resume takes from config.json instead
+  while (!args.done()) {
+    if (args.peek() == "--help" || args.peek() == "-h") {
+      std::fputs(kRunHelp, stdout);
+      return kExitOk;
+    }
+    bool handled = false;
+    std::string error;
+    const std::string item = args.peek();
+    if (!parse_run_option(args, &ro, &handled, &error)) return usage_error("run", error);
+    if (handled) continue;
+    if (!parse_experiment_option(args, &o, &handled, &error)) return usage_error("run", error);
+    if (!handled) return usage_error("run", "unknown option '" + args.peek() + "' (see nasdqn run --help)");
+    shaped = shaped || (item.rfind("--out", 0) != 0 && item.rfind("--jobs", 0) != 0 && item != "--force");
+  }
+  if (ro.resume) {
+    if (shaped) return usage_error("run", "--resume takes its parameters from DIR/config.json; give only --out and --jobs");
+    const int rc = load_saved_options(o);
+    if (rc != kExitOk) return rc;
+  }
+  return execute("run", o, ro, false);
+}
+
+int cmd_train(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  ExperimentOptions o;
+  o.out_dir.clear();
+  o.jobs = 1;
+  RunOptions ro;
+  while (!args.done()) {
+    if (args.peek() == "--help" || args.peek() == "-h") {
+      std::fputs(kTrainHelp, stdout);
+      return kExitOk;
+    }
+    bool handled = false;
+    std::string error;
+    if (!parse_run_option(args, &ro, &handled, &error)) return usage_error("train", error);
+    if (handled) continue;
+    if (!parse_experiment_option(args, &o, &handled, &error)) return usage_error("train", error);
+    if (!handled) return usage_error("train", "unknown option '" + args.peek() + "' (see nasdqn train --help)");
+  }
+  if (o.agents.size() != 1) return usage_error("train", "--agent NAME is required (exactly one agent)");
+  if (o.seeds.size() != 1) return usage_error("train", "--seed K is required (exactly one seed)");
+  if (o.out_dir.empty()) return usage_error("train", "--out DIR is required");
+  return execute("train", o, ro, true);
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,190 @@
+// The small subcommands: simulate, selftest, footprint, params, report.
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "nasdqn/golden.h"
+#include "nasdqn/pendulum.h"
+#include "run/owned_trainer.h"
+#include "cli/param_table.h"
+#include "report/report.h"
+#include "cli/text_parse.h"
+
+namespace nasdqn_app {
+namespace {
+
+bool wants_help(Args& args) {
+  return !args.done() && (args.peek() == "--help" || args.peek() == "-h");
+}
+
+std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+}  // namespace
+
+int cmd_simulate(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  if (wants_help(args)) {
+    std::fputs(
+        "usage: nasdqn simulate --theta0 X --omega0 Y --actions a,b,c,... [--set env.NAME=V ...]\n"
+        "\n"
+        "Steps the pendulum with the given actions (0, 1, 2 = torque -2, 0, +2) in the\n"
+        "library's own float arithmetic and prints CSV t,theta,omega,action,reward: one row\n"
+        "per step with the state before the action, then a final row with the last state.\n",
+        stdout);
+    return kExitOk;
+  }
+  nasdqn::TrainerConfig config;
+  float theta0 = 0, omega0 = 0;
+  bool have_theta = false, have_omega = false, have_actions = false;
+  std::vector<std::uint32_t> actions;
+  while (!args.done()) {
+    std::string v;
+    bool missing = false;
+    if (args.option("--theta0", &v, &missing)) {
+      if (missing || !parse_f32(v, &theta0)) return usage_error("simulate", "--theta0 takes a number, got '" + v + "'");
+      have_theta = true;
+    } else if (args.option("--omega0", &v, &missing)) {
+      if (missing || !parse_f32(v, &omega0)) return usage_error("simulate", "--omega0 takes a number, got '" + v + "'");
+      have_omega = true;
+    } else if (args.option("--actions", &v, &missing)) {
+      std::vector<std::string> items;
+      if (missing || !split_list(v, &items)) return usage_error("simulate", "--actions takes a list like 0,1,2");
+      for (const std::string& item : items) {
+        std::uint32_t a = 0;
+        if (!parse_u32(item, &a) || a > 2) return usage_error("simulate", "action '" + item + "' is not 0, 1 or 2");
+        actions.push_back(a);
+      }
+      have_actions = true;
+    } else if (args.option("--set", &v, &missing)) {
+      std::string error;
+      if (missing || !apply_set_arg(config, v, &error)) return usage_error("simulate", missing ? "--set needs name=value" : error);
+    } else {
+      return usage_error("simulate", "unknown option '" + args.peek() + "' (see nasdqn simulate --help)");
+    }
+  }
+  if (!have_theta || !have_omega || !have_actions) {
+    return usage_error("simulate", "--theta0, --omega0 and --actions are required");
+  }
+  nasdqn::PendulumConfig env = config.env;
+  env.horizon = static_cast<std::uint32_t>(actions.size());
+  nasdqn::Status s = nasdqn::pendulum_validate(env);
+  if (!s.ok()) return usage_error("simulate", s.message);
+  nasdqn::PendulumState state;
+  s = nasdqn::pendulum_set_state(env, theta0, omega0, &state);
+  if (!s.ok()) return usage_error("simulate", s.message);
+
+  std::printf("t,theta,omega,action,reward\n");
+  for (std::size_t t = 0; t < actions.size(); ++t) {
+    const float theta = state.theta, omega = state.omega;
+    nasdqn::PendulumStep out;
+    s = nasdqn::pendulum_step(env, &state, actions[t], &out);
+    if (!s.ok()) return usage_error("simulate", s.message);
+    std::printf("%zu,%s,%s,%u,%s\n", t, format_float(theta).c_str(), format_float(omega).c_str(), actions[t],
+                format_float(out.reward).c_str());
+  }
+  std::printf("%zu,%s,%s,,\n", actions.size(), format_float(state.theta).c_str(), format_float(state.omega).c_str());
+  return kExitOk;
+}
+
+int cmd_selftest(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  if (wants_help(args)) {
+    std::fputs(
+        "usage: nasdqn selftest\n"
+        "\n"
+        "Runs the fixed golden scenario (all five agent kinds, short runs with switches)\n"
+        "and prints `golden: <16 hex digits>`; exit 0 when it equals the value stored in\n"
+        "tests/golden/golden_scenario.txt at build time, 1 otherwise.\n",
+        stdout);
+    return kExitOk;
+  }
+  if (!args.done()) return usage_error("selftest", "takes no arguments");
+  const std::size_t bytes = nasdqn::golden_storage_bytes();
+  const AlignedBlock block = aligned_block(bytes);
+  nasdqn::GoldenAgentResult results[nasdqn::kGoldenAgentCount];
+  for (std::uint32_t a = 0; a < nasdqn::kGoldenAgentCount; ++a) {
+    const nasdqn::Status s = nasdqn::golden_run_agent(a, block.get(), bytes, &results[a]);
+    if (!s.ok()) {
+      std::fprintf(stderr, "nasdqn selftest: %s\n", s.message);
+      return kExitFailure;
+    }
+  }
+  const std::string got = hex64(nasdqn::golden_combined_hash(results, nasdqn::kGoldenAgentCount));
+  std::printf("golden: %s\n", got.c_str());
+  if (got != NASDQN_GOLDEN_HASH) {
+    std::fprintf(stderr, "nasdqn selftest: MISMATCH, expected %s\n", NASDQN_GOLDEN_HASH);
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int cmd_footprint(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  nasdqn::TrainerConfig config;
+  while (!args.done()) {
+    if (wants_help(args)) {
+      std::fputs(
+          "usage: nasdqn footprint [--set name=value ...]\n"
+          "\nPrints the trainer's memory needs (bytes) for the configuration.\n",
+          stdout);
+      return kExitOk;
+    }
+    std::string v, error;
+    bool missing = false;
+    if (args.option("--set", &v, &missing)) {
+      if (missing || !apply_set_arg(config, v, &error)) return usage_error("footprint", missing ? "--set needs name=value" : error);
+    } else {
+      return usage_error("footprint", "unknown option '" + args.peek() + "'");
+    }
+  }
+  nasdqn::TrainerFootprint fp;
+  const nasdqn::Status s = nasdqn::trainer_footprint(config, &fp);
+  if (!s.ok()) return usage_error("footprint", s.message);
+  std::printf("| component | bytes |\n|---|---:|\n");
+  std::printf("| networks pool | %zu |\n| gradient buffer | %zu |\n| activations | %zu |\n", fp.networks,
+              fp.gradients, fp.activations);
+  std::printf("| replay ring | %zu |\n| probes | %zu |\n", fp.replay, fp.probes);
+  // Only a distilling transfer mode carves Adam's moments.
+  if (fp.distillation > 0) std::printf("| distillation (Adam moments) | %zu |\n", fp.distillation);
+  std::printf("| **storage total** | **%zu** |\n", fp.total);
+  std::printf("| Trainer struct | %zu |\n", sizeof(nasdqn::Trainer));
+  std::printf("| largest network (floats) | %zu |\n", fp.max_params);
+  return kExitOk;
+}
+
+int cmd_params(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  if (!args.done() && !wants_help(args)) return usage_error("params", "takes no arguments");
+  std::printf("usage: nasdqn params\n\nParameters settable with --set name=value (run, train, simulate, footprint):\n");
+  for (const ParamInfo& p : list_params()) std::printf("  %-34s %s\n", p.name.c_str(), p.help.c_str());
+  return kExitOk;
+}
+
+int cmd_report(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  if (wants_help(args)) {
+    std::fputs(
+        "usage: nasdqn report DIR\n"
+        "\n(Re)builds DIR/summary.{csv,md,json}, DIR/figures/*.svg and DIR/report.html from\n"
+        "whatever run files are in DIR/runs.\n",
+        stdout);
+    return kExitOk;
+  }
+  if (args.done()) return usage_error("report", "DIR is required");
+  const std::string dir = args.take();
+  if (!args.done()) return usage_error("report", "takes exactly one DIR");
+  std::string error;
+  if (!build_report(dir, &error)) return usage_error("report", error);
+  std::fprintf(stderr, "nasdqn report: wrote %s/report.html\n", dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace nasdqn_app

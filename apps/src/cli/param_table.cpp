@@ -1,0 +1,291 @@
+#include "cli/param_table.h"
+
+#include <algorithm>
+
+#include "cli/text_parse.h"
+
+namespace nasdqn_app {
+namespace {
+
+using nasdqn::Activation;
+using nasdqn::TrainerConfig;
+
+enum class Kind { kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations };
+
+struct Entry {
+  const char* name;
+  const char* help;
+  Kind kind;
+  float& (*f32)(TrainerConfig&);
+  std::uint32_t& (*u32)(TrainerConfig&);
+  bool& (*flag)(TrainerConfig&);
+};
+
+#define F32(NAME, FIELD, HELP) \
+  Entry{NAME, HELP, Kind::kF32, [](TrainerConfig& c) -> float& { return c.FIELD; }, nullptr, nullptr}
+#define U32(NAME, FIELD, HELP) \
+  Entry{NAME, HELP, Kind::kU32, nullptr, [](TrainerConfig& c) -> std::uint32_t& { return c.FIELD; }, nullptr}
+#define FLAG(NAME, FIELD, HELP) \
+  Entry{NAME, HELP, Kind::kBool, nullptr, nullptr, [](TrainerConfig& c) -> bool& { return c.FIELD; }}
+#define SPECIAL(NAME, KIND, HELP) Entry{NAME, HELP, KIND, nullptr, nullptr, nullptr}
+
+const Entry kEntries[] = {
+    U32("episodes", total_episodes, "episodes per run (default 2000)"),
+    U32("interval", interval_episodes, "M, episodes between architecture updates (default 200)"),
+    SPECIAL("seed", Kind::kU64, "master seed of one run (set per run by --seeds)"),
+    F32("prune_keep_fraction", prune_keep_fraction, "replay fraction kept on a switch (default 0.25)"),
+    FLAG("final_architecture_update", final_architecture_update,
+         "run Algorithm 1's update after the last episode too (default true)"),
+    U32("probe_states", probe_states, "Q-drift probe states (default 64)"),
+    F32("probe_theta", probe_theta, "probe theta range +- (default 0.5 rad)"),
+    F32("probe_omega", probe_omega, "probe omega range +- (default 1 rad/s)"),
+    F32("env.gravity", env.gravity, "g (default 9.8)"),
+    F32("env.mass", env.mass, "m (default 1)"),
+    F32("env.length", env.length, "l (default 1)"),
+    F32("env.dt", env.dt, "integration step (default 0.02 s)"),
+    F32("env.max_speed", env.max_speed, "omega limit (default 8 rad/s)"),
+    F32("env.max_torque", env.max_torque, "tau_max (default 2)"),
+    F32("env.torque_cost", env.torque_cost, "lambda (default 0.001)"),
+    U32("env.horizon", env.horizon, "T, steps per episode (default 200)"),
+    F32("env.init_theta", env.init_theta, "theta0 ~ U(+-x) (default 0.1)"),
+    F32("env.init_omega", env.init_omega, "omega0 ~ U(+-x) (default 0.1)"),
+    F32("dqn.gamma", dqn.gamma, "discount (default 0.99)"),
+    U32("dqn.batch_size", dqn.batch_size, "minibatch (default 64)"),
+    U32("dqn.replay_capacity", dqn.replay_capacity, "replay ring size (default 50000)"),
+    U32("dqn.learning_starts", dqn.learning_starts, "updates start at this replay size (default 1000)"),
+    U32("dqn.target_sync_steps", dqn.target_sync_steps, "target sync period in env steps (default 500)"),
+    F32("dqn.learning_rate", dqn.learning_rate, "alpha, SGD (default 0.001)"),
+    F32("dqn.grad_clip", dqn.grad_clip, "C, element-wise (default 1)"),
+    F32("dqn.huber_delta", dqn.huber_delta, "Huber delta (default 1)"),
+    F32("dqn.epsilon_start", dqn.epsilon_start, "epsilon-greedy start (default 1)"),
+    F32("dqn.epsilon_decay", dqn.epsilon_decay, "per-episode factor (default 0.995)"),
+    F32("dqn.epsilon_min", dqn.epsilon_min, "floor (default 0.01)"),
+    FLAG("dqn.bootstrap_on_time_limit", dqn.bootstrap_on_time_limit, "bootstrap through T (default false)"),
+    F32("controller.epsilon_start", controller.epsilon_start, "eps_0 (default 1)"),
+    F32("controller.epsilon_decay", controller.epsilon_decay, "rho (default 0.95)"),
+    F32("controller.epsilon_min", controller.epsilon_min, "eps_min (default 0.1)"),
+    F32("controller.temperature", controller.temperature, "softmax tau (default 1.5)"),
+    F32("controller.zscore_epsilon", controller.zscore_epsilon, "z-score eps (default 1e-8)"),
+    U32("controller.top_k", controller.top_k, "C_best size (default 5)"),
+    SPECIAL("controller.score_rule", Kind::kScoreRule, "latest|mean|best (default latest)"),
+    SPECIAL("transfer.mode", Kind::kTransferMode,
+            "overlap|preserve|distill|preserve+distill (default overlap, Algorithm 1)"),
+    F32("transfer.distill_tolerance", transfer.distill_tolerance, "stop at this relative Q RMSE on the probes (default 0.01)"),
+    F32("transfer.distill_agreement", transfer.distill_agreement, "and this greedy agreement on the probes (default 0.99)"),
+    U32("transfer.distill_max_steps", transfer.distill_max_steps, "distillation step cap (default 2000)"),
+    U32("transfer.distill_check_every", transfer.distill_check_every, "steps between probe checks (default 25)"),
+    F32("transfer.distill_learning_rate", transfer.distill_learning_rate, "Adam step size (default 0.003)"),
+    F32("transfer.distill_grad_clip", transfer.distill_grad_clip, "element-wise gradient clip (default 10)"),
+    F32("transfer.distill_box_fraction", transfer.distill_box_fraction,
+        "share of distillation states drawn from the probe box (default 0.5)"),
+    F32("transfer.distill_advantage_weight", transfer.distill_advantage_weight,
+        "weight of the advantage term of the distillation loss (default 30)"),
+    FLAG("transfer.guard", transfer.guard, "refuse switches that stay above the drift bound (default false)"),
+    F32("transfer.guard_max_relative_drift", transfer.guard_max_relative_drift,
+        "the guard's bound on the relative Q RMSE (default 0.05)"),
+    SPECIAL("space.layers", Kind::kSpaceLayers, "hidden layer counts (default 2,3,4)"),
+    SPECIAL("space.units", Kind::kSpaceUnits, "units per layer (default 32,64,128)"),
+    SPECIAL("space.activations", Kind::kSpaceActivations, "relu,tanh,leaky_relu (default all three)"),
+};
+
+#undef F32
+#undef U32
+#undef FLAG
+#undef SPECIAL
+
+const Entry* find(const std::string& name) {
+  for (const Entry& e : kEntries) {
+    if (name == e.name) return &e;
+  }
+  return nullptr;
+}
+
+const char* rule_name(nasdqn::ScoreRule r) {
+  switch (r) {
+    case nasdqn::ScoreRule::kLatest: return "latest";
+    case nasdqn::ScoreRule::kMean: return "mean";
+    case nasdqn::ScoreRule::kBest: return "best";
+  }
+  return "latest";
+}
+
+
+// The factor lists of a cartesian space, in first-appearance order.
+struct Factors {
+  std::vector<std::uint16_t> layers, units;
+  std::vector<Activation> acts;
+};
+
+Factors factors_of(const nasdqn::SearchSpace& s) {
+  Factors f;
+  for (std::uint16_t k = 0; k < s.size; ++k) {
+    const nasdqn::ArchConfig& c = s.configs[k];
+    if (std::find(f.layers.begin(), f.layers.end(), c.layers) == f.layers.end()) f.layers.push_back(c.layers);
+    if (std::find(f.units.begin(), f.units.end(), c.units) == f.units.end()) f.units.push_back(c.units);
+    if (std::find(f.acts.begin(), f.acts.end(), c.activation) == f.acts.end()) f.acts.push_back(c.activation);
+  }
+  return f;
+}
+
+bool rebuild_space(TrainerConfig& c, const Factors& f, std::string* error) {
+  const std::size_t n = f.layers.size() * f.units.size() * f.acts.size();
+  if (n == 0 || n > nasdqn::kMaxSearchSpace) {
+    *error = "the search space must hold 1..64 configurations";
+    return false;
+  }
+  c.space = nasdqn::cartesian_search_space(f.layers.data(), f.layers.size(), f.units.data(), f.units.size(),
+                                           f.acts.data(), f.acts.size());
+  return true;
+}
+
+bool parse_u16_list(const std::string& value, std::vector<std::uint16_t>* out) {
+  std::vector<std::string> items;
+  if (!split_list(value, &items)) return false;
+  out->clear();
+  for (const std::string& item : items) {
+    std::uint32_t v = 0;
+    if (!parse_u32(item, &v) || v == 0 || v > 65535) return false;
+    out->push_back(static_cast<std::uint16_t>(v));
+  }
+  return true;
+}
+
+template <typename T>
+std::string join(const std::vector<T>& v) {
+  std::string s;
+  for (std::size_t k = 0; k < v.size(); ++k) s += (k ? "," : "") + std::to_string(v[k]);
+  return s;
+}
+
+}  // namespace
+
+std::vector<ParamInfo> list_params() {
+  std::vector<ParamInfo> out;
+  for (const Entry& e : kEntries) out.push_back(ParamInfo{e.name, e.help});
+  return out;
+}
+
+bool set_param(TrainerConfig& c, const std::string& name, const std::string& value, std::string* error) {
+  const Entry* e = find(name);
+  if (e == nullptr) {
+    *error = "unknown parameter '" + name + "' (see --help for the list)";
+    return false;
+  }
+  const std::string bad = "malformed value '" + value + "' for " + name;
+  switch (e->kind) {
+    case Kind::kF32: {
+      float v = 0;
+      if (!parse_f32(value, &v)) { *error = bad; return false; }
+      e->f32(c) = v;
+      return true;
+    }
+    case Kind::kU32: {
+      std::uint32_t v = 0;
+      if (!parse_u32(value, &v)) { *error = bad; return false; }
+      e->u32(c) = v;
+      return true;
+    }
+    case Kind::kU64: {
+      std::uint64_t v = 0;
+      if (!parse_u64(value, &v)) { *error = bad; return false; }
+      c.seed = v;
+      return true;
+    }
+    case Kind::kBool: {
+      bool v = false;
+      if (!parse_bool(value, &v)) { *error = bad; return false; }
+      e->flag(c) = v;
+      return true;
+    }
+    case Kind::kScoreRule:
+      if (value == "latest") c.controller.score_rule = nasdqn::ScoreRule::kLatest;
+      else if (value == "mean") c.controller.score_rule = nasdqn::ScoreRule::kMean;
+      else if (value == "best") c.controller.score_rule = nasdqn::ScoreRule::kBest;
+      else { *error = bad + " (latest, mean or best)"; return false; }
+      return true;
+    case Kind::kTransferMode:
+      for (int m = 0; m < nasdqn::kTransferModeCount; ++m) {
+        const auto mode = static_cast<nasdqn::TransferMode>(m);
+        if (value == nasdqn::transfer_mode_name(mode)) {
+          c.transfer.mode = mode;
+          return true;
+        }
+      }
+      *error = bad + " (overlap, preserve, distill or preserve+distill)";
+      return false;
+    case Kind::kSpaceLayers:
+    case Kind::kSpaceUnits: {
+      Factors f = factors_of(c.space);
+      std::vector<std::uint16_t>& target = e->kind == Kind::kSpaceLayers ? f.layers : f.units;
+      if (!parse_u16_list(value, &target)) { *error = bad; return false; }
+      return rebuild_space(c, f, error);
+    }
+    case Kind::kSpaceActivations: {
+      Factors f = factors_of(c.space);
+      std::vector<std::string> items;
+      if (!split_list(value, &items)) { *error = bad; return false; }
+      f.acts.clear();
+      for (const std::string& item : items) {
+        Activation a;
+        if (!parse_activation(item, &a)) { *error = bad + " (relu, tanh, leaky_relu)"; return false; }
+        f.acts.push_back(a);
+      }
+      return rebuild_space(c, f, error);
+    }
+  }
+  *error = bad;
+  return false;
+}
+
+bool apply_set_arg(TrainerConfig& c, const std::string& arg, std::string* error) {
+  const std::size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    *error = "--set takes name=value, got '" + arg + "'";
+    return false;
+  }
+  return set_param(c, arg.substr(0, eq), arg.substr(eq + 1), error);
+}
+
+std::string get_param(const TrainerConfig& config, const std::string& name) {
+  const Entry* e = find(name);
+  if (e == nullptr) return "";
+  TrainerConfig& c = const_cast<TrainerConfig&>(config);  // accessors are shared with set
+  switch (e->kind) {
+    case Kind::kF32: return format_float(e->f32(c));
+    case Kind::kU32: return std::to_string(e->u32(c));
+    case Kind::kU64: return std::to_string(c.seed);
+    case Kind::kBool: return e->flag(c) ? "true" : "false";
+    case Kind::kScoreRule: return rule_name(c.controller.score_rule);
+    case Kind::kTransferMode: return nasdqn::transfer_mode_name(c.transfer.mode);
+    case Kind::kSpaceLayers: return join(factors_of(c.space).layers);
+    case Kind::kSpaceUnits: return join(factors_of(c.space).units);
+    case Kind::kSpaceActivations: {
+      std::string s;
+      for (Activation a : factors_of(c.space).acts) s += (s.empty() ? "" : ",") + std::string(nasdqn::activation_name(a));
+      return s;
+    }
+  }
+  return "";
+}
+
+std::string params_json_members(const TrainerConfig& config, const std::string& indent) {
+  std::string out;
+  for (const Entry& e : kEntries) {
+    if (e.kind == Kind::kU64) continue;  // the seed is per run
+    const std::string v = get_param(config, e.name);
+    const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kTransferMode || e.kind == Kind::kSpaceLayers ||
+                        e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations;
+    if (!out.empty()) out += ",\n";
+    out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);
+  }
+  return out;
+}
+
+bool parse_activation(const std::string& s, Activation* out) {
+  if (s == "relu") { *out = Activation::kRelu; return true; }
+  if (s == "tanh") { *out = Activation::kTanh; return true; }
+  if (s == "leaky_relu" || s == "lrelu") { *out = Activation::kLeakyRelu; return true; }
+  return false;
+}
+
+}  // namespace nasdqn_app

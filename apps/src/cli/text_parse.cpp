@@ -1,0 +1,65 @@
+#include "cli/text_parse.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+namespace nasdqn_app {
+
+bool parse_u64(const std::string& text, std::uint64_t* out) {
+  if (text.empty() || text[0] == '-' || text[0] == '+' || text[0] == ' ') return false;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (errno != 0 || end == nullptr || *end != '\0') return false;
+  *out = static_cast<std::uint64_t>(v);
+  return true;
+}
+
+bool parse_u32(const std::string& text, std::uint32_t* out) {
+  std::uint64_t v = 0;
+  if (!parse_u64(text, &v) || v > 0xFFFFFFFFull) return false;
+  *out = static_cast<std::uint32_t>(v);
+  return true;
+}
+
+bool parse_f32(const std::string& text, float* out) {
+  if (text.empty() || text[0] == ' ') return false;
+  errno = 0;
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (end == nullptr || *end != '\0' || end == text.c_str()) return false;
+  *out = v;
+  return true;
+}
+
+bool parse_bool(const std::string& text, bool* out) {
+  if (text == "true" || text == "1" || text == "yes" || text == "on") { *out = true; return true; }
+  if (text == "false" || text == "0" || text == "no" || text == "off") { *out = false; return true; }
+  return false;
+}
+
+bool split_list(const std::string& text, std::vector<std::string>* out) {
+  out->clear();
+  std::string item;
+  for (char ch : text) {
+    if (ch == ',') {
+      if (item.empty()) return false;
+      out->push_back(item);
+      item.clear();
+    } else {
+      item += ch;
+    }
+  }
+  if (item.empty()) return false;
+  out->push_back(item);
+  return true;
+}
+
+std::string format_float(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  return buf;
+}
+
+}  // namespace nasdqn_app

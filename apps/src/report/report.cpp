@@ -1,0 +1,59 @@
+#include "report/report.h"
+
+#include "host/host.h"
+#include "report/report_figures.h"
+#include "report/report_html.h"
+#include "report/report_json.h"
+#include "report/report_tables.h"
+#include "report/run_reader.h"
+
+namespace nasdqn_app {
+namespace {
+
+// Atomically (host.h): a reader of DIR never sees half a report, and a
+// crash while rewriting keeps the previous one.
+bool write_file(const std::string& path, const std::string& text, std::string* error) {
+  std::string why;
+  if (nasdqn_host::write_file_atomic(path, text, &why)) return true;
+  if (error != nullptr) *error = why;
+  return false;
+}
+
+}  // namespace
+
+bool build_report(const std::string& dir, std::string* error) { return build_report(dir, ReportOptions{}, error); }
+
+bool build_report(const std::string& dir, const ReportOptions& options, std::string* error) {
+  std::vector<RunData> runs;
+  if (!read_runs(dir, &runs, error)) return false;
+  if (runs.empty()) {
+    if (error != nullptr) {
+      *error = "no runs in " + dir + "/runs/ (expected files named <agent>-seed<K>.csv, -decisions.csv or -run.json)";
+    }
+    return false;
+  }
+  std::vector<std::pair<std::string, std::string>> params;
+  std::string config_error;
+  const bool config_ok = read_config_params(dir, &params, &config_error);
+
+  ReportContents report = assemble_report(std::move(runs), std::move(params), options);
+  if (!config_ok) report.warnings.insert(report.warnings.begin(), config_error + "; parameters not shown");
+  const std::vector<Figure> figures = build_figures(report);
+
+  // Joined as std::filesystem's operator/ would (no doubled separator).
+  const std::string root = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  std::string why;
+  if (!nasdqn_host::make_dirs(root + "figures", &why)) {
+    if (error != nullptr) *error = why;
+    return false;
+  }
+  if (!write_file(root + "summary.csv", summary_csv(report), error)) return false;
+  if (!write_file(root + "summary.md", summary_markdown(report), error)) return false;
+  if (!write_file(root + "summary.json", summary_json(report), error)) return false;
+  for (const Figure& f : figures) {
+    if (!write_file(root + "figures/" + f.file_name, f.svg, error)) return false;
+  }
+  return write_file(root + "report.html", report_html(report, figures), error);
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,54 @@
+// Everything one report shows, assembled once from the run files: the runs,
+// their metrics, the per-agent summaries, the claim verdicts, the run's
+// parameters and the warnings. Every writer (CSV, Markdown, JSON, figures,
+// HTML) reads only this.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/report_claims.h"
+#include "report/report_summaries.h"
+#include "report/run_reader.h"
+
+namespace nasdqn_app {
+
+struct ReportOptions {
+  MetricsConfig metrics;
+  BootstrapConfig bootstrap;
+  ClaimRules claims;
+};
+
+struct ReportContents {
+  ReportOptions options;
+  std::vector<RunData> runs;             // agent order, then seed
+  std::vector<RunMetrics> run_metrics;   // parallel to runs
+  std::vector<AgentSummary> agents;      // agent order
+  std::vector<ClaimResult> claims;
+  std::vector<std::pair<std::string, std::string>> params;   // config.json, file order
+  std::vector<std::string> warnings;     // skipped lines, missing files, unfinished runs
+};
+
+ReportContents assemble_report(std::vector<RunData> runs,
+                               std::vector<std::pair<std::string, std::string>> params,
+                               const ReportOptions& options);
+
+// The per-agent metrics in table order, with what each one means.
+struct MetricColumn {
+  const char* key;          // summary.csv / summary.json name
+  std::string title;        // one line, with the unit
+  MetricSummary AgentSummary::*member;
+};
+std::vector<MetricColumn> summary_metrics(const ReportOptions& options);
+
+// One sentence per statistical convention the report uses (which std,
+// which CI, IQM weights, never-reached runs), for every output that shows
+// numbers.
+std::vector<std::string> method_notes(const ReportOptions& options);
+
+// How the "Cost of a switch" numbers are defined, with the configured
+// window and tolerance; shown beside that table and in summary.json.
+std::string switch_cost_note(const ReportOptions& options);
+
+}  // namespace nasdqn_app

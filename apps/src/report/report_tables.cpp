@@ -1,0 +1,171 @@
+#include "report/report_tables.h"
+
+#include <cmath>
+
+#include "report/report_format.h"
+#include "report/transfer_table.h"
+
+namespace nasdqn_app {
+namespace {
+
+std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::string out = "|";
+  for (const std::string& h : header) out += " " + md_cell(h) + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) out += i == 0 ? "---|" : "---:|";
+  out += "\n";
+  for (const auto& row : rows) {
+    out += "|";
+    for (const std::string& cell : row) out += " " + md_cell(cell) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string optional_count(const std::optional<std::size_t>& v) {
+  return v ? std::to_string(*v) : std::string();
+}
+
+// Empty cells for a run without a decisions (or episodes) file; the count
+// is 0, not empty, for a run that has both but no counted switch.
+std::string switch_cost_csv(const RunMetrics& m) {
+  if (!m.has_switch_cost) return ",,,,";
+  const RunSwitchCost& c = m.switch_cost;
+  return std::to_string(c.switches.size()) + "," + csv_number(c.mean_dip) + "," + csv_number(c.ratio) + "," +
+         csv_number(c.median_recovery) + "," + (c.switches.empty() ? std::string() : std::to_string(c.never_recovered));
+}
+
+// The per-run counts are whole numbers; their sum over the runs is exact.
+std::string summed_count(const MetricSummary& m) {
+  double sum = 0.0;
+  for (const double v : m.values) sum += v;
+  return fmt_num(sum);
+}
+
+}  // namespace
+
+std::string summary_csv(const ReportContents& report) {
+  std::string out = std::string(kSummaryCsvHeader) + "\n";
+  for (const RunMetrics& m : report.run_metrics) {
+    out += csv_field(m.agent) + "," + std::to_string(m.seed) + "," + csv_number(m.final_mean) + "," +
+           csv_number(m.final_std) + "," + csv_number(m.peak) + "," + optional_count(m.episodes_to_threshold) + "," +
+           csv_number(m.train_seconds) + "," + csv_number(m.switch_seconds) + "," + csv_number(m.greedy_mean) + "," +
+           switch_cost_csv(m) + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> metric_table_header() {
+  return {"agent", "runs", "mean \u00b1 std", "95% CI of mean", "IQM", "min", "max"};
+}
+
+std::vector<std::vector<std::string>> metric_table_rows(const ReportContents& report, const MetricColumn& metric) {
+  std::vector<std::vector<std::string>> rows;
+  const bool ett = std::string(metric.key) == "episodes_to_threshold";
+  for (const AgentSummary& a : report.agents) {
+    const MetricSummary& m = a.*metric.member;
+    const std::string runs = ett ? std::to_string(a.reached) + " of " + std::to_string(a.runs_with_episodes) + " reached"
+                                 : std::to_string(m.n);
+    rows.push_back({a.label, runs, fmt_pm(m.mean, m.std), fmt_interval(m.ci_lo, m.ci_hi), fmt_num(m.iqm),
+                    fmt_num(m.min), fmt_num(m.max)});
+  }
+  return rows;
+}
+
+std::vector<std::string> run_table_header() {
+  return {"agent", "seed", "episodes", "final_mean", "final_std", "peak", "episodes_to_threshold", "train_seconds",
+          "switch_seconds", "updates", "switches", "greedy_mean", "greedy_std"};
+}
+
+std::vector<std::vector<std::string>> run_table_rows(const ReportContents& report) {
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < report.run_metrics.size(); ++i) {
+    const RunMetrics& m = report.run_metrics[i];
+    const RunData& run = report.runs[i];
+    rows.push_back({m.agent, std::to_string(m.seed), std::to_string(m.episodes), fmt_num(m.final_mean),
+                    fmt_num(m.final_std), fmt_num(m.peak),
+                    m.episodes_to_threshold ? std::to_string(*m.episodes_to_threshold) : std::string("never"),
+                    fmt_num(m.train_seconds), fmt_num(m.switch_seconds),
+                    run.has_decisions ? std::to_string(m.updates) : std::string("n/a"),
+                    run.has_decisions ? std::to_string(m.switches) : std::string("n/a"), fmt_num(m.greedy_mean),
+                    fmt_num(m.greedy_std)});
+  }
+  return rows;
+}
+
+std::vector<std::string> switch_cost_table_header() {
+  return {"agent", "runs", "switches counted", "mean dip \u00b1 std", "95% CI of mean dip", "after/before",
+          "95% CI of after/before", "median recovery (episodes)", "never recovered"};
+}
+
+std::vector<std::vector<std::string>> switch_cost_table_rows(const ReportContents& report) {
+  std::vector<std::vector<std::string>> rows;
+  for (const AgentSummary& a : report.agents) {
+    const MetricSummary& counted = a.switches_counted;
+    const std::string total = counted.n == 0 ? std::string("n/a") : summed_count(counted);
+    const MetricSummary& never_recovered = a.switch_never_recovered;
+    const std::string never =
+        never_recovered.n == 0 ? std::string("n/a") : summed_count(never_recovered) + " of " + total;
+    rows.push_back({a.label, std::to_string(counted.n), total, fmt_pm(a.switch_dip.mean, a.switch_dip.std),
+                    fmt_interval(a.switch_dip.ci_lo, a.switch_dip.ci_hi),
+                    fmt_pm(a.switch_ratio.mean, a.switch_ratio.std),
+                    fmt_interval(a.switch_ratio.ci_lo, a.switch_ratio.ci_hi),
+                    fmt_pm(a.switch_recovery.mean, a.switch_recovery.std), never});
+  }
+  return rows;
+}
+
+std::vector<std::vector<std::string>> p_beat_rows(const ReportContents& report) {
+  std::vector<std::vector<std::string>> rows;
+  for (const AgentSummary& a : report.agents) {
+    if (a.agent == "nas") continue;
+    rows.push_back({a.label, fmt_prob(a.p_nas_beats)});
+  }
+  return rows;
+}
+
+std::string summary_markdown(const ReportContents& report) {
+  std::string out = "# NAS-DQN experiment summary\n\n";
+  out += std::to_string(report.runs.size()) + " runs of " + std::to_string(report.agents.size()) + " agents:";
+  for (const AgentSummary& a : report.agents) {
+    out += " " + a.label + " (" + std::to_string(a.seeds.size()) + (a.seeds.size() == 1 ? " seed)" : " seeds)");
+  }
+  out += ".\n\n## How the numbers are computed\n\n";
+  for (const std::string& note : method_notes(report.options)) out += "- " + note + "\n";
+
+  out += "\n## Claims of the paper, judged by these runs\n\n";
+  for (const ClaimResult& c : report.claims) out += "- " + claim_line(c) + "\n";
+  out += "\nHow each verdict follows from the numbers:\n\n";
+  for (const ClaimResult& c : report.claims) out += "- (" + c.id + ") " + c.rule + "\n";
+
+  out += "\n## Per-agent summary across seeds\n";
+  for (const MetricColumn& metric : summary_metrics(report.options)) {
+    out += "\n### " + metric.title + "\n\n";
+    out += md_table(metric_table_header(), metric_table_rows(report, metric));
+  }
+  out += "\n### P(NAS-DQN beats agent) on final_mean\n\n";
+  if (find_agent(report.agents, "nas") == nullptr) {
+    out += "No NAS-DQN runs.\n";
+  } else {
+    out += md_table({"agent", "P(NAS-DQN beats agent)"}, p_beat_rows(report));
+  }
+
+  out += "\n### Cost of a switch\n\n" + switch_cost_note(report.options) + "\n\n";
+  out += md_table(switch_cost_table_header(), switch_cost_table_rows(report));
+  const std::vector<std::vector<std::string>> transfers = transfer_table_rows(report);
+  if (!transfers.empty()) {
+    out += "\n### Transfer on a switch\n\n" + std::string(kTransferTableNote) + "\n\n";
+    out += md_table(transfer_table_header(), transfers);
+  }
+
+  out += "\n## Runs\n\n";
+  out += md_table(run_table_header(), run_table_rows(report));
+
+  if (!report.warnings.empty()) {
+    out += "\n## Warnings\n\n";
+    for (const std::string& w : report.warnings) out += "- " + w + "\n";
+  }
+  return out;
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,37 @@
+// summary.csv (one row per run, for other tools) and summary.md (the same
+// numbers for people: per-agent tables, P(beat), the claim verdicts).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/report_contents.h"
+
+namespace nasdqn_app {
+
+constexpr const char* kSummaryCsvHeader =
+    "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean,"
+    "switches_counted,switch_dip_mean,switch_ratio,switch_recovery_median,switch_never_recovered";
+
+std::string summary_csv(const ReportContents& report);
+
+std::string summary_markdown(const ReportContents& report);
+
+// The cells shared by summary.md and report.html, as plain text (the
+// caller escapes): header and one row per agent for one metric.
+std::vector<std::string> metric_table_header();
+std::vector<std::vector<std::string>> metric_table_rows(const ReportContents& report, const MetricColumn& metric);
+
+// Per-run table: header and rows (all runs, report order).
+std::vector<std::string> run_table_header();
+std::vector<std::vector<std::string>> run_table_rows(const ReportContents& report);
+
+// "Cost of a switch": one row per agent (switch_cost.h), "n/a" where an
+// agent has no decisions file or no counted switch.
+std::vector<std::string> switch_cost_table_header();
+std::vector<std::vector<std::string>> switch_cost_table_rows(const ReportContents& report);
+
+// "agent | P(NAS-DQN beats agent)" rows for every agent but nas.
+std::vector<std::vector<std::string>> p_beat_rows(const ReportContents& report);
+
+}  // namespace nasdqn_app

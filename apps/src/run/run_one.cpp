@@ -1,0 +1,406 @@
+#include "run/run_one.h"
+
+#include <cstdio>
+#include <vector>
+
+#include "run/agents.h"
+#include "host/host.h"
+#include "report/json_mini.h"
+#include "nasdqn/checkpoint.h"
+#include "run/owned_trainer.h"
+#include "nasdqn/policy.h"
+#include "run/run_files.h"
+#include "cli/text_parse.h"
+
+namespace nasdqn_app {
+namespace {
+
+std::string list_join(const float* v, std::uint32_t n) {
+  std::string s;
+  for (std::uint32_t k = 0; k < n; ++k) s += (k ? ";" : "") + format_float(v[k]);
+  return s;
+}
+
+// Everything the sink callbacks need, with per-episode timing.
+struct RunSink {
+  const nasdqn::Trainer* trainer = nullptr;
+  // Write errors go unchecked here as they always have: a full disk shows
+  // as a short CSV, and the checkpoint and run.json writes report it.
+  nasdqn_host::OutputFile* episodes = nullptr;
+  nasdqn_host::OutputFile* decisions = nullptr;
+  RunProgress* progress = nullptr;
+  double episode_started = 0;
+  double switch_started = 0;
+  double switch_seconds = 0;
+};
+
+void on_episode(void* ctx, const nasdqn::EpisodeRecord& r) {
+  RunSink& s = *static_cast<RunSink*>(ctx);
+  const double now = nasdqn_host::monotonic_seconds();
+  const double wall_ms = (now - s.episode_started) * 1000.0;
+  s.episode_started = now;
+  s.episodes->print(nullptr, "%u,%s,%u,%u,%s,%s,%u,%.3f\n", r.episode, format_float(r.episode_return).c_str(),
+               r.arch.layers, r.arch.units, nasdqn::activation_name(r.arch.activation),
+               format_float(r.epsilon).c_str(), r.steps, wall_ms);
+  s.episodes->flush(nullptr);
+  if (s.progress != nullptr) {
+    s.progress->episodes_done.store(r.episode);
+    s.progress->steps_done.store(s.trainer->total_steps);
+  }
+}
+
+void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
+  RunSink& s = *static_cast<RunSink*>(ctx);
+  const nasdqn::SearchSpace& space = s.trainer->space;
+  const nasdqn::SampleTrace& t = r.sample;
+  std::string names;
+  for (std::uint32_t k = 0; k < t.best_count; ++k) names += (k ? ";" : "") + arch_label(space.configs[t.best_index[k]]);
+  s.decisions->print(nullptr, "%u,%u,%s,%s,%d,%s,%s,%d,%s,%s,%s,%s,%s,%s,%d,%s,%s,%s,%u,%u,", r.update, r.episode,
+               arch_label(space.configs[r.previous_index]).c_str(), format_float(r.interval_score).c_str(),
+               r.score_updated ? 1 : 0, format_float(t.epsilon).c_str(), format_float(t.explore_draw).c_str(),
+               t.explored ? 1 : 0, format_float(t.choice_draw).c_str(), names.c_str(),
+               list_join(t.best_score, t.best_count).c_str(), list_join(t.best_z, t.best_count).c_str(),
+               list_join(t.best_prob, t.best_count).c_str(), arch_label(space.configs[t.chosen]).c_str(),
+               r.switched ? 1 : 0, format_float(r.epsilon_after).c_str(), format_float(r.q_drift_max).c_str(),
+               format_float(r.q_drift_mean).c_str(), r.replay_before, r.replay_after);
+  s.decisions->print(nullptr, "%s,%d,%s,%s,%u,%s,%s,%s,%s,%d\n", nasdqn::transfer_mode_name(r.transfer_mode),
+               r.transfer_exact ? 1 : 0, format_float(r.q_drift_rel_rmse).c_str(),
+               format_float(r.greedy_agreement).c_str(), r.distill_steps, format_float(r.q_drift_max_after).c_str(),
+               format_float(r.q_drift_mean_after).c_str(), format_float(r.q_drift_rel_rmse_after).c_str(),
+               format_float(r.greedy_agreement_after).c_str(), r.refused ? 1 : 0);
+  s.decisions->flush(nullptr);
+  if (s.progress != nullptr) s.progress->arch_index.store(t.chosen);
+}
+
+void on_switch_begin(void* ctx) {
+  static_cast<RunSink*>(ctx)->switch_started = nasdqn_host::monotonic_seconds();
+}
+
+void on_switch_end(void* ctx) {
+  RunSink& s = *static_cast<RunSink*>(ctx);
+  s.switch_seconds += nasdqn_host::monotonic_seconds() - s.switch_started;
+}
+
+bool open_for_write(nasdqn_host::OutputFile* f, const std::string& path, const char* header, std::string* error) {
+  if (!f->open(path, nasdqn_host::OutputFile::Mode::kTruncate, nullptr)) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  f->print(nullptr, "%s\n", header);
+  return true;
+}
+
+// The greedy evaluations of a finished run's policies.
+struct FinalPolicies {
+  nasdqn::ReturnStats trained;      // DIR/policies/<stem>.policy
+  bool final_switch = false;        // the update after the final episode switched
+  nasdqn::ReturnStats post_update;  // its online network (final_switch only)
+};
+
+// `policies` (finished runs only, else null) adds greedy_mean and
+// greedy_std, and final_switch with greedy_mean_post_update.
+std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunResult& r,
+                     const FinalPolicies* policies) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "{\"agent\": \"%s\", \"seed\": %llu, \"episodes_planned\": %u, \"episodes_done\": %u, "
+                "\"interval\": %u, \"finished\": %s, \"train_seconds\": %.6f, \"switch_seconds\": %.6f, "
+                "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu, "
+                "\"private_rss_early_episode\": %u, \"private_rss_mib_early\": %.3f, \"private_rss_mib_end\": %.3f",
+                spec.agent.c_str(), static_cast<unsigned long long>(spec.seed), spec.config.total_episodes,
+                t.episodes_done, spec.config.interval_episodes, nasdqn::trainer_finished(t) ? "true" : "false",
+                r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),
+                static_cast<unsigned long long>(t.total_updates), kRssEarlyEpisode, r.rss_mib_early, r.rss_mib_end);
+  std::string json = buf;
+  if (policies != nullptr) {
+    json += ", \"greedy_mean\": " + format_float(policies->trained.mean) +
+            ", \"greedy_std\": " + format_float(nasdqn::return_stats_std(policies->trained)) +
+            ", \"final_switch\": " + (policies->final_switch ? "true" : "false");
+    if (policies->final_switch) {
+      json += ", \"greedy_mean_post_update\": " + format_float(policies->post_update.mean) +
+              ", \"greedy_std_post_update\": " + format_float(nasdqn::return_stats_std(policies->post_update));
+    }
+  }
+  return json + "}\n";
+}
+
+// `net` as a policy blob in `blob`, and its greedy evaluation: the policy
+// is loaded back from the blob, so the numbers are those of the file
+// `nasdqn evaluate` reads.
+bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const nasdqn::MlpView& net,
+                            std::string* blob, nasdqn::ReturnStats* greedy, std::string* error) {
+  blob->assign(nasdqn::policy_blob_size(net.arch), '\0');
+  std::size_t written = 0;
+  nasdqn::Status s = nasdqn::policy_blob_save(net, reinterpret_cast<std::uint8_t*>(&(*blob)[0]), blob->size(), &written);
+  std::vector<float> storage(nasdqn::policy_storage_bytes(net.arch) / sizeof(float));
+  nasdqn::Policy policy;
+  if (s.ok()) {
+    s = nasdqn::policy_init_from_blob(&policy, reinterpret_cast<const std::uint8_t*>(blob->data()), blob->size(),
+                                      storage.data(), storage.size() * sizeof(float));
+  }
+  nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
+  if (s.ok()) s = nasdqn::policy_evaluate(policy, spec.config.env, rng, nasdqn::kEvaluationEpisodes, greedy);
+  if (!s.ok()) {
+    *error = "final policy of " + stem + ": " + s.message;
+    return false;
+  }
+  return true;
+}
+
+// The network trained in the last interval as DIR/policies/<stem>.policy
+// (written atomically) with its greedy evaluation; when the update after
+// the final episode switched, the post-update online network too, as
+// <stem>-post-update.policy (see run_files.h).
+bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
+                       FinalPolicies* out, std::string* error) {
+  std::string blob;
+  if (!policy_blob_and_greedy(spec, stem, nasdqn::trainer_trained_network(t), &blob, &out->trained, error) ||
+      !nasdqn_host::make_dirs(spec.out_dir + "/policies", error) ||
+      !nasdqn_host::write_file_atomic(policy_path(spec.out_dir, stem), blob, error)) {
+    return false;
+  }
+  out->final_switch = t.deploy_previous;
+  if (!t.deploy_previous) return true;
+  return policy_blob_and_greedy(spec, stem, t.online, &blob, &out->post_update, error) &&
+         nasdqn_host::write_file_atomic(post_update_policy_path(spec.out_dir, stem), blob, error);
+}
+
+}  // namespace
+
+bool run_outputs_exist(const std::string& out_dir, const std::string& agent, std::uint64_t seed) {
+  const std::string stem = run_stem(agent, static_cast<unsigned>(seed));
+  return nasdqn_host::path_exists(episodes_csv_path(out_dir, stem)) ||
+         nasdqn_host::path_exists(decisions_csv_path(out_dir, stem)) ||
+         nasdqn_host::path_exists(run_json_path(out_dir, stem)) ||
+         nasdqn_host::path_exists(checkpoint_path(out_dir, agent, seed));
+}
+
+std::string checkpoint_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed) {
+  return out_dir + "/checkpoints/" + run_stem(agent, static_cast<unsigned>(seed)) + ".ckpt";
+}
+
+namespace {
+
+// Reads a run's JSON: whether it finished, and the seconds spent so far.
+bool run_json_says_finished(const std::string& path, double* train_seconds, double* switch_seconds = nullptr) {
+  std::string text;
+  if (!nasdqn_host::read_file(path, &text)) return false;
+  JsonValue v;
+  std::string error;
+  if (!parse_json(text, &v, &error)) return false;
+  json_member_number(v, "train_seconds", train_seconds);
+  if (switch_seconds != nullptr) json_member_number(v, "switch_seconds", switch_seconds);
+  const JsonValue* finished = json_member(v, "finished");
+  return finished != nullptr && finished->kind == JsonKind::kBool && finished->boolean;
+}
+
+// Loads the run's checkpoint into `t` (initialised with the spec's config).
+bool load_checkpoint(const std::string& path, nasdqn::Trainer& t, std::string* error) {
+  std::string bytes;
+  if (!nasdqn_host::read_file(path, &bytes)) {
+    *error = "cannot read checkpoint " + path;
+    return false;
+  }
+  const nasdqn::Status s =
+      nasdqn::checkpoint_load(t, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  if (!s.ok()) {
+    *error = "checkpoint " + path + " refused: " + s.message;
+    return false;
+  }
+  return true;
+}
+
+// Into `buffer`, sized once per run to the configuration's largest
+// checkpoint (checkpoint_capacity): a checkpoint grows with the replay
+// ring's fill, and a fresh allocation per save would leave the heap holding
+// the largest one from whenever the ring first filled (measured: +1.4 MiB
+// resident between episodes 200 and 300 of the default protocol).
+bool save_checkpoint(const std::string& path, const nasdqn::Trainer& t, std::vector<std::uint8_t>* buffer,
+                     std::string* error) {
+  std::size_t written = 0;
+  const nasdqn::Status s = nasdqn::checkpoint_save(t, buffer->data(), buffer->size(), &written);
+  if (!s.ok()) {
+    *error = s.message;
+    return false;
+  }
+  return nasdqn_host::write_file_atomic(path, buffer->data(), written, error);
+}
+
+// Keeps the header and the first `rows` data rows of a CSV (rows written
+// after the checkpoint are recomputed on resume), rewritten atomically.
+bool truncate_csv(const std::string& path, std::uint32_t rows, std::string* error) {
+  std::string text;
+  if (!nasdqn_host::read_file(path, &text)) {
+    *error = "cannot read " + path + " to resume it";
+    return false;
+  }
+  std::size_t pos = 0;
+  for (std::uint32_t line = 0; line < rows + 1u; ++line) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) {
+      *error = path + " has fewer rows than its checkpoint; cannot resume";
+      return false;
+    }
+    pos = nl + 1;
+  }
+  return nasdqn_host::write_file_atomic(path, text.substr(0, pos), error);
+}
+
+// Test hook: NASDQN_TEST_SIGINT_AT_EPISODE=N makes the process send itself
+// SIGINT when a run completes its N-th episode, so the interrupt-and-resume
+// test can stop a run at a known point however fast the machine is. The
+// signal takes the same path as one from a terminal or `kill -INT`.
+std::uint32_t sigint_test_episode() {
+  static const std::uint32_t episode = [] {
+    std::string text;
+    std::uint32_t v = 0;
+    return nasdqn_host::get_env("NASDQN_TEST_SIGINT_AT_EPISODE", &text) && parse_u32(text, &v) ? v : 0u;
+  }();
+  return episode;
+}
+
+}  // namespace
+
+bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error) {
+  const std::string stem = run_stem(spec.agent, static_cast<unsigned>(spec.seed));
+  double ignored = 0;
+  if (run_json_says_finished(run_json_path(spec.out_dir, stem), &ignored)) {
+    *kind = ResumeKind::kFinished;
+    return true;
+  }
+  const std::string ckpt = checkpoint_path(spec.out_dir, spec.agent, spec.seed);
+  if (!nasdqn_host::path_exists(ckpt)) {
+    *kind = ResumeKind::kFromStart;
+    return true;
+  }
+  OwnedTrainer probe;
+  if (!make_trainer(spec.config, &probe, error)) return false;
+  if (!load_checkpoint(ckpt, *probe.trainer, error)) return false;
+  *kind = ResumeKind::kFromCheckpoint;
+  return true;
+}
+
+RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
+  RunResult result;
+  std::string error;
+  const std::string stem = run_stem(spec.agent, static_cast<unsigned>(spec.seed));
+  const std::string ckpt = checkpoint_path(spec.out_dir, spec.agent, spec.seed);
+  double previous_seconds = 0, previous_switch_seconds = 0;
+  ResumeKind kind = ResumeKind::kFromStart;
+  if (spec.resume) {
+    if (!check_resumable(spec, &kind, &result.error)) return result;
+    if (kind == ResumeKind::kFinished) {
+      result.ok = true;
+      result.skipped = true;
+      if (progress != nullptr) progress->finished.store(true);
+      return result;
+    }
+    if (kind == ResumeKind::kFromCheckpoint) {
+      run_json_says_finished(run_json_path(spec.out_dir, stem), &previous_seconds, &previous_switch_seconds);
+    }
+  }
+
+  OwnedTrainer owned;
+  if (!make_trainer(spec.config, &owned, &result.error)) return result;
+  nasdqn::Trainer& trainer = *owned.trainer;
+  std::size_t checkpoint_bytes = 0;
+  const nasdqn::Status capacity = nasdqn::checkpoint_capacity(spec.config, &checkpoint_bytes);
+  if (!capacity.ok()) {
+    result.error = capacity.message;
+    return result;
+  }
+  std::vector<std::uint8_t> checkpoint_buffer(checkpoint_bytes);
+  if (!nasdqn_host::make_dirs(spec.out_dir + "/runs", &error) ||
+      !nasdqn_host::make_dirs(spec.out_dir + "/checkpoints", &error)) {
+    result.error = error;
+    return result;
+  }
+
+  nasdqn_host::OutputFile episodes, decisions;
+  if (kind == ResumeKind::kFromCheckpoint) {
+    if (!load_checkpoint(ckpt, trainer, &result.error)) return result;
+    if (!truncate_csv(episodes_csv_path(spec.out_dir, stem), trainer.episodes_done, &result.error) ||
+        !truncate_csv(decisions_csv_path(spec.out_dir, stem), trainer.arch_updates, &result.error)) {
+      return result;
+    }
+    constexpr auto kAppend = nasdqn_host::OutputFile::Mode::kAppend;
+    episodes.open(episodes_csv_path(spec.out_dir, stem), kAppend, nullptr);
+    decisions.open(decisions_csv_path(spec.out_dir, stem), kAppend, nullptr);
+    if (!episodes.is_open() || !decisions.is_open()) {
+      result.error = "cannot append to the run files of " + stem;
+      return result;
+    }
+  } else {
+    const bool episodes_ok = open_for_write(&episodes, episodes_csv_path(spec.out_dir, stem), kEpisodeCsvHeader, &error);
+    const bool decisions_ok =
+        open_for_write(&decisions, decisions_csv_path(spec.out_dir, stem), kDecisionCsvHeader, &error);
+    if (!episodes_ok || !decisions_ok) {
+      result.error = error;
+      return result;
+    }
+  }
+
+  RunSink rs;
+  rs.trainer = &trainer;
+  rs.episodes = &episodes;
+  rs.decisions = &decisions;
+  rs.progress = progress;
+  nasdqn::TrainerSink sink;
+  sink.context = &rs;
+  sink.on_episode = on_episode;
+  sink.on_decision = on_decision;
+  sink.on_switch_begin = on_switch_begin;
+  sink.on_switch_end = on_switch_end;
+
+  if (progress != nullptr) {
+    progress->episodes_total.store(spec.config.total_episodes);
+    progress->episodes_done.store(trainer.episodes_done);
+    progress->arch_index.store(trainer.current);
+    progress->space = trainer.space;
+    progress->started_at.store(nasdqn_host::monotonic_seconds());
+  }
+  const double started = nasdqn_host::monotonic_seconds();
+  rs.episode_started = started;
+  // Step by step so that a stop request is honoured within one step.
+  while (!nasdqn::trainer_finished(trainer)) {
+    if (nasdqn_host::stop_requested()) {
+      result.interrupted = true;
+      break;
+    }
+    if (!nasdqn::trainer_step(trainer, &sink).episode_ended) continue;
+    // An episode ended: the test hook, the periodic checkpoint, the early
+    // memory sample.
+    const std::uint32_t episode = trainer.episodes_done;
+    if (episode == sigint_test_episode()) nasdqn_host::raise_interrupt();
+    if (spec.checkpoint_every > 0 && episode % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
+      if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error)) {
+        result.error = error;
+        return result;
+      }
+    }
+    if (episode == kRssEarlyEpisode) result.rss_mib_early = nasdqn_host::current_private_rss_mib();
+  }
+  result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
+  result.rss_mib_end = nasdqn_host::current_private_rss_mib();
+  result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
+  result.switches = trainer.switches;
+  result.episodes_done = trainer.episodes_done;
+  episodes.flush(nullptr);
+  decisions.flush(nullptr);
+  // The final state is checkpointed too: an interrupted run resumes from
+  // here, a finished one keeps its final networks on disk.
+  FinalPolicies policies;
+  const bool finished = nasdqn::trainer_finished(trainer);
+  if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
+      (finished && !save_final_policy(spec, stem, trainer, &policies, &error)) ||
+      !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
+                                      run_json(spec, trainer, result, finished ? &policies : nullptr), &error)) {
+    result.error = error;
+    return result;
+  }
+  if (progress != nullptr) progress->finished.store(true);
+  result.ok = true;
+  return result;
+}
+
+}  // namespace nasdqn_app
