@@ -3,11 +3,11 @@
 #
 # Indirect calls in lib/ and in the firmware, and what they can reach:
 #   Reset_Handler  -> static constructors (_GLOBAL__sub_I_*) of the image
-#   trainer_step   -> the TrainerSink callbacks (on_episode, on_decision,
+#   trainer_step, update_architecture -> the TrainerSink callbacks (on_episode, on_decision,
 #                     on_switch_begin, on_switch_end in any object)
 #   largest_storage (mcu_profile.cpp) -> mcu_profile_config / mcu_golden_config
 # A new indirect call elsewhere makes the analysis fail until it is listed.
-stack_indirect='Reset_Handler=>_GLOBAL__sub_I_;trainer_step=>(on_episode|on_decision|on_switch_begin|on_switch_end);largest_storage=>(mcu_profile_config|mcu_golden_config)'
+stack_indirect='Reset_Handler=>_GLOBAL__sub_I_;(trainer_step|update_architecture)=>(on_episode|on_decision|on_switch_begin|on_switch_end);largest_storage=>(mcu_profile_config|mcu_golden_config)'
 stack_roots='Reset_Handler'
 stack_handlers='Fault_Handler Default_Handler'
 stack_library_allowance=64
