@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "architecture_update.h"
 #include "distill.h"
 #include "nasdqn/search_space.h"
 #include "nasdqn/trainer.h"
@@ -49,20 +50,10 @@ PairResult distil_pair(Trainer& host, const MlpView& teacher, const ArchConfig& 
   Rng init = rng_from_seed(3000u + pair);
   mlp_init(student, init);
   transfer_weights_preserve(teacher, student);
-  ProbeSet probes;
-  probes.x = host.probe_x;
-  probes.count = host.config.probe_states;
-  probes.q_teacher = host.probe_q_old;
-  probes.q_student = host.probe_q_new;
-  probes.scratch_a = host.probe_scratch_a;
-  probes.scratch_b = host.probe_scratch_b;
+  const ProbeSet probes = trainer_probes(host);
   mlp_forward(teacher, probes.x, probes.count, probes.scratch_a, probes.scratch_b, host.probe_q_old);
   out.before = measure_probe_fit(student, probes);
-  DistillMemory mem;
-  mem.adam_m = host.distill_m;
-  mem.adam_v = host.distill_v;
-  mem.box.theta = host.config.probe_theta;
-  mem.box.omega = host.config.probe_omega;
+  const DistillMemory mem = trainer_distill_memory(host);
   Rng rng = rng_from_seed(7000u + pair);
   out.distilled = distill(host.config.transfer, teacher, student, host.replay, host.config.dqn.batch_size, rng,
                           host.work, mem, probes);

@@ -5,10 +5,7 @@
 #include "sink_notify.h"
 
 namespace nasdqn {
-namespace {
 
-// The probes' view of the trainer's buffers: Q_old of the network being
-// replaced in probe_q_old, the candidate's in probe_q_new.
 ProbeSet trainer_probes(const Trainer& t) {
   ProbeSet p;
   p.x = t.probe_x;
@@ -19,6 +16,17 @@ ProbeSet trainer_probes(const Trainer& t) {
   p.scratch_b = t.probe_scratch_b;
   return p;
 }
+
+DistillMemory trainer_distill_memory(const Trainer& t) {
+  DistillMemory mem;
+  mem.adam_m = t.distill_m;
+  mem.adam_v = t.distill_v;
+  mem.box.theta = t.config.probe_theta;
+  mem.box.omega = t.config.probe_omega;
+  return mem;
+}
+
+namespace {
 
 void record_fit_before(const ProbeFit& f, DecisionRecord& rec) {
   rec.q_drift_max = f.max_abs;
@@ -60,13 +68,8 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
   // D is never empty here (every episode pushes), but distillation must not
   // sample an empty ring even if a caller configures one oddly.
   if (transfer_distills(tc.mode) && t.replay.size > 0u) {
-    DistillMemory mem;
-    mem.adam_m = t.distill_m;
-    mem.adam_v = t.distill_v;
-    mem.box.theta = t.config.probe_theta;
-    mem.box.omega = t.config.probe_omega;
     const DistillResult d = distill(tc, t.online, new_online, t.replay, t.config.dqn.batch_size,
-                                    t.distill_rng, t.work, mem, probes);
+                                    t.distill_rng, t.work, trainer_distill_memory(t), probes);
     rec.distill_steps = d.steps;
     after = d.fit;
   }

@@ -4,10 +4,19 @@
 // Internal to the trainer.
 #pragma once
 
+#include "distill.h"
 #include "nasdqn/records.h"
 #include "nasdqn/trainer.h"
 
 namespace nasdqn {
+
+// The probes' view of the trainer's buffers: Q_old of the network being
+// replaced in probe_q_old, the candidate's in probe_q_new.
+ProbeSet trainer_probes(const Trainer& trainer);
+
+// Distillation's memory in the trainer: Adam's moments (null unless the
+// transfer mode distils) and the probe box.
+DistillMemory trainer_distill_memory(const Trainer& trainer);
 
 // Runs the update (the interval must be complete), reports it to `sink`
 // (bracketed by on_switch_begin/end, then on_decision) and returns whether

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "text_files.h"
 #include "markup_check.h"
 #include "report/json_mini.h"
 #include "report/report.h"
@@ -29,17 +30,8 @@ namespace {
 
 // --- files -----------------------------------------------------------------
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using nasdqn_app_test::read_text;
+using nasdqn_app_test::write_text;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::path(NASDQN_TEST_TMP) / name;

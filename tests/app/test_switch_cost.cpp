@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "text_files.h"
 #include "report/json_mini.h"
 #include "report/report.h"
 #include "report/report_agents.h"
@@ -51,17 +52,8 @@ std::vector<double> dip_series() {
   return r;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using nasdqn_app_test::read_text;
+using nasdqn_app_test::write_text;
 
 bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
 
