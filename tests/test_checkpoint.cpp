@@ -184,6 +184,15 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   TrainerBox o(other_seed);
   const Status s1 = checkpoint_load(*o, good.data(), good.size());
   CHECK(s1.code == StatusCode::kInvalidArgument);
+  // A distillation setting is part of the configuration too.
+  TrainerConfig other_weight = c;
+  other_weight.transfer.distill_advantage_weight = 5.0f;
+  TrainerBox w(other_weight);
+  CHECK(checkpoint_load(*w, good.data(), good.size()).code == StatusCode::kInvalidArgument);
+  TrainerConfig other_box = c;
+  other_box.transfer.distill_box_fraction = 0.25f;
+  TrainerBox b(other_box);
+  CHECK(checkpoint_load(*b, good.data(), good.size()).code == StatusCode::kInvalidArgument);
   TrainerConfig other_capacity = c;
   other_capacity.dqn.replay_capacity = 30;
   TrainerBox p(other_capacity);

@@ -56,7 +56,7 @@ PairResult distil_pair(Trainer& host, const MlpView& teacher, const ArchConfig& 
   const DistillMemory mem = trainer_distill_memory(host);
   Rng rng = rng_from_seed(7000u + pair);
   out.distilled = distill(host.config.transfer, teacher, student, host.replay, host.config.dqn.batch_size, rng,
-                          host.work, mem, probes);
+                          host.work, mem, probes, out.before);
   return out;
 }
 

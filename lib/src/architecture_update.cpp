@@ -53,7 +53,6 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
   const MlpView new_target{t.space.configs[new_index], t.slot_params[slot][1]};
   // Q'- is not drawn from the init stream: line 25 overwrites it with Q'.
   mlp_init(new_online, t.init_rng);
-  rec.transfer_mode = tc.mode;
   if (transfer_preserves(tc.mode)) {
     rec.transfer_exact = transfer_weights_preserve(t.online, new_online);
   } else {
@@ -69,7 +68,7 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
   // sample an empty ring even if a caller configures one oddly.
   if (transfer_distills(tc.mode) && t.replay.size > 0u) {
     const DistillResult d = distill(tc, t.online, new_online, t.replay, t.config.dqn.batch_size,
-                                    t.distill_rng, t.work, trainer_distill_memory(t), probes);
+                                    t.distill_rng, t.work, trainer_distill_memory(t), probes, before);
     rec.distill_steps = d.steps;
     after = d.fit;
   }
@@ -82,7 +81,6 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
   t.active_slot = slot;
   t.online = new_online;
   t.target = new_target;
-  rec.replay_before = t.replay.size;
   replay_keep_newest(t.replay, t.config.prune_keep_fraction);
   rec.replay_after = t.replay.size;
   t.switches += 1u;

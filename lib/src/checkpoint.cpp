@@ -80,6 +80,7 @@ void io_config(IO& io, TrainerConfig& c) {
   TransferConfig& x = c.transfer;
   io_enum(io, x.mode); io.f32(x.distill_tolerance); io.f32(x.distill_agreement); io.u32(x.distill_max_steps);
   io.u32(x.distill_check_every); io.f32(x.distill_learning_rate); io.f32(x.distill_grad_clip);
+  io.f32(x.distill_box_fraction); io.f32(x.distill_advantage_weight);
   io.boolean(x.guard); io.f32(x.guard_max_relative_drift);
 }
 
@@ -408,8 +409,8 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   // 4. Variable-length parts: weights, then the ring; exact length, and
   // every transition's action and flag in range.
   const std::size_t weights_at = io.r.pos;
-  const ArchConfig previous_arch = staged.space.configs[staged.deploy_previous ? staged.previous_index : staged.current];
-  const std::size_t previous_count = staged.deploy_previous ? param_count(previous_arch) : 0u;
+  const std::size_t previous_count =
+      staged.deploy_previous ? param_count(staged.space.configs[staged.previous_index]) : 0u;
   if (!io.r.skip((2u * param_count(arch) + previous_count) * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
   }

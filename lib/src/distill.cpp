@@ -15,8 +15,9 @@ constexpr float kBeta2 = 0.999f;
 constexpr float kAdamEpsilon = 1e-8f;
 
 // One Adam step on clipped gradients, element by element (no reduction, so
-// any vectorisation of this loop computes the same bits). `step` is 1-based;
-// beta^step is carried as a running product by the caller.
+// any vectorisation of this loop computes the same bits). beta1_power and
+// beta2_power are beta^t for this 1-based step t, carried as running
+// products by the caller.
 void adam_step(float* w, const float* g, float* m, float* v, std::size_t n, float lr, float clip,
                float beta1_power, float beta2_power) {
   const float c1 = 1.0f - beta1_power;
@@ -85,9 +86,9 @@ ProbeFit measure_probe_fit(const MlpView& student, const ProbeSet& probes) {
 
 DistillResult distill(const TransferConfig& c, const MlpView& teacher, const MlpView& student,
                       const ReplayBuffer& replay, std::uint32_t batch, Rng& rng, const DqnWorkspace& ws,
-                      const DistillMemory& mem, const ProbeSet& probes) {
+                      const DistillMemory& mem, const ProbeSet& probes, const ProbeFit& start) {
   DistillResult r;
-  r.fit = measure_probe_fit(student, probes);
+  r.fit = start;
   const float batch_f = static_cast<float>(batch);
   const std::size_t n = param_count(student.arch);
   for (std::size_t k = 0; k < n; ++k) {

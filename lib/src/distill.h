@@ -57,17 +57,20 @@ struct DistillResult {
   ProbeFit fit;             // of the student after the last step
 };
 
-// Minibatch Adam on J = 1/(2N) sum_n sum_a (Q_student(s_n, a) - Q_teacher(s_n, a))^2
+// Minibatch Adam on J = 1/(2N) sum_n sum_a [e_a^2 + w (e_a - mean_b e_b)^2],
+// e = Q_student(s_n, .) - Q_teacher(s_n, .), w = distill_advantage_weight,
 // over states drawn (with replacement, in batch order) from `replay`, or
 // with probability distill_box_fraction uniformly from the probe box, with
 // `rng`; forward and backward through the same kernels as training;
-// element-wise gradient clip and step size from `config`. Stops when the probe fit meets
-// distill_tolerance and distill_agreement (checked before the first step and
-// every distill_check_every steps) or after distill_max_steps. `replay` must
-// not be empty; batch <= the workspace's batch.
+// element-wise gradient clip and step size from `config`. `start` is the
+// student's probe fit now (the caller has measured it for the record).
+// Stops when the probe fit meets distill_tolerance and distill_agreement
+// (checked before the first step and every distill_check_every steps) or
+// after distill_max_steps. `replay` must not be empty; batch <= the
+// workspace's batch.
 DistillResult distill(const TransferConfig& config, const MlpView& teacher, const MlpView& student,
                       const ReplayBuffer& replay, std::uint32_t batch, Rng& rng, const DqnWorkspace& ws,
-                      const DistillMemory& memory, const ProbeSet& probes);
+                      const DistillMemory& memory, const ProbeSet& probes, const ProbeFit& start);
 
 // The probe fit of `student` against probes.q_teacher (one forward pass).
 ProbeFit measure_probe_fit(const MlpView& student, const ProbeSet& probes);
