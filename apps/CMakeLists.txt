@@ -41,9 +41,13 @@ add_library(nasdqn_app_core STATIC
   src/report/report_summaries.cpp
   src/report/report_tables.cpp
   src/report/return_metrics.cpp
+  src/report/run_consistency.cpp
+  src/report/run_parse_csv.cpp
+  src/report/run_parse_json.cpp
   src/report/run_reader.cpp
   src/report/stats.cpp
   src/report/switch_cost.cpp
+  src/report/text_fields.cpp
   src/report/transfer_table.cpp
   # svg/: the drawing primitives and chart kinds of the report's figures
   src/svg/svg_axes.cpp

@@ -9,7 +9,8 @@ foreach(src ${NASDQN_APP_SUITES})
   target_compile_definitions(app_${name} PRIVATE
     NASDQN_APP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NASDQN_APP_BINARY="$<TARGET_FILE:nasdqn_cli>"
-    NASDQN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    NASDQN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    NASDQN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(app_${name} nasdqn_cli)
   add_test(NAME app_${name} COMMAND app_${name})
   set_tests_properties(app_${name} PROPERTIES LABELS "unit;app")
@@ -17,6 +18,24 @@ endforeach()
 # 2000 episodes: seconds at -O3, minutes under -O0 or sanitizers.
 if(TARGET app_test_memory)
   set_tests_properties(app_test_memory PROPERTIES LABELS "app;slow")
+endif()
+
+# The I/O-fault suite fails each file call of its runs in turn: every call
+# in optimised builds, every 5th (a different fifth per test case) under
+# -O0 and the sanitizers, where each of the thousand processes is slow.
+if(TARGET app_test_io_faults)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    set_tests_properties(app_test_io_faults PROPERTIES ENVIRONMENT "NASDQN_FAULT_SWEEP_STRIDE=1")
+  else()
+    set_tests_properties(app_test_io_faults PROPERTIES ENVIRONMENT "NASDQN_FAULT_SWEEP_STRIDE=5")
+  endif()
+endif()
+
+# The crash suite's long form kills at every file call of its runs instead
+# of a spread of them (test_crash_resume.cpp); optional: label "long".
+if(TARGET app_test_crash_resume)
+  add_test(NAME app_test_crash_resume_long COMMAND app_test_crash_resume)
+  set_tests_properties(app_test_crash_resume_long PROPERTIES LABELS "app;long" ENVIRONMENT "NASDQN_CRASH_SWEEP=all")
 endif()
 
 # test_export compiles the C++ header `nasdqn export --format header`

@@ -64,11 +64,11 @@ void write_decision(const fs::path& dir, const std::string& agent, unsigned seed
   std::string row = "1," + std::to_string(episode) + "," + previous + ",81,1,1,0.5,1,0.3," + previous + ",81,0,1," +
                     chosen + "," + (previous == chosen ? "0" : "1") + ",0.95,0.1,0.05,12000,3000";
   // Columns the format gains after these twenty (transfer mode, drift after
-  // distillation, ...) are filled with 0, so the row always matches the
-  // header the run loop writes.
+  // distillation, ...) are filled with overlap and 0, so the row always
+  // matches the header the run loop writes.
   const std::string header = kDecisionCsvHeader;
   const auto commas = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
-  for (auto n = commas(row); n < commas(header); ++n) row += ",0";
+  for (auto n = commas(row); n < commas(header); ++n) row += n == 19 ? ",overlap" : ",0";  // 20: transfer_mode
   write_text(decisions_csv_path(dir.string(), run_stem(agent, seed)), header + "\n" + row + "\n");
 }
 

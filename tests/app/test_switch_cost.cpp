@@ -66,11 +66,15 @@ fs::path fresh_dir(const std::string& name) {
 
 // Only the columns the reader needs, so the fixture does not depend on the
 // full formats of run_files.h.
-void write_episodes(const fs::path& dir, const std::string& stem, const std::vector<double>& returns) {
+// Episodes after `switch_after` (0: none) ran decision(e, true)'s chosen
+// 3x64-tanh, as the reader checks against the decisions file.
+void write_episodes(const fs::path& dir, const std::string& stem, const std::vector<double>& returns,
+                    std::size_t switch_after = 0) {
   std::string text = "episode,return,layers,units,activation\n";
   char line[96];
   for (std::size_t i = 0; i < returns.size(); ++i) {
-    std::snprintf(line, sizeof line, "%zu,%.9g,2,32,relu\n", i + 1, returns[i]);
+    const bool switched = switch_after > 0 && i + 1 > switch_after;
+    std::snprintf(line, sizeof line, "%zu,%.9g,%s\n", i + 1, returns[i], switched ? "3,64,tanh" : "2,32,relu");
     text += line;
   }
   write_text(dir / "runs" / (stem + ".csv"), text);
@@ -306,8 +310,12 @@ TEST_CASE("the preserve+distill agents: labels, report order, the paper's colour
 
 TEST_CASE("the report shows the cost of a switch in every output") {
   const fs::path dir = fresh_dir("switch_cost_report");
-  write_episodes(dir, "nas-fp-seed1", dip_series());
-  write_decisions(dir, "nas-fp-seed1", {decision(50, true), decision(100, true)});
+  write_episodes(dir, "nas-fp-seed1", dip_series(), 50);
+  // The second switch goes back from the network the first one chose.
+  DecisionRow back = decision(100, true);
+  back.previous = "3x64-tanh";
+  back.chosen = "2x32-relu";
+  write_decisions(dir, "nas-fp-seed1", {decision(50, true), back});
   std::vector<double> flat;
   fill(&flat, 1, 100, 100.0);
   write_episodes(dir, "medium-seed1", flat);

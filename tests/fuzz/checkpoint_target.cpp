@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <vector>
 
 #include "nasdqn/checkpoint.h"
@@ -62,25 +63,33 @@ void try_load(const std::vector<std::uint8_t>& input) {
 }
 }  // namespace
 
-void load_one(const std::uint8_t* data, std::size_t size) {
+void checkpoint_one(const std::uint8_t* data, std::size_t size) {
   std::vector<std::uint8_t> input(data, data + size);
   try_load(input);
   // The same bytes with their CRC field made valid, so that mutations also
   // reach the structural validation behind the CRC check.
   if (size >= 4) {
     const std::uint32_t crc = nasdqn::crc32(input.data(), size - 4);
-    for (int k = 0; k < 4; ++k) input[size - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+    for (std::size_t k = 0; k < 4; ++k) input[size - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
     try_load(input);
   }
 }
 
-std::size_t make_seed(std::uint32_t steps, std::uint8_t* out, std::size_t capacity) {
-  Box fresh;
-  for (std::uint32_t k = 0; k < steps; ++k) nasdqn::trainer_step(fresh.trainer, nullptr);
-  std::size_t written = 0;
-  const bool ok = nasdqn::checkpoint_save(fresh.trainer, out, capacity, &written).ok();
-  std::free(fresh.storage);
-  return ok ? written : 0;
+bool write_checkpoint_seeds(const std::string& out_dir, int* count) {
+  std::vector<std::uint8_t> buf(1 << 20);
+  *count = 0;
+  for (std::uint32_t steps : {0u, 5u, 17u, 20u, 33u, 40u, 61u, 79u}) {
+    Box fresh;
+    for (std::uint32_t k = 0; k < steps; ++k) nasdqn::trainer_step(fresh.trainer, nullptr);
+    std::size_t written = 0;
+    const bool ok = nasdqn::checkpoint_save(fresh.trainer, buf.data(), buf.size(), &written).ok();
+    std::free(fresh.storage);
+    if (!ok) return false;
+    std::ofstream(out_dir + "/seed-" + std::to_string(steps), std::ios::binary)
+        .write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(written));
+    ++*count;
+  }
+  return true;
 }
 
 }  // namespace nasdqn_fuzz

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace nasdqn_fuzz {
 
@@ -11,10 +12,11 @@ namespace nasdqn_fuzz {
 // recomputed, so that mutations reach the structural validation behind the
 // CRC check instead of being rejected by it at once. An accepted input is
 // stepped and saved again.
-void load_one(const std::uint8_t* data, std::size_t size);
+void checkpoint_one(const std::uint8_t* data, std::size_t size);
 
-// A real checkpoint of the fuzz configuration, mid-episode, for seeding
-// (written to `out`, capacity bytes; returns the length or 0).
-std::size_t make_seed(std::uint32_t steps, std::uint8_t* out, std::size_t capacity);
+// Seeds: real checkpoints of the fuzz configuration after 0 to 79 steps
+// (mid-episode, across an architecture update). False when one cannot be
+// made.
+bool write_checkpoint_seeds(const std::string& out_dir, int* count);
 
 }  // namespace nasdqn_fuzz

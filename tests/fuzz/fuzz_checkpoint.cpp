@@ -6,6 +6,6 @@
 #include "checkpoint_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  nasdqn_fuzz::load_one(data, size);
+  nasdqn_fuzz::checkpoint_one(data, size);
   return 0;
 }

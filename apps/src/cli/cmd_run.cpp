@@ -36,8 +36,9 @@ const char* const kRunHelp =
     "                  when interrupted). SIGINT/SIGTERM finish the current step, write\n"
     "                  checkpoints and exit; continue with --resume.\n"
     "  --resume        continue the unfinished runs in --out DIR from their checkpoints,\n"
-    "                  with the parameters stored in DIR/config.json; finished runs are\n"
-    "                  left alone\n"
+    "                  with the parameters stored in DIR/config.json (other options, if\n"
+    "                  given, must equal them); finished runs are left alone. Safe after\n"
+    "                  any stop, kill -9 and power loss included (README: What survives what)\n"
     "Writes DIR/config.json, DIR/runs/*, DIR/summary.{csv,md,json}, DIR/figures/*.svg,\n"
     "DIR/report.html.\n";
 
@@ -79,8 +80,11 @@ bool parse_run_option(Args& args, RunOptions* r, bool* handled, std::string* err
   return true;
 }
 
-// Everything that can be checked before anything is written.
-int prepare(const std::string& command, ExperimentOptions& o, const RunOptions& ro, std::vector<RunSpec>* specs) {
+// Everything that can be checked before a run starts. Takes every run's
+// lock first (into *locks, held until the runs end), so that the checks
+// below see files no other live process is writing.
+int prepare(const std::string& command, ExperimentOptions& o, const RunOptions& ro, std::vector<RunSpec>* specs,
+            std::vector<nasdqn_host::FileLock>* locks) {
   for (const std::string& agent : o.agents) {
     for (std::uint64_t seed : o.seeds) {
       RunSpec s;
@@ -92,14 +96,6 @@ int prepare(const std::string& command, ExperimentOptions& o, const RunOptions& 
       s.resume = ro.resume;
       const nasdqn::Status st = nasdqn::trainer_config_validate(s.config);
       if (!st.ok()) return usage_error(command, std::string("invalid configuration: ") + st.message);
-      if (ro.resume) {
-        ResumeKind kind;
-        std::string error;
-        if (!check_resumable(s, &kind, &error)) return usage_error(command, error);
-      } else if (!o.force && run_outputs_exist(o.out_dir, agent, seed)) {
-        return usage_error(command, "run files for " + run_stem(agent, static_cast<unsigned>(seed)) +
-                                        " already exist in " + o.out_dir + "/runs (use --force to overwrite)");
-      }
       specs->push_back(s);
     }
   }
@@ -107,54 +103,97 @@ int prepare(const std::string& command, ExperimentOptions& o, const RunOptions& 
     return usage_error(command, "output directory " + o.out_dir + " is not a writable directory");
   }
   std::string error;
-  if (!nasdqn_host::make_dirs(o.out_dir + "/runs", &error)) return usage_error(command, error);
+  if (!nasdqn_host::make_dirs(o.out_dir + "/runs", &error) ||
+      !nasdqn_host::make_dirs(o.out_dir + "/checkpoints", &error)) {
+    return usage_error(command, error);
+  }
+  locks->resize(specs->size());
+  for (std::size_t k = 0; k < specs->size(); ++k) {
+    const RunSpec& s = (*specs)[k];
+    if (!lock_run(o.out_dir, s.agent, s.seed, &(*locks)[k], &error)) return usage_error(command, error);
+    if (ro.resume) {
+      ResumeKind kind;
+      if (!check_resumable(s, &kind, &error)) return usage_error(command, error);
+    } else if (!o.force && run_outputs_exist(o.out_dir, s.agent, s.seed)) {
+      return usage_error(command, "run files for " + run_stem(s.agent, static_cast<unsigned>(s.seed)) +
+                                      " already exist in " + o.out_dir + "/runs (use --force to overwrite)");
+    }
+  }
   return kExitOk;
 }
 
+// Jobs of one sweep share DIR, and their parameters (apart from agent and
+// seed) must be the same, or the report would mix experiments. Many jobs
+// start at once: the first creates config.json (create_file_once: whole or
+// absent, never two writers), every other one compares its own with it.
+bool share_config(const ExperimentOptions& o, std::string* error) {
+  const std::string config_path = o.out_dir + "/config.json";
+  ExperimentOptions probe = o;
+  probe.agents.clear();
+  probe.seeds.clear();
+  const std::string mine = config_json(probe);
+  switch (nasdqn_host::create_file_once(config_path, mine, error)) {
+    case nasdqn_host::CreateResult::kCreated:
+      return true;
+    case nasdqn_host::CreateResult::kFailed:
+      return false;
+    case nasdqn_host::CreateResult::kExisted:
+      break;
+  }
+  std::string existing;
+  if (nasdqn_host::read_file(config_path, &existing, error) != nasdqn_host::ReadResult::kRead) return false;
+  if (existing != mine && !o.force) {
+    *error = config_path + " holds other parameters than this job's (use --force)";
+    return false;
+  }
+  return true;
+}
+
 int execute(const std::string& command, ExperimentOptions& o, const RunOptions& ro, bool shared_dir) {
+  nasdqn_host::install_stop_handlers();
   std::vector<RunSpec> specs;
-  const int rc = prepare(command, o, ro, &specs);
+  std::vector<nasdqn_host::FileLock> locks;
+  const int rc = prepare(command, o, ro, &specs, &locks);
   if (rc != kExitOk) return rc;
 
   const std::string config_path = o.out_dir + "/config.json";
   std::string error;
   if (shared_dir) {
-    // Jobs of one sweep share DIR; their parameters (apart from agent and
-    // seed) must be the same, or the report would mix experiments.
-    ExperimentOptions probe = o;
-    probe.agents.clear();
-    probe.seeds.clear();
-    const std::string mine = config_json(probe);
-    std::string existing;
-    if (nasdqn_host::read_file(config_path, &existing)) {
-      if (existing != mine && !o.force) {
-        return usage_error(command, config_path + " holds other parameters than this job's (use --force)");
-      }
-    } else if (!nasdqn_host::write_file_atomic(config_path, mine, &error)) {
-      return usage_error(command, error);
-    }
-  } else if (!ro.resume && !nasdqn_host::write_file_atomic(config_path, config_json(o), &error)) {
+    if (!share_config(o, &error)) return usage_error(command, error);
+  } else if ((!ro.resume || !nasdqn_host::path_exists(config_path)) &&
+             !nasdqn_host::write_file_atomic(config_path, config_json(o), &error)) {
     return usage_error(command, error);
   }
 
-  nasdqn_host::install_stop_handlers();
   const unsigned jobs = o.jobs == 0 ? nasdqn_host::hardware_threads() : o.jobs;
   const ScheduleResult r = run_all(specs, jobs);
   for (const std::string& e : r.errors) std::fprintf(stderr, "nasdqn %s: %s\n", command.c_str(), e.c_str());
+  const char* const resume_hint = shared_dir ? " (and the same --agent/--seed/--set options)" : "";
+  if (!r.all_ok) {
+    std::fprintf(stderr,
+                 "nasdqn %s: stopped; the last checkpoints and the rows they cover are intact. After fixing "
+                 "the cause, continue with: nasdqn %s --resume --out %s%s\n",
+                 command.c_str(), command.c_str(), o.out_dir.c_str(), resume_hint);
+    return kExitFailure;
+  }
   if (r.interrupted) {
     std::fprintf(stderr,
                  "nasdqn %s: interrupted; every run's state is checkpointed in %s/checkpoints.\n"
                  "Continue with: nasdqn %s --resume --out %s%s\n",
-                 command.c_str(), o.out_dir.c_str(), command.c_str(), o.out_dir.c_str(),
-                 shared_dir ? " (and the same --agent/--seed/--set options)" : "");
+                 command.c_str(), o.out_dir.c_str(), command.c_str(), o.out_dir.c_str(), resume_hint);
     return kExitFailure;
   }
-  if (!r.all_ok) return kExitFailure;
   if (shared_dir) {
     // One run: what each of its switches kept and cost (the full report's
     // "Cost of a switch" table is per agent; this is the run's own record).
     for (const RunSpec& s : specs) {
-      const std::string text = switch_summary_text(read_run(o.out_dir, s.agent, static_cast<unsigned>(s.seed)));
+      const RunData run = read_run(o.out_dir, s.agent, static_cast<unsigned>(s.seed));
+      if (!run.read_error.empty()) {
+        std::fprintf(stderr, "nasdqn %s: cannot summarise the switches: %s\n", command.c_str(),
+                     run.read_error.c_str());
+        return kExitFailure;
+      }
+      const std::string text = switch_summary_text(run);
       if (!text.empty()) std::fprintf(stderr, "switches of %s seed %llu:\n%s", s.agent.c_str(),
                                       static_cast<unsigned long long>(s.seed), text.c_str());
     }
@@ -172,9 +211,6 @@ int execute(const std::string& command, ExperimentOptions& o, const RunOptions& 
 int load_saved_options(ExperimentOptions& o) {
   std::vector<std::pair<std::string, std::string>> params;
   std::string error;
-  if (!nasdqn_host::path_exists(o.out_dir + "/config.json")) {
-    return usage_error("run", "nothing to resume: " + o.out_dir + "/config.json does not exist");
-  }
   if (!read_config_params(o.out_dir, &params, &error)) return usage_error("run", error);
   for (const auto& kv : params) {
     bool handled = true;
@@ -222,9 +258,21 @@ int cmd_run(int argc, char** argv, int first) {
     shaped = shaped || (item.rfind("--out", 0) != 0 && item.rfind("--jobs", 0) != 0 && item != "--force");
   }
   if (ro.resume) {
-    if (shaped) return usage_error("run", "--resume takes its parameters from DIR/config.json; give only --out and --jobs");
-    const int rc = load_saved_options(o);
-    if (rc != kExitOk) return rc;
+    // The parameters come from DIR/config.json. The original command line
+    // plus --resume works too: its options must equal the stored ones, and
+    // when a run was killed before config.json existed nothing had started,
+    // so it simply starts.
+    const ExperimentOptions given = o;
+    if (nasdqn_host::path_exists(o.out_dir + "/config.json")) {
+      const int rc = load_saved_options(o);
+      if (rc != kExitOk) return rc;
+      if (shaped && config_json(given) != config_json(o)) {
+        return usage_error("run", "the options given differ from " + o.out_dir +
+                                      "/config.json; give only --out and --jobs, or the run's own options");
+      }
+    } else if (!shaped) {
+      return usage_error("run", "nothing to resume: " + o.out_dir + "/config.json does not exist");
+    }
   }
   return execute("run", o, ro, false);
 }

@@ -34,10 +34,13 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   }
   std::vector<std::pair<std::string, std::string>> params;
   std::string config_error;
-  const bool config_ok = read_config_params(dir, &params, &config_error);
+  std::vector<std::string> config_warnings;
+  const bool config_ok = read_config_params(dir, &params, &config_error, &config_warnings);
 
   ReportContents report = assemble_report(std::move(runs), std::move(params), options);
-  if (!config_ok) report.warnings.insert(report.warnings.begin(), config_error + "; parameters not shown");
+  // config.json's warnings first: they concern every run.
+  if (!config_ok) config_warnings.insert(config_warnings.begin(), config_error + "; parameters not shown");
+  report.warnings.insert(report.warnings.begin(), config_warnings.begin(), config_warnings.end());
   const std::vector<Figure> figures = build_figures(report);
 
   // Joined as std::filesystem's operator/ would (no doubled separator).

@@ -8,10 +8,7 @@
 namespace nasdqn_app {
 
 bool load_policy_file(const std::string& path, LoadedPolicy* out, std::string* error) {
-  if (!nasdqn_host::read_file(path, &out->blob)) {
-    *error = "cannot read " + path;
-    return false;
-  }
+  if (nasdqn_host::read_file(path, &out->blob, error) != nasdqn_host::ReadResult::kRead) return false;
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(out->blob.data());
   nasdqn::ArchConfig arch;
   nasdqn::Status s = nasdqn::policy_blob_arch(bytes, out->blob.size(), &arch);

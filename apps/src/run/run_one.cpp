@@ -24,8 +24,10 @@ std::string list_join(const float* v, std::uint32_t n) {
 // Everything the sink callbacks need, with per-episode timing.
 struct RunSink {
   const nasdqn::Trainer* trainer = nullptr;
-  // Write errors go unchecked here as they always have: a full disk shows
-  // as a short CSV, and the checkpoint and run.json writes report it.
+  // The first failed row write, e.g. "write failed on D/runs/x.csv: No
+  // space left on device"; the run loop stops at it before another
+  // checkpoint can claim rows that never reached the file.
+  std::string error;
   nasdqn_host::OutputFile* episodes = nullptr;
   nasdqn_host::OutputFile* decisions = nullptr;
   RunProgress* progress = nullptr;
@@ -42,7 +44,9 @@ void on_episode(void* ctx, const nasdqn::EpisodeRecord& r) {
   s.episodes->print(nullptr, "%u,%s,%u,%u,%s,%s,%u,%.3f\n", r.episode, format_float(r.episode_return).c_str(),
                r.arch.layers, r.arch.units, nasdqn::activation_name(r.arch.activation),
                format_float(r.epsilon).c_str(), r.steps, wall_ms);
-  s.episodes->flush(nullptr);
+  // One row, one write(2): a kill leaves whole rows and at most one torn
+  // last line, which resume drops.
+  if (!s.episodes->flush(s.error.empty() ? &s.error : nullptr)) return;
   if (s.progress != nullptr) {
     s.progress->episodes_done.store(r.episode);
     s.progress->steps_done.store(s.trainer->total_steps);
@@ -68,7 +72,7 @@ void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
                format_float(r.greedy_agreement).c_str(), r.distill_steps, format_float(r.q_drift_max_after).c_str(),
                format_float(r.q_drift_mean_after).c_str(), format_float(r.q_drift_rel_rmse_after).c_str(),
                format_float(r.greedy_agreement_after).c_str(), r.refused ? 1 : 0);
-  s.decisions->flush(nullptr);
+  if (!s.decisions->flush(s.error.empty() ? &s.error : nullptr)) return;
   if (s.progress != nullptr) s.progress->arch_index.store(t.chosen);
 }
 
@@ -81,13 +85,11 @@ void on_switch_end(void* ctx) {
   s.switch_seconds += nasdqn_host::monotonic_seconds() - s.switch_started;
 }
 
+// A fresh CSV with its header already written through to the file: a run
+// killed before its first decision row still leaves a well-formed file.
 bool open_for_write(nasdqn_host::OutputFile* f, const std::string& path, const char* header, std::string* error) {
-  if (!f->open(path, nasdqn_host::OutputFile::Mode::kTruncate, nullptr)) {
-    *error = "cannot write " + path;
-    return false;
-  }
-  f->print(nullptr, "%s\n", header);
-  return true;
+  return f->open(path, nasdqn_host::OutputFile::Mode::kTruncate, error) && f->print(error, "%s\n", header) &&
+         f->flush(error);
 }
 
 // The greedy evaluations of a finished run's policies.
@@ -179,28 +181,57 @@ std::string checkpoint_path(const std::string& out_dir, const std::string& agent
   return out_dir + "/checkpoints/" + run_stem(agent, static_cast<unsigned>(seed)) + ".ckpt";
 }
 
+std::string run_lock_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed) {
+  return out_dir + "/checkpoints/" + run_stem(agent, static_cast<unsigned>(seed)) + ".lock";
+}
+
+bool lock_run(const std::string& out_dir, const std::string& agent, std::uint64_t seed,
+              nasdqn_host::FileLock* lock, std::string* error) {
+  const std::string path = run_lock_path(out_dir, agent, seed);
+  std::string holder;
+  switch (lock->acquire(path, &holder, error)) {
+    case nasdqn_host::FileLock::Result::kLocked:
+      return true;
+    case nasdqn_host::FileLock::Result::kBusy:
+      *error = run_stem(agent, static_cast<unsigned>(seed)) + " is being run by " + holder + " (lock " + path +
+               "); not starting it twice";
+      return false;
+    case nasdqn_host::FileLock::Result::kFailed:
+      break;
+  }
+  return false;
+}
+
 namespace {
 
-// Reads a run's JSON: whether it finished, and the seconds spent so far.
-bool run_json_says_finished(const std::string& path, double* train_seconds, double* switch_seconds = nullptr) {
+// What a run's JSON says: whether the run finished, and the seconds spent
+// so far. A missing or unparsable file says "not finished" (a run killed
+// before its first run.json; resume then starts from the checkpoint); a
+// file that exists but cannot be read is an error, not a guess.
+struct RunJsonState {
+  bool finished = false;
+  double train_seconds = 0;
+  double switch_seconds = 0;
+};
+bool read_run_json_state(const std::string& path, RunJsonState* state, std::string* error) {
+  *state = RunJsonState();
   std::string text;
-  if (!nasdqn_host::read_file(path, &text)) return false;
+  const nasdqn_host::ReadResult read = nasdqn_host::read_file(path, &text, error);
+  if (read == nasdqn_host::ReadResult::kFailed) return false;
   JsonValue v;
-  std::string error;
-  if (!parse_json(text, &v, &error)) return false;
-  json_member_number(v, "train_seconds", train_seconds);
-  if (switch_seconds != nullptr) json_member_number(v, "switch_seconds", switch_seconds);
+  std::string ignored;
+  if (read == nasdqn_host::ReadResult::kMissing || !parse_json(text, &v, &ignored)) return true;
+  json_member_number(v, "train_seconds", &state->train_seconds);
+  json_member_number(v, "switch_seconds", &state->switch_seconds);
   const JsonValue* finished = json_member(v, "finished");
-  return finished != nullptr && finished->kind == JsonKind::kBool && finished->boolean;
+  state->finished = finished != nullptr && finished->kind == JsonKind::kBool && finished->boolean;
+  return true;
 }
 
 // Loads the run's checkpoint into `t` (initialised with the spec's config).
 bool load_checkpoint(const std::string& path, nasdqn::Trainer& t, std::string* error) {
   std::string bytes;
-  if (!nasdqn_host::read_file(path, &bytes)) {
-    *error = "cannot read checkpoint " + path;
-    return false;
-  }
+  if (nasdqn_host::read_file(path, &bytes, error) != nasdqn_host::ReadResult::kRead) return false;
   const nasdqn::Status s =
       nasdqn::checkpoint_load(t, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   if (!s.ok()) {
@@ -226,24 +257,46 @@ bool save_checkpoint(const std::string& path, const nasdqn::Trainer& t, std::vec
   return nasdqn_host::write_file_atomic(path, buffer->data(), written, error);
 }
 
-// Keeps the header and the first `rows` data rows of a CSV (rows written
-// after the checkpoint are recomputed on resume), rewritten atomically.
-bool truncate_csv(const std::string& path, std::uint32_t rows, std::string* error) {
+// Keeps the header and the first `rows` data rows of a CSV, rewritten
+// atomically: rows written after the checkpoint, and a torn last line, are
+// dropped and recomputed. A checkpoint is written only after the rows it
+// covers were synced, so fewer rows than it covers means the file was
+// damaged afterwards; that is refused. With rows = 0 a missing or torn
+// header (a run killed while creating its files) is simply written anew.
+bool truncate_csv(const std::string& path, const char* header, std::uint32_t rows, std::string* error) {
   std::string text;
-  if (!nasdqn_host::read_file(path, &text)) {
-    *error = "cannot read " + path + " to resume it";
+  const nasdqn_host::ReadResult read = nasdqn_host::read_file(path, &text, error);
+  if (read == nasdqn_host::ReadResult::kFailed || (read == nasdqn_host::ReadResult::kMissing && rows > 0)) {
+    *error += "; cannot resume";
     return false;
   }
-  std::size_t pos = 0;
-  for (std::uint32_t line = 0; line < rows + 1u; ++line) {
+  const std::string head = std::string(header) + "\n";
+  if (text.compare(0, head.size(), head) != 0) {
+    const bool torn_header = text.size() < head.size() && head.compare(0, text.size(), text) == 0;
+    if (rows > 0 || !torn_header) {
+      *error = path + ": line 1 is not the header this version writes; cannot resume";
+      return false;
+    }
+    return nasdqn_host::write_file_atomic(path, head, error);
+  }
+  std::size_t pos = head.size();
+  for (std::uint32_t line = 0; line < rows; ++line) {
     const std::size_t nl = text.find('\n', pos);
     if (nl == std::string::npos) {
-      *error = path + " has fewer rows than its checkpoint; cannot resume";
+      *error = path + " has " + std::to_string(line) + " complete rows, its checkpoint covers " +
+               std::to_string(rows) + "; cannot resume";
       return false;
     }
     pos = nl + 1;
   }
+  if (pos == text.size()) return true;  // nothing to drop
   return nasdqn_host::write_file_atomic(path, text.substr(0, pos), error);
+}
+
+// Before a checkpoint: the rows it covers reach the disk first, so that
+// after a power cut a checkpoint never covers rows the CSVs lost.
+bool sync_rows(nasdqn_host::OutputFile* episodes, nasdqn_host::OutputFile* decisions, std::string* error) {
+  return episodes->sync(error) && decisions->sync(error);
 }
 
 // Test hook: NASDQN_TEST_SIGINT_AT_EPISODE=N makes the process send itself
@@ -263,8 +316,9 @@ std::uint32_t sigint_test_episode() {
 
 bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error) {
   const std::string stem = run_stem(spec.agent, static_cast<unsigned>(spec.seed));
-  double ignored = 0;
-  if (run_json_says_finished(run_json_path(spec.out_dir, stem), &ignored)) {
+  RunJsonState state;
+  if (!read_run_json_state(run_json_path(spec.out_dir, stem), &state, error)) return false;
+  if (state.finished) {
     *kind = ResumeKind::kFinished;
     return true;
   }
@@ -296,7 +350,10 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
       return result;
     }
     if (kind == ResumeKind::kFromCheckpoint) {
-      run_json_says_finished(run_json_path(spec.out_dir, stem), &previous_seconds, &previous_switch_seconds);
+      RunJsonState state;
+      if (!read_run_json_state(run_json_path(spec.out_dir, stem), &state, &result.error)) return result;
+      previous_seconds = state.train_seconds;
+      previous_switch_seconds = state.switch_seconds;
     }
   }
 
@@ -319,25 +376,20 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   nasdqn_host::OutputFile episodes, decisions;
   if (kind == ResumeKind::kFromCheckpoint) {
     if (!load_checkpoint(ckpt, trainer, &result.error)) return result;
-    if (!truncate_csv(episodes_csv_path(spec.out_dir, stem), trainer.episodes_done, &result.error) ||
-        !truncate_csv(decisions_csv_path(spec.out_dir, stem), trainer.arch_updates, &result.error)) {
-      return result;
-    }
     constexpr auto kAppend = nasdqn_host::OutputFile::Mode::kAppend;
-    episodes.open(episodes_csv_path(spec.out_dir, stem), kAppend, nullptr);
-    decisions.open(decisions_csv_path(spec.out_dir, stem), kAppend, nullptr);
-    if (!episodes.is_open() || !decisions.is_open()) {
-      result.error = "cannot append to the run files of " + stem;
+    if (!truncate_csv(episodes_csv_path(spec.out_dir, stem), kEpisodeCsvHeader, trainer.episodes_done,
+                      &result.error) ||
+        !truncate_csv(decisions_csv_path(spec.out_dir, stem), kDecisionCsvHeader, trainer.arch_updates,
+                      &result.error) ||
+        !episodes.open(episodes_csv_path(spec.out_dir, stem), kAppend, &result.error) ||
+        !decisions.open(decisions_csv_path(spec.out_dir, stem), kAppend, &result.error)) {
       return result;
     }
-  } else {
-    const bool episodes_ok = open_for_write(&episodes, episodes_csv_path(spec.out_dir, stem), kEpisodeCsvHeader, &error);
-    const bool decisions_ok =
-        open_for_write(&decisions, decisions_csv_path(spec.out_dir, stem), kDecisionCsvHeader, &error);
-    if (!episodes_ok || !decisions_ok) {
-      result.error = error;
-      return result;
-    }
+  } else if (!open_for_write(&episodes, episodes_csv_path(spec.out_dir, stem), kEpisodeCsvHeader, &result.error) ||
+             !open_for_write(&decisions, decisions_csv_path(spec.out_dir, stem), kDecisionCsvHeader,
+                             &result.error) ||
+             !nasdqn_host::sync_dir(spec.out_dir + "/runs", &result.error)) {
+    return result;
   }
 
   RunSink rs;
@@ -368,12 +420,18 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
       break;
     }
     if (!nasdqn::trainer_step(trainer, &sink).episode_ended) continue;
+    // A row that did not reach its file ends the run here: the last good
+    // checkpoint and the rows before it stay as they are.
+    if (!rs.error.empty()) {
+      result.error = rs.error;
+      return result;
+    }
     // An episode ended: the test hook, the periodic checkpoint, the early
     // memory sample.
     const std::uint32_t episode = trainer.episodes_done;
     if (episode == sigint_test_episode()) nasdqn_host::raise_interrupt();
     if (spec.checkpoint_every > 0 && episode % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
-      if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error)) {
+      if (!sync_rows(&episodes, &decisions, &error) || !save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error)) {
         result.error = error;
         return result;
       }
@@ -385,13 +443,16 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
   result.switches = trainer.switches;
   result.episodes_done = trainer.episodes_done;
-  episodes.flush(nullptr);
-  decisions.flush(nullptr);
   // The final state is checkpointed too: an interrupted run resumes from
   // here, a finished one keeps its final networks on disk.
   FinalPolicies policies;
   const bool finished = nasdqn::trainer_finished(trainer);
-  if (!save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
+  if (!rs.error.empty()) {
+    result.error = rs.error;
+    return result;
+  }
+  if (!sync_rows(&episodes, &decisions, &error) || !episodes.close(&error) || !decisions.close(&error) ||
+      !save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
       (finished && !save_final_policy(spec, stem, trainer, &policies, &error)) ||
       !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
                                       run_json(spec, trainer, result, finished ? &policies : nullptr), &error)) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "host/host.h"
 #include "nasdqn/trainer.h"
 
 namespace nasdqn_app {
@@ -67,6 +68,17 @@ bool run_outputs_exist(const std::string& out_dir, const std::string& agent, std
 
 // DIR/checkpoints/<agent>-seed<K>.ckpt
 std::string checkpoint_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
+
+// DIR/checkpoints/<agent>-seed<K>.lock
+std::string run_lock_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
+
+// Takes the run's lock, held as long as *lock is: one process at a time
+// writes a run's files. The kernel drops it when the holder dies, so a
+// killed run never blocks its resume. false with *error ("nas-seed1 is
+// being run by pid 123 on node7 (lock DIR/checkpoints/nas-seed1.lock)")
+// while another process holds it. DIR/checkpoints must exist.
+bool lock_run(const std::string& out_dir, const std::string& agent, std::uint64_t seed,
+              nasdqn_host::FileLock* lock, std::string* error);
 
 // What resuming a run would do, checked before anything is written.
 enum class ResumeKind { kFinished, kFromCheckpoint, kFromStart };

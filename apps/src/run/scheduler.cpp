@@ -46,11 +46,16 @@ ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs) {
       progress[k]->finished.store(true);
       std::lock_guard<std::mutex> lock(mu);
       if (!r.ok) {
+        // The other runs stop at their next step and checkpoint: a full or
+        // failing disk would fail them too, and the error should be the
+        // one line the user sees, not one of many.
+        nasdqn_host::request_stop();
         result.all_ok = false;
         result.errors.push_back(specs[k].agent + " seed " + std::to_string(specs[k].seed) + ": " + r.error);
       }
       if (r.interrupted) result.interrupted = true;
-      if (!terminal) {
+      // A failed run's line is its error, printed once the runs stop.
+      if (!terminal && r.ok) {
         std::fprintf(stderr, "finished %s seed %llu: %u episodes in %.1f s%s\n", specs[k].agent.c_str(),
                      static_cast<unsigned long long>(specs[k].seed), r.episodes_done, r.train_seconds,
                      r.interrupted ? " (interrupted)" : "");
