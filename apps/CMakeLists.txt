@@ -15,6 +15,8 @@ add_library(nasdqn_app_core STATIC
   src/cli/cmd_export.cpp
   src/cli/cmd_optimal.cpp
   src/cli/cmd_run.cpp
+  src/cli/cmd_study.cpp
+  src/cli/run_setup.cpp
   src/cli/cmd_tools.cpp
   src/cli/param_table.cpp
   src/cli/progress.cpp
@@ -25,6 +27,7 @@ add_library(nasdqn_app_core STATIC
   src/run/owned_trainer.cpp
   src/run/policy_file.cpp
   src/run/run_one.cpp
+  src/run/scenarios.cpp
   src/run/scheduler.cpp
   src/run/switch_summary.cpp
   # report/: run files read back, per-run metrics and statistics across

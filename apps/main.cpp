@@ -12,6 +12,7 @@ const char* const kHelp =
     "commands:\n"
     "  run        the paper's protocol (5 agents x 3 seeds x 2000 episodes) + report\n"
     "  train      exactly one run (agent, seed): the unit of a cluster sweep\n"
+    "  study      scenario x agent x seed (default: 7 agents x 10 seeds on balance) + reports\n"
     "  report     (re)build summary, figures and report.html from a results directory\n"
     "  simulate   step the pendulum with given actions, print CSV\n"
     "  selftest   run the golden scenario and compare its hash with the stored one\n"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   }
   if (command == "run") return cmd_run(argc, argv, 2);
   if (command == "train") return cmd_train(argc, argv, 2);
+  if (command == "study") return cmd_study(argc, argv, 2);
   if (command == "report") return cmd_report(argc, argv, 2);
   if (command == "simulate") return cmd_simulate(argc, argv, 2);
   if (command == "selftest") return cmd_selftest(argc, argv, 2);

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "host/host.h"
 #include "cli/param_table.h"
+#include "cli/run_setup.h"
 #include "report/report.h"
 #include "report/run_reader.h"
 #include "run/run_files.h"
@@ -51,109 +52,11 @@ const char* const kTrainHelp =
     "may share DIR; they must agree on DIR/config.json. `nasdqn report DIR` then\n"
     "builds the summary from whatever runs are there.\n";
 
-struct RunOptions {
-  std::uint32_t checkpoint_every = 50;
-  bool resume = false;
-};
-
-// Parses the options only run/train have. *handled false: not one of them.
-bool parse_run_option(Args& args, RunOptions* r, bool* handled, std::string* error) {
-  std::string v;
-  bool missing = false;
-  *handled = true;
-  if (args.option("--checkpoint-every", &v, &missing)) {
-    if (missing) {
-      *error = "--checkpoint-every needs a value";
-      return false;
-    }
-    if (v == "0") {
-      r->checkpoint_every = 0;
-      return true;
-    }
-    return parse_count("--checkpoint-every", v, &r->checkpoint_every, error);
-  }
-  if (args.flag("--resume")) {
-    r->resume = true;
-    return true;
-  }
-  *handled = false;
-  return true;
-}
-
-// Everything that can be checked before a run starts. Takes every run's
-// lock first (into *locks, held until the runs end), so that the checks
-// below see files no other live process is writing.
-int prepare(const std::string& command, ExperimentOptions& o, const RunOptions& ro, std::vector<RunSpec>* specs,
-            std::vector<nasdqn_host::FileLock>* locks) {
-  for (const std::string& agent : o.agents) {
-    for (std::uint64_t seed : o.seeds) {
-      RunSpec s;
-      s.agent = agent;
-      s.seed = seed;
-      s.config = run_config(o.base, agent, seed);
-      s.out_dir = o.out_dir;
-      s.checkpoint_every = ro.checkpoint_every;
-      s.resume = ro.resume;
-      const nasdqn::Status st = nasdqn::trainer_config_validate(s.config);
-      if (!st.ok()) return usage_error(command, std::string("invalid configuration: ") + st.message);
-      specs->push_back(s);
-    }
-  }
-  if (nasdqn_host::path_exists(o.out_dir) && !nasdqn_host::is_writable_dir(o.out_dir)) {
-    return usage_error(command, "output directory " + o.out_dir + " is not a writable directory");
-  }
-  std::string error;
-  if (!nasdqn_host::make_dirs(o.out_dir + "/runs", &error) ||
-      !nasdqn_host::make_dirs(o.out_dir + "/checkpoints", &error)) {
-    return usage_error(command, error);
-  }
-  locks->resize(specs->size());
-  for (std::size_t k = 0; k < specs->size(); ++k) {
-    const RunSpec& s = (*specs)[k];
-    if (!lock_run(o.out_dir, s.agent, s.seed, &(*locks)[k], &error)) return usage_error(command, error);
-    if (ro.resume) {
-      ResumeKind kind;
-      if (!check_resumable(s, &kind, &error)) return usage_error(command, error);
-    } else if (!o.force && run_outputs_exist(o.out_dir, s.agent, s.seed)) {
-      return usage_error(command, "run files for " + run_stem(s.agent, static_cast<unsigned>(s.seed)) +
-                                      " already exist in " + o.out_dir + "/runs (use --force to overwrite)");
-    }
-  }
-  return kExitOk;
-}
-
-// Jobs of one sweep share DIR, and their parameters (apart from agent and
-// seed) must be the same, or the report would mix experiments. Many jobs
-// start at once: the first creates config.json (create_file_once: whole or
-// absent, never two writers), every other one compares its own with it.
-bool share_config(const ExperimentOptions& o, std::string* error) {
-  const std::string config_path = o.out_dir + "/config.json";
-  ExperimentOptions probe = o;
-  probe.agents.clear();
-  probe.seeds.clear();
-  const std::string mine = config_json(probe);
-  switch (nasdqn_host::create_file_once(config_path, mine, error)) {
-    case nasdqn_host::CreateResult::kCreated:
-      return true;
-    case nasdqn_host::CreateResult::kFailed:
-      return false;
-    case nasdqn_host::CreateResult::kExisted:
-      break;
-  }
-  std::string existing;
-  if (nasdqn_host::read_file(config_path, &existing, error) != nasdqn_host::ReadResult::kRead) return false;
-  if (existing != mine && !o.force) {
-    *error = config_path + " holds other parameters than this job's (use --force)";
-    return false;
-  }
-  return true;
-}
-
 int execute(const std::string& command, ExperimentOptions& o, const RunOptions& ro, bool shared_dir) {
   nasdqn_host::install_stop_handlers();
   std::vector<RunSpec> specs;
   std::vector<nasdqn_host::FileLock> locks;
-  const int rc = prepare(command, o, ro, &specs, &locks);
+  const int rc = prepare_runs(command, o, ro, &specs, &locks);
   if (rc != kExitOk) return rc;
 
   const std::string config_path = o.out_dir + "/config.json";
@@ -166,23 +69,9 @@ int execute(const std::string& command, ExperimentOptions& o, const RunOptions& 
   }
 
   const unsigned jobs = o.jobs == 0 ? nasdqn_host::hardware_threads() : o.jobs;
-  const ScheduleResult r = run_all(specs, jobs);
-  for (const std::string& e : r.errors) std::fprintf(stderr, "nasdqn %s: %s\n", command.c_str(), e.c_str());
-  const char* const resume_hint = shared_dir ? " (and the same --agent/--seed/--set options)" : "";
-  if (!r.all_ok) {
-    std::fprintf(stderr,
-                 "nasdqn %s: stopped; the last checkpoints and the rows they cover are intact. After fixing "
-                 "the cause, continue with: nasdqn %s --resume --out %s%s\n",
-                 command.c_str(), command.c_str(), o.out_dir.c_str(), resume_hint);
-    return kExitFailure;
-  }
-  if (r.interrupted) {
-    std::fprintf(stderr,
-                 "nasdqn %s: interrupted; every run's state is checkpointed in %s/checkpoints.\n"
-                 "Continue with: nasdqn %s --resume --out %s%s\n",
-                 command.c_str(), o.out_dir.c_str(), command.c_str(), o.out_dir.c_str(), resume_hint);
-    return kExitFailure;
-  }
+  const int outcome = report_schedule(command, run_all(specs, jobs), o.out_dir,
+                                      shared_dir ? " (and the same --agent/--seed/--set options)" : "");
+  if (outcome != kExitOk) return outcome;
   if (shared_dir) {
     // One run: what each of its switches kept and cost (the full report's
     // "Cost of a switch" table is per agent; this is the run's own record).

@@ -6,6 +6,7 @@ namespace nasdqn_app {
 
 int cmd_run(int argc, char** argv, int first);
 int cmd_train(int argc, char** argv, int first);
+int cmd_study(int argc, char** argv, int first);
 int cmd_report(int argc, char** argv, int first);
 int cmd_simulate(int argc, char** argv, int first);
 int cmd_selftest(int argc, char** argv, int first);

@@ -1,6 +1,7 @@
 #include "cli/progress.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "run/agents.h"
@@ -24,7 +25,14 @@ ProgressBoard::ProgressBoard(const std::vector<RunProgress*>& runs, const std::v
 ProgressBoard::~ProgressBoard() { stop(); }
 
 void ProgressBoard::start() {
-  if (!nasdqn_host::stderr_is_terminal()) return;
+  terminal_ = nasdqn_host::stderr_is_terminal();
+  if (!terminal_) {
+    std::string text;
+    unsigned seconds = 30;
+    if (nasdqn_host::get_env("NASDQN_PROGRESS_SECONDS", &text)) seconds = static_cast<unsigned>(std::atoi(text.c_str()));
+    if (seconds == 0) return;
+    line_every_ms_ = seconds * 1000u;
+  }
   started_ = nasdqn_host::monotonic_seconds();
   thread_ = std::thread([this] { loop(); });
 }
@@ -33,14 +41,51 @@ void ProgressBoard::stop() {
   if (!thread_.joinable()) return;
   stop_.store(true);
   thread_.join();
-  draw(true);
+  if (terminal_) draw(true);
 }
 
 void ProgressBoard::loop() {
+  unsigned slept_ms = 0;
   while (!stop_.load()) {
-    draw(false);
-    for (int k = 0; k < 5 && !stop_.load(); ++k) nasdqn_host::sleep_milliseconds(100);
+    if (terminal_) {
+      draw(false);
+      for (int k = 0; k < 5 && !stop_.load(); ++k) nasdqn_host::sleep_milliseconds(100);
+      continue;
+    }
+    // Counted in sleeps, not read off the clock, so that a frozen test
+    // clock still gets its lines.
+    nasdqn_host::sleep_milliseconds(100);
+    slept_ms += 100;
+    if (slept_ms < line_every_ms_ || stop_.load()) continue;
+    slept_ms = 0;
+    std::size_t finished = 0;
+    const std::string line = "progress: " + overall(nasdqn_host::monotonic_seconds(), &finished) + "\n";
+    std::fputs(line.c_str(), stderr);
+    std::fflush(stderr);
   }
+}
+
+std::string ProgressBoard::overall(double now, std::size_t* finished) const {
+  double cost_total = 0, cost_done = 0;
+  *finished = 0;
+  for (std::size_t k = 0; k < runs_.size(); ++k) {
+    const RunProgress& p = *runs_[k];
+    const double total = p.episodes_total.load();
+    cost_total += costs_[k];
+    if (p.finished.load()) {
+      cost_done += costs_[k];
+      ++*finished;
+    } else if (total > 0) {
+      cost_done += costs_[k] * p.episodes_done.load() / total;
+    }
+  }
+  const double elapsed = now - started_;
+  const double eta = cost_done > 0 ? elapsed * (cost_total - cost_done) / cost_done : -1;
+  char line[256];
+  std::snprintf(line, sizeof line, "%zu/%zu runs finished, %5.1f%% of the work, elapsed %s, ETA %s", *finished,
+                runs_.size(), cost_total > 0 ? 100.0 * cost_done / cost_total : 0.0, format_duration(elapsed).c_str(),
+                format_duration(eta).c_str());
+  return line;
 }
 
 void ProgressBoard::draw(bool final_frame) {
@@ -48,19 +93,11 @@ void ProgressBoard::draw(bool final_frame) {
   std::string frame;
   if (lines_drawn_ > 0) frame += "\x1b[" + std::to_string(lines_drawn_) + "A";
   int lines = 0;
-  double cost_total = 0, cost_done = 0;
-  std::size_t finished = 0;
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     RunProgress& p = *runs_[k];
     const double total = p.episodes_total.load();
     const double done = p.episodes_done.load();
-    cost_total += costs_[k];
-    if (p.finished.load()) {
-      cost_done += costs_[k];
-      ++finished;
-      continue;
-    }
-    if (total > 0) cost_done += costs_[k] * done / total;
+    if (p.finished.load()) continue;
     const double t0 = p.started_at.load();
     if (t0 <= 0 || final_frame) continue;
     const double elapsed = now - t0;
@@ -75,13 +112,8 @@ void ProgressBoard::draw(bool final_frame) {
     frame += "\x1b[2K" + std::string(line) + "\n";
     ++lines;
   }
-  const double elapsed = now - started_;
-  const double eta = cost_done > 0 ? elapsed * (cost_total - cost_done) / cost_done : -1;
-  char line[256];
-  std::snprintf(line, sizeof line, "  overall: %zu/%zu runs finished, %5.1f%% of the work, elapsed %s, ETA %s",
-                finished, runs_.size(), cost_total > 0 ? 100.0 * cost_done / cost_total : 0.0,
-                format_duration(elapsed).c_str(), format_duration(eta).c_str());
-  frame += "\x1b[2K" + std::string(line) + "\n";
+  std::size_t finished = 0;
+  frame += "\x1b[2K  overall: " + overall(now, &finished) + "\n";
   ++lines;
   // Clear lines left over from a taller previous frame.
   for (int k = lines; k < lines_drawn_; ++k) frame += "\x1b[2K\n";

@@ -1,0 +1,205 @@
+// `nasdqn study`: a grid of scenario x agent x seed (issue #13) through the
+// same runs as `nasdqn run`, one run directory per scenario, all runs on one
+// scheduler (longest first across the whole grid), then the reports.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "cli/param_table.h"
+#include "cli/run_setup.h"
+#include "cli/text_parse.h"
+#include "host/host.h"
+#include "report/report.h"
+#include "run/run_files.h"
+#include "run/scenarios.h"
+
+namespace nasdqn_app {
+namespace {
+
+const char* const kStudyHelp =
+    "usage: nasdqn study [--scenarios LIST] [--agents LIST] [--seeds N | a,b,c]\n"
+    "                    [--episodes N] [--interval M] [--set name=value ...] [--jobs N]\n"
+    "                    [--out DIR] [--checkpoint-every N] [--resume] [--force] [--print-jobs]\n"
+    "\n"
+    "Runs every scenario x agent x seed, one run directory per scenario\n"
+    "(DIR/<scenario>/, as `nasdqn run` writes), then each scenario's report.\n"
+    "  --scenarios LIST  comma list of balance, recover, swingup (default balance):\n"
+    "                    balance  starts within 0.1 rad and 0.1 rad/s of upright (the paper's)\n"
+    "                    recover  starts within 0.5 rad and 0.5 rad/s: let it swing, then catch it\n"
+    "                    swingup  theta0 anywhere on the circle, omega0 within 0.1 rad/s\n"
+    "  --agents LIST     as for `nasdqn run` (default nas,random,nas-fp,random-fp,small,medium,large)\n"
+    "  --seeds N|LIST    N means seeds 1..N (default 10)\n"
+    "  --episodes N      episodes per run (default 2000)\n"
+    "  --interval M      episodes between architecture updates (default 200)\n"
+    "  --set k=v         any library parameter but env.init_theta/env.init_omega, which\n"
+    "                    the scenario sets (see `nasdqn params`)\n"
+    "  --jobs N          worker threads (default: all cores); longest runs first\n"
+    "  --out DIR         the study's directory (default study)\n"
+    "  --checkpoint-every N, --force as for `nasdqn run`\n"
+    "  --resume          continue an interrupted study (give the same options)\n"
+    "  --print-jobs      print one `nasdqn train ...` line per run instead, for GNU\n"
+    "                    parallel or a Slurm array; then `nasdqn report DIR/<scenario>`\n";
+
+struct StudyOptions {
+  ExperimentOptions base;            // agents, seeds, episodes, interval, --set, out
+  RunOptions run;
+  std::vector<std::string> scenarios = {"balance"};
+  std::vector<std::string> sets;     // --set as given, for --print-jobs
+  bool print_jobs = false;
+};
+
+int parse(Args& args, StudyOptions* s, bool* help) {
+  while (!args.done()) {
+    if (args.peek() == "--help" || args.peek() == "-h") {
+      std::fputs(kStudyHelp, stdout);
+      *help = true;
+      return kExitOk;
+    }
+    std::string v, error;
+    bool missing = false, handled = false;
+    if (args.option("--scenarios", &v, &missing)) {
+      if (missing || !split_list(v, &s->scenarios)) return usage_error("study", "--scenarios needs a comma list");
+      for (const std::string& name : s->scenarios) {
+        if (find_scenario(name) == nullptr) {
+          return usage_error("study", "unknown scenario '" + name + "' (" + scenario_names() + ")");
+        }
+      }
+      continue;
+    }
+    if (args.flag("--print-jobs")) {
+      s->print_jobs = true;
+      continue;
+    }
+    if (args.option("--set", &v, &missing)) {
+      if (missing) return usage_error("study", "--set needs name=value");
+      const std::string name = v.substr(0, v.find('='));
+      if (name == "env.init_theta" || name == "env.init_omega") {
+        return usage_error("study", name + " is set by each scenario (see --scenarios)");
+      }
+      if (!apply_set_arg(s->base.base, v, &error)) return usage_error("study", error);
+      s->sets.push_back(v);
+      continue;
+    }
+    if (!parse_run_option(args, &s->run, &handled, &error)) return usage_error("study", error);
+    if (handled) continue;
+    if (!parse_experiment_option(args, &s->base, &handled, &error)) return usage_error("study", error);
+    if (!handled) return usage_error("study", "unknown option '" + args.peek() + "' (see nasdqn study --help)");
+  }
+  return kExitOk;
+}
+
+// One scenario's experiment: the study's options on that scenario's starts.
+ExperimentOptions scenario_options(const StudyOptions& s, const Scenario& scenario) {
+  ExperimentOptions o = s.base;
+  apply_scenario(scenario, &o.base);
+  o.out_dir = s.base.out_dir + "/" + scenario.name;
+  return o;
+}
+
+// A shell word: quoted unless it is plain.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,/=+:") ==
+                        std::string::npos) {
+    return w;
+  }
+  std::string q = "'";
+  for (const char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+void print_jobs(const StudyOptions& s) {
+  for (const std::string& name : s.scenarios) {
+    const Scenario& scenario = *find_scenario(name);
+    const ExperimentOptions o = scenario_options(s, scenario);
+    for (const std::string& agent : o.agents) {
+      for (std::uint64_t seed : o.seeds) {
+        std::string line = "nasdqn train --agent " + agent + " --seed " + std::to_string(seed) + " --episodes " +
+                           std::to_string(o.base.total_episodes) + " --interval " +
+                           std::to_string(o.base.interval_episodes) + " --set env.init_theta=" +
+                           format_float(scenario.init_theta) + " --set env.init_omega=" +
+                           format_float(scenario.init_omega);
+        for (const std::string& kv : s.sets) line += " --set " + shell_word(kv);
+        line += " --checkpoint-every " + std::to_string(s.run.checkpoint_every) + " --out " + shell_word(o.out_dir) +
+                " --resume";
+        std::printf("%s\n", line.c_str());
+      }
+    }
+  }
+}
+
+// config.json of one scenario: written when absent; when present (a study
+// resumed or extended) it must hold the same parameters.
+bool scenario_config(const ExperimentOptions& o, bool force, std::string* error) {
+  const std::string path = o.out_dir + "/config.json";
+  const std::string mine = config_json(o);
+  std::string existing;
+  const nasdqn_host::ReadResult read = nasdqn_host::read_file(path, &existing, error);
+  if (read == nasdqn_host::ReadResult::kFailed) return false;
+  if (read == nasdqn_host::ReadResult::kRead && existing == mine) return true;
+  if (read == nasdqn_host::ReadResult::kRead && !force) {
+    *error = path + " holds other parameters than this study's (give the same options, or --force)";
+    return false;
+  }
+  return nasdqn_host::write_file_atomic(path, mine, error);
+}
+
+}  // namespace
+
+int cmd_study(int argc, char** argv, int first) {
+  Args args(argc, argv, first);
+  StudyOptions s;
+  s.base.out_dir = "study";
+  s.base.agents = {"nas", "random", "nas-fp", "random-fp", "small", "medium", "large"};
+  s.base.seeds.clear();
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) s.base.seeds.push_back(seed);
+  bool help = false;
+  const int rc = parse(args, &s, &help);
+  if (rc != kExitOk || help) return rc;
+
+  // Every configuration of the grid is checked before anything is written.
+  for (const std::string& name : s.scenarios) {
+    const ExperimentOptions o = scenario_options(s, *find_scenario(name));
+    for (const std::string& agent : o.agents) {
+      const nasdqn::Status st = nasdqn::trainer_config_validate(run_config(o.base, agent, 1));
+      if (!st.ok()) return usage_error("study", std::string("invalid configuration: ") + st.message);
+    }
+  }
+  if (s.print_jobs) {
+    print_jobs(s);
+    return kExitOk;
+  }
+
+  nasdqn_host::install_stop_handlers();
+  std::vector<RunSpec> specs;
+  std::vector<nasdqn_host::FileLock> locks;
+  std::vector<ExperimentOptions> per_scenario;
+  for (const std::string& name : s.scenarios) {
+    per_scenario.push_back(scenario_options(s, *find_scenario(name)));
+    ExperimentOptions& o = per_scenario.back();
+    std::vector<RunSpec> mine;
+    std::vector<nasdqn_host::FileLock> my_locks;
+    const int prepared = prepare_runs("study", o, s.run, &mine, &my_locks);
+    if (prepared != kExitOk) return prepared;
+    std::string error;
+    if (!scenario_config(o, o.force, &error)) return usage_error("study", error);
+    specs.insert(specs.end(), mine.begin(), mine.end());
+    for (nasdqn_host::FileLock& l : my_locks) locks.push_back(std::move(l));
+  }
+
+  const unsigned jobs = s.base.jobs == 0 ? nasdqn_host::hardware_threads() : s.base.jobs;
+  const int outcome = report_schedule("study", run_all(specs, jobs), s.base.out_dir, " (and the same options)");
+  if (outcome != kExitOk) return outcome;
+  for (const ExperimentOptions& o : per_scenario) {
+    std::string error;
+    if (!build_report(o.out_dir, &error)) {
+      std::fprintf(stderr, "nasdqn study: report of %s failed: %s\n", o.out_dir.c_str(), error.c_str());
+      return kExitFailure;
+    }
+    std::fprintf(stderr, "nasdqn study: report written to %s/report.html\n", o.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace nasdqn_app
