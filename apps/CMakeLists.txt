@@ -49,6 +49,8 @@ add_library(nasdqn_app_core STATIC
   src/report/run_parse_json.cpp
   src/report/run_reader.cpp
   src/report/stats.cpp
+  src/report/study_contents.cpp
+  src/report/study_report.cpp
   src/report/switch_cost.cpp
   src/report/text_fields.cpp
   src/report/transfer_table.cpp

@@ -2,6 +2,7 @@
 // resume, and --print-jobs lines that reproduce the study's runs exactly.
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "crash_harness.h"
 
@@ -51,6 +52,34 @@ TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario
   CHECK(contains(slurp(dir + "/s/balance/config.json"), "\"env.init_theta\": 0.100000001,"));
   // The scenarios differ in their starts only, so their runs differ.
   CHECK(slurp(dir + "/s/balance/runs/small-seed1.csv") != slurp(dir + "/s/recover/runs/small-seed1.csv"));
+
+  // The study report: one CSV row per scenario x agent, returns also as a
+  // percentage of the scenario's optimal return, a performance profile each.
+  const std::string csv = slurp(dir + "/s/study.csv");
+  CHECK(count_lines(csv) == 1 + 2 * 2);
+  std::istringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);  // header
+  CHECK(row.rfind("scenario,agent,runs,optimal,final_mean,final_ci_lo,final_ci_hi,final_pct_optimal,", 0) == 0);
+  while (std::getline(rows, row)) {
+    CAPTURE(row);
+    std::vector<std::string> f;
+    std::istringstream cells(row);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) f.push_back(cell);
+    REQUIRE(f.size() >= 8);
+    const double optimal = std::stod(f[3]), final_mean = std::stod(f[4]), pct = std::stod(f[7]);
+    // Horizon 30: at most 30 reward per episode, and no agent beats the optimum.
+    CHECK(optimal > 0.0);
+    CHECK(optimal <= 30.0);
+    CHECK(final_mean <= optimal * 1.005);
+    CHECK(pct == doctest::Approx(100.0 * final_mean / optimal).epsilon(1e-6));
+  }
+  CHECK(contains(slurp(dir + "/s/study.md"), "## Scenario `recover`"));
+  CHECK(contains(slurp(dir + "/s/study.html"), "<h2>Scenario balance</h2>"));
+  CHECK(contains(slurp(dir + "/s/study.html"), "preserve+distill") == false);  // no nas-fp agent here
+  CHECK(fs::exists(dir + "/s/figures/performance_profile_balance.svg"));
+  CHECK(fs::exists(dir + "/s/figures/performance_profile_recover.svg"));
 
   // A finished study resumed changes nothing; other options are refused.
   const std::string before = slurp(dir + "/s/recover/runs/nas-seed2.csv");

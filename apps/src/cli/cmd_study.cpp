@@ -12,6 +12,7 @@
 #include "cli/text_parse.h"
 #include "host/host.h"
 #include "report/report.h"
+#include "report/study_report.h"
 #include "run/run_files.h"
 #include "run/scenarios.h"
 
@@ -199,6 +200,18 @@ int cmd_study(int argc, char** argv, int first) {
     }
     std::fprintf(stderr, "nasdqn study: report written to %s/report.html\n", o.out_dir.c_str());
   }
+  // Every scenario the study directory holds, not only this invocation's:
+  // a study may be run a scenario (or an agent set) at a time.
+  std::vector<std::string> present;
+  for (const Scenario& scenario : scenarios()) {
+    if (nasdqn_host::path_exists(s.base.out_dir + "/" + scenario.name + "/runs")) present.push_back(scenario.name);
+  }
+  std::string error;
+  if (!build_study_report(s.base.out_dir, present, &error)) {
+    std::fprintf(stderr, "nasdqn study: study report failed: %s\n", error.c_str());
+    return kExitFailure;
+  }
+  std::fprintf(stderr, "nasdqn study: study report written to %s/study.html\n", s.base.out_dir.c_str());
   return kExitOk;
 }
 
