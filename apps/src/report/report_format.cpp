@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace nasdqn_app {
 
@@ -95,6 +96,19 @@ std::string md_cell(const std::string& text) {
     }
   }
   return out;
+}
+
+std::string shortest_float_text(const std::string& text) {
+  if (text.empty() || text.find_first_of(".eE") == std::string::npos) return text;
+  char* end = nullptr;
+  const float f = std::strtof(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(f)) return text;
+  char buf[32];
+  for (int digits = 1; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(f));
+    if (std::strtof(buf, nullptr) == f) return buf;
+  }
+  return text;
 }
 
 }  // namespace nasdqn_app

@@ -27,6 +27,11 @@ std::string fmt_ratio(double r);
 // A fraction as a percentage with 3 significant digits: "0.0123%".
 std::string fmt_percent(double fraction);
 
+// A number written with %.9g (config.json's floats) in the shortest form
+// that reads back as the same float: "9.80000019" -> "9.8",
+// "0.00100000005" -> "0.001". Text that is not a decimal fraction (whole
+// numbers, names, lists) comes back unchanged.
+std::string shortest_float_text(const std::string& text);
 // Machine-read: %.9g, empty for NaN/inf (an empty CSV cell = no value).
 std::string csv_number(double v);
 

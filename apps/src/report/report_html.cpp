@@ -59,24 +59,27 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   }
   out += ".</p>\n";
 
-  out += "<h2 id=\"claims\">Claims of the paper, judged by these runs</h2>\n<ul>\n";
-  for (const ClaimResult& c : report.claims) {
-    out += "<li class=\"claim\">(" + html_escape(c.id) + ") " + html_escape(c.claim) + ": <span class=\"verdict " +
-           verdict_class(c.verdict) + "\">" + html_escape(verdict_phrase(c)) + "</span>. " + html_escape(c.evidence) +
-           "</li>\n";
+  // What a reader wants first: the result. Then the claims as a verdict
+  // table (the rules folded away), the per-metric detail, and the
+  // parameters last, folded.
+  out += "<h2 id=\"headline\">Result</h2>\n";
+  out += table(headline_header(), headline_rows(report));
+  for (const Figure& f : figures) {
+    if (f.file_name != "learning_curves.svg") continue;
+    out += "<figure id=\"top-" + html_escape(f.file_name) + "\">\n" + f.svg + "<figcaption>" +
+           html_escape(f.file_name + ": " + f.caption) + "</figcaption>\n</figure>\n";
   }
-  out += "</ul>\n<p>How each verdict follows from the numbers:</p>\n<ul>\n";
-  for (const ClaimResult& c : report.claims) out += "<li>(" + html_escape(c.id) + ") " + html_escape(c.rule) + "</li>\n";
-  out += "</ul>\n";
 
-  out += "<h2 id=\"parameters\">Parameters</h2>\n";
-  if (report.params.empty()) {
-    out += "<p>No config.json in the run directory.</p>\n";
-  } else {
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& p : report.params) rows.push_back({p.first, p.second});
-    out += table({"parameter", "value"}, rows, "params");
+  out += "<h2 id=\"claims\">Claims of the paper, judged by these runs</h2>\n";
+  out += "<table>\n<thead><tr><th>claim</th><th>verdict</th><th>the deciding numbers</th></tr></thead>\n<tbody>\n";
+  for (const ClaimResult& c : report.claims) {
+    out += "<tr><td>(" + html_escape(c.id) + ") " + html_escape(c.claim) + "</td><td class=\"verdict " +
+           verdict_class(c.verdict) + "\">" + html_escape(verdict_phrase(c)) + "</td><td>" + html_escape(c.evidence) +
+           "</td></tr>\n";
   }
+  out += "</tbody>\n</table>\n<details><summary>How each verdict follows from the numbers</summary>\n<ul>\n";
+  for (const ClaimResult& c : report.claims) out += "<li>(" + html_escape(c.id) + ") " + html_escape(c.rule) + "</li>\n";
+  out += "</ul>\n</details>\n";
 
   out += "<h2 id=\"summary\">Per-agent summary across seeds</h2>\n<ul>\n";
   for (const std::string& note : method_notes(report.options)) out += "<li>" + html_escape(note) + "</li>\n";
@@ -108,6 +111,17 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   for (const Figure& f : figures) {
     out += "<figure id=\"" + html_escape(f.file_name) + "\">\n" + f.svg + "<figcaption>" +
            html_escape(f.file_name + ": " + f.caption) + "</figcaption>\n</figure>\n";
+  }
+
+  out += "<h2 id=\"parameters\">Parameters</h2>\n";
+  if (report.params.empty()) {
+    out += "<p>No config.json in the run directory.</p>\n";
+  } else {
+    std::vector<std::vector<std::string>> rows;
+    // Floats in their shortest round-trip form (config.json keeps %.9g).
+    for (const auto& p : report.params) rows.push_back({p.first, shortest_float_text(p.second)});
+    out += "<details><summary>" + std::to_string(rows.size()) + " parameters (config.json)</summary>\n" +
+           table({"parameter", "value"}, rows, "params") + "</details>\n";
   }
 
   if (!report.warnings.empty()) {

@@ -168,4 +168,22 @@ std::string summary_markdown(const ReportContents& report) {
   return out;
 }
 
+std::vector<std::string> headline_header() {
+  return {"agent", "runs", "final mean [95% CI]", "IQM", "greedy mean [95% CI]", "episodes to threshold [95% CI]",
+          "reached"};
+}
+
+std::vector<std::vector<std::string>> headline_rows(const ReportContents& report) {
+  const auto mean_ci = [](const MetricSummary& m) {
+    return m.n == 0 ? std::string("n/a") : fmt_num(m.mean) + " " + fmt_interval(m.ci_lo, m.ci_hi);
+  };
+  std::vector<std::vector<std::string>> rows;
+  for (const AgentSummary& a : report.agents) {
+    rows.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci(a.final_mean), fmt_num(a.final_mean.iqm),
+                    mean_ci(a.greedy_mean), mean_ci(a.episodes_to_threshold),
+                    std::to_string(a.reached) + "/" + std::to_string(a.runs_with_episodes)});
+  }
+  return rows;
+}
+
 }  // namespace nasdqn_app

@@ -19,6 +19,12 @@ std::string summary_markdown(const ReportContents& report);
 
 // The cells shared by summary.md and report.html, as plain text (the
 // caller escapes): header and one row per agent for one metric.
+// The report's first table: one row per agent with the numbers a reader
+// looks for first (final mean, its IQM, the deployed policy's greedy mean,
+// episodes to threshold), each mean with its 95% bootstrap CI.
+std::vector<std::string> headline_header();
+std::vector<std::vector<std::string>> headline_rows(const ReportContents& report);
+
 std::vector<std::string> metric_table_header();
 std::vector<std::vector<std::string>> metric_table_rows(const ReportContents& report, const MetricColumn& metric);
 
