@@ -55,7 +55,7 @@ ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs) {
       }
       if (r.interrupted) result.interrupted = true;
       // A failed run's line is its error, printed once the runs stop.
-      if (!terminal && r.ok) {
+      if (!terminal && r.ok && !r.skipped) {
         std::fprintf(stderr, "finished %s seed %llu: %u episodes in %.1f s%s\n", specs[k].agent.c_str(),
                      static_cast<unsigned long long>(specs[k].seed), r.episodes_done, r.train_seconds,
                      r.interrupted ? " (interrupted)" : "");
