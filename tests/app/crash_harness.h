@@ -144,6 +144,21 @@ inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// The end of every crash and fault case: `resume` (with --out OUT added)
+// when given, then DIR/OUT must equal `want` file for file with no
+// temporary left, and is removed.
+inline void check_result_and_clean(const std::string& dir, const std::string& out, const std::string& resume,
+                                   const DirSnapshot& want) {
+  if (!resume.empty()) {
+    const Outcome resumed = run_cli(resume + " --out " + out, dir, frozen_env());
+    CAPTURE(resumed.err);
+    CHECK(resumed.exit_code == 0);
+  }
+  CHECK(first_difference(want, snapshot(dir + "/" + out)) == "");
+  CHECK(leftover_temps(dir + "/" + out).empty());
+  std::filesystem::remove_all(dir + "/" + out);
+}
+
 // The exit status of a process the shell saw die of SIGKILL.
 constexpr int kKilledStatus = 128 + 9;
 

@@ -86,12 +86,7 @@ void kill_and_resume(const std::string& dir, const std::string& command, const s
   const Outcome killed = run_cli(command + " --out " + out, dir, frozen_env("NASDQN_TEST_IO_FAULT=" + how + "@" +
                                                                             std::to_string(n)));
   CHECK(killed.exit_code == kKilledStatus);
-  const Outcome resumed = run_cli(resume + " --out " + out, dir, frozen_env());
-  CAPTURE(resumed.err);
-  CHECK(resumed.exit_code == 0);
-  CHECK(first_difference(want, snapshot(dir + "/" + out)) == "");
-  CHECK(leftover_temps(dir + "/" + out).empty());
-  fs::remove_all(dir + "/" + out);
+  check_result_and_clean(dir, out, resume, want);
 }
 
 }  // namespace

@@ -94,13 +94,9 @@ void fault_and_resume(const std::string& dir, const std::string& command, const 
     CHECK(!line.empty());
     CHECK(names_an_operation(line));
     CHECK(contains(line, reason));
-    const Outcome resumed = run_cli(resume + " --out " + out, dir, frozen_env());
-    CAPTURE(resumed.err);
-    CHECK(resumed.exit_code == 0);
   }
-  CHECK(first_difference(want, snapshot(dir + "/" + out)) == "");
-  CHECK(leftover_temps(dir + "/" + out).empty());
-  fs::remove_all(dir + "/" + out);
+  // A stopped run resumes; a harmless fault already gave the full result.
+  check_result_and_clean(dir, out, o.exit_code == 0 ? std::string() : resume, want);
 }
 
 }  // namespace

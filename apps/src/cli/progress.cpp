@@ -58,23 +58,22 @@ void ProgressBoard::loop() {
     slept_ms += 100;
     if (slept_ms < line_every_ms_ || stop_.load()) continue;
     slept_ms = 0;
-    std::size_t finished = 0;
-    const std::string line = "progress: " + overall(nasdqn_host::monotonic_seconds(), &finished) + "\n";
+    const std::string line = "progress: " + overall(nasdqn_host::monotonic_seconds()) + "\n";
     std::fputs(line.c_str(), stderr);
     std::fflush(stderr);
   }
 }
 
-std::string ProgressBoard::overall(double now, std::size_t* finished) const {
+std::string ProgressBoard::overall(double now) const {
   double cost_total = 0, cost_done = 0;
-  *finished = 0;
+  std::size_t finished = 0;
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     const RunProgress& p = *runs_[k];
     const double total = p.episodes_total.load();
     cost_total += costs_[k];
     if (p.finished.load()) {
       cost_done += costs_[k];
-      ++*finished;
+      ++finished;
     } else if (total > 0) {
       cost_done += costs_[k] * p.episodes_done.load() / total;
     }
@@ -82,7 +81,7 @@ std::string ProgressBoard::overall(double now, std::size_t* finished) const {
   const double elapsed = now - started_;
   const double eta = cost_done > 0 ? elapsed * (cost_total - cost_done) / cost_done : -1;
   char line[256];
-  std::snprintf(line, sizeof line, "%zu/%zu runs finished, %5.1f%% of the work, elapsed %s, ETA %s", *finished,
+  std::snprintf(line, sizeof line, "%zu/%zu runs finished, %5.1f%% of the work, elapsed %s, ETA %s", finished,
                 runs_.size(), cost_total > 0 ? 100.0 * cost_done / cost_total : 0.0, format_duration(elapsed).c_str(),
                 format_duration(eta).c_str());
   return line;
@@ -112,8 +111,7 @@ void ProgressBoard::draw(bool final_frame) {
     frame += "\x1b[2K" + std::string(line) + "\n";
     ++lines;
   }
-  std::size_t finished = 0;
-  frame += "\x1b[2K  overall: " + overall(now, &finished) + "\n";
+  frame += "\x1b[2K  overall: " + overall(now) + "\n";
   ++lines;
   // Clear lines left over from a taller previous frame.
   for (int k = lines; k < lines_drawn_; ++k) frame += "\x1b[2K\n";

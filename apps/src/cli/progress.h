@@ -28,7 +28,7 @@ class ProgressBoard {
   void draw(bool final_frame);
   // The overall figures: "3/70 runs finished, 12.3% of the work, elapsed
   // 2m10s, ETA 15m20s".
-  std::string overall(double now, std::size_t* finished) const;
+  std::string overall(double now) const;
 
   std::vector<RunProgress*> runs_;
   std::vector<double> costs_;

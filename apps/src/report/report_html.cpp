@@ -21,19 +21,6 @@ const char* const kStyle =
     "figure{margin:1.5em 0}figcaption{font-size:14px;color:#444;max-width:900px}"
     "svg{max-width:100%;height:auto}.warn{color:#8a6d00}";
 
-std::string table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
-                  const char* css_class = nullptr) {
-  std::string out = css_class != nullptr ? "<table class=\"" + std::string(css_class) + "\">\n" : "<table>\n";
-  out += "<thead><tr>";
-  for (const std::string& h : header) out += "<th>" + html_escape(h) + "</th>";
-  out += "</tr></thead>\n<tbody>\n";
-  for (const auto& row : rows) {
-    out += "<tr>";
-    for (const std::string& cell : row) out += "<td>" + html_escape(cell) + "</td>";
-    out += "</tr>\n";
-  }
-  return out + "</tbody>\n</table>\n";
-}
 
 const char* verdict_class(Verdict v) {
   switch (v) {
@@ -45,6 +32,20 @@ const char* verdict_class(Verdict v) {
 }
 
 }  // namespace
+
+std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
+                       const char* css_class) {
+  std::string out = css_class != nullptr ? "<table class=\"" + std::string(css_class) + "\">\n" : "<table>\n";
+  out += "<thead><tr>";
+  for (const std::string& h : header) out += "<th>" + html_escape(h) + "</th>";
+  out += "</tr></thead>\n<tbody>\n";
+  for (const auto& row : rows) {
+    out += "<tr>";
+    for (const std::string& cell : row) out += "<td>" + html_escape(cell) + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</tbody>\n</table>\n";
+}
 
 std::string report_html(const ReportContents& report, const std::vector<Figure>& figures) {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -63,7 +64,7 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   // table (the rules folded away), the per-metric detail, and the
   // parameters last, folded.
   out += "<h2 id=\"headline\">Result</h2>\n";
-  out += table(headline_header(), headline_rows(report));
+  out += html_table(headline_header(), headline_rows(report));
   for (const Figure& f : figures) {
     if (f.file_name != "learning_curves.svg") continue;
     out += "<figure id=\"top-" + html_escape(f.file_name) + "\">\n" + f.svg + "<figcaption>" +
@@ -86,26 +87,26 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   out += "</ul>\n";
   for (const MetricColumn& metric : summary_metrics(report.options)) {
     out += "<h3>" + html_escape(metric.title) + "</h3>\n";
-    out += table(metric_table_header(), metric_table_rows(report, metric));
+    out += html_table(metric_table_header(), metric_table_rows(report, metric));
   }
   out += "<h3>P(NAS-DQN beats agent) on final_mean</h3>\n";
   if (find_agent(report.agents, "nas") == nullptr) {
     out += "<p>No NAS-DQN runs.</p>\n";
   } else {
-    out += table({"agent", "P(NAS-DQN beats agent)"}, p_beat_rows(report));
+    out += html_table({"agent", "P(NAS-DQN beats agent)"}, p_beat_rows(report));
   }
 
   out += "<h3 id=\"switch-cost\">Cost of a switch</h3>\n<p>" + html_escape(switch_cost_note(report.options)) +
          " Figure: <a href=\"#switch_dip.svg\">switch_dip.svg</a>.</p>\n";
-  out += table(switch_cost_table_header(), switch_cost_table_rows(report));
+  out += html_table(switch_cost_table_header(), switch_cost_table_rows(report));
   const std::vector<std::vector<std::string>> transfers = transfer_table_rows(report);
   if (!transfers.empty()) {
     out += "<h3 id=\"transfer\">Transfer on a switch</h3>\n<p>" + html_escape(kTransferTableNote) + "</p>\n";
-    out += table(transfer_table_header(), transfers);
+    out += html_table(transfer_table_header(), transfers);
   }
 
   out += "<h2 id=\"runs\">Runs</h2>\n";
-  out += table(run_table_header(), run_table_rows(report));
+  out += html_table(run_table_header(), run_table_rows(report));
 
   out += "<h2 id=\"figures\">Figures</h2>\n";
   for (const Figure& f : figures) {
@@ -121,7 +122,7 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
     // Floats in their shortest round-trip form (config.json keeps %.9g).
     for (const auto& p : report.params) rows.push_back({p.first, shortest_float_text(p.second)});
     out += "<details><summary>" + std::to_string(rows.size()) + " parameters (config.json)</summary>\n" +
-           table({"parameter", "value"}, rows, "params") + "</details>\n";
+           html_table({"parameter", "value"}, rows, "params") + "</details>\n";
   }
 
   if (!report.warnings.empty()) {

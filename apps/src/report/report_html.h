@@ -11,6 +11,10 @@
 
 namespace nasdqn_app {
 
+// An HTML table, cells escaped; `css_class` (may be null) on the element.
+std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
+                       const char* css_class = nullptr);
+
 std::string report_html(const ReportContents& report, const std::vector<Figure>& figures);
 
 }  // namespace nasdqn_app

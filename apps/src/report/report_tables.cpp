@@ -8,19 +8,6 @@
 namespace nasdqn_app {
 namespace {
 
-std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
-  std::string out = "|";
-  for (const std::string& h : header) out += " " + md_cell(h) + " |";
-  out += "\n|";
-  for (std::size_t i = 0; i < header.size(); ++i) out += i == 0 ? "---|" : "---:|";
-  out += "\n";
-  for (const auto& row : rows) {
-    out += "|";
-    for (const std::string& cell : row) out += " " + md_cell(cell) + " |";
-    out += "\n";
-  }
-  return out;
-}
 
 std::string optional_count(const std::optional<std::size_t>& v) {
   return v ? std::to_string(*v) : std::string();
@@ -168,19 +155,34 @@ std::string summary_markdown(const ReportContents& report) {
   return out;
 }
 
+std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::string out = "|";
+  for (const std::string& h : header) out += " " + md_cell(h) + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) out += i == 0 ? "---|" : "---:|";
+  out += "\n";
+  for (const auto& row : rows) {
+    out += "|";
+    for (const std::string& cell : row) out += " " + md_cell(cell) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string mean_ci_text(const MetricSummary& m) {
+  return m.n == 0 ? std::string("n/a") : fmt_num(m.mean) + " " + fmt_interval(m.ci_lo, m.ci_hi);
+}
+
 std::vector<std::string> headline_header() {
   return {"agent", "runs", "final mean [95% CI]", "IQM", "greedy mean [95% CI]", "episodes to threshold [95% CI]",
           "reached"};
 }
 
 std::vector<std::vector<std::string>> headline_rows(const ReportContents& report) {
-  const auto mean_ci = [](const MetricSummary& m) {
-    return m.n == 0 ? std::string("n/a") : fmt_num(m.mean) + " " + fmt_interval(m.ci_lo, m.ci_hi);
-  };
   std::vector<std::vector<std::string>> rows;
   for (const AgentSummary& a : report.agents) {
-    rows.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci(a.final_mean), fmt_num(a.final_mean.iqm),
-                    mean_ci(a.greedy_mean), mean_ci(a.episodes_to_threshold),
+    rows.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci_text(a.final_mean), fmt_num(a.final_mean.iqm),
+                    mean_ci_text(a.greedy_mean), mean_ci_text(a.episodes_to_threshold),
                     std::to_string(a.reached) + "/" + std::to_string(a.runs_with_episodes)});
   }
   return rows;

@@ -19,6 +19,12 @@ std::string summary_markdown(const ReportContents& report);
 
 // The cells shared by summary.md and report.html, as plain text (the
 // caller escapes): header and one row per agent for one metric.
+// A Markdown table (first column left-aligned, the others right-aligned).
+std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+
+// "162.1 [146, 177.8]": a mean and its 95% CI, or "n/a" without runs.
+std::string mean_ci_text(const MetricSummary& m);
+
 // The report's first table: one row per agent with the numbers a reader
 // looks for first (final mean, its IQM, the deployed policy's greedy mean,
 // episodes to threshold), each mean with its 95% bootstrap CI.

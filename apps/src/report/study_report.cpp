@@ -5,17 +5,17 @@
 #include "host/host.h"
 #include "report/report_claims.h"
 #include "report/report_format.h"
+#include "report/report_html.h"
+#include "report/report_tables.h"
 #include "svg/svg_plot.h"
 
 namespace nasdqn_app {
 namespace {
 
-using Table = std::vector<std::vector<std::string>>;  // first row: header
-
-std::string mean_ci(const MetricSummary& m) {
-  if (m.n == 0) return "n/a";
-  return fmt_num(m.mean) + " " + fmt_interval(m.ci_lo, m.ci_hi);
-}
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
 
 std::string percent_ci(const Yardstick& y, const MetricSummary& m) {
   if (m.n == 0 || !y.known) return "n/a";
@@ -25,31 +25,34 @@ std::string percent_ci(const Yardstick& y, const MetricSummary& m) {
 
 // The headline: one row per agent.
 Table headline(const ScenarioResult& s) {
-  Table t = {{"agent", "runs", "final mean [95% CI]", "% of optimal", "IQM", "greedy mean [95% CI]",
+  Table t;
+  t.header = {"agent", "runs", "final mean [95% CI]", "% of optimal", "IQM", "greedy mean [95% CI]",
               "greedy % of optimal", "episodes to threshold [95% CI]", "reached", "post-switch dip [95% CI]",
-              "train s"}};
+              "train s"};
   for (const AgentSummary& a : s.report.agents) {
-    t.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci(a.final_mean), percent_ci(s.yardstick, a.final_mean),
-                 fmt_num(a.final_mean.iqm), mean_ci(a.greedy_mean), percent_ci(s.yardstick, a.greedy_mean),
-                 mean_ci(a.episodes_to_threshold), std::to_string(a.reached) + "/" + std::to_string(a.runs_with_episodes),
-                 mean_ci(a.switch_dip), fmt_num(a.train_seconds.mean)});
+    t.rows.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci_text(a.final_mean), percent_ci(s.yardstick, a.final_mean),
+                 fmt_num(a.final_mean.iqm), mean_ci_text(a.greedy_mean), percent_ci(s.yardstick, a.greedy_mean),
+                 mean_ci_text(a.episodes_to_threshold), std::to_string(a.reached) + "/" + std::to_string(a.runs_with_episodes),
+                 mean_ci_text(a.switch_dip), fmt_num(a.train_seconds.mean)});
   }
   return t;
 }
 
 Table pairs_table(const ScenarioResult& s) {
-  Table t = {{"A", "B", "P(A's final mean > B's)", "runs"}};
+  Table t;
+  t.header = {"A", "B", "P(A's final mean > B's)", "runs"};
   for (const PairComparison& p : s.pairs) {
-    t.push_back({p.a, p.b, fmt_prob(p.p), std::to_string(p.runs_a) + " x " + std::to_string(p.runs_b)});
+    t.rows.push_back({p.a, p.b, fmt_prob(p.p), std::to_string(p.runs_a) + " x " + std::to_string(p.runs_b)});
   }
   return t;
 }
 
 Table claims_table(const ScenarioResult& s) {
-  Table t = {{"claim", "transfer", "verdict", "the deciding numbers"}};
+  Table t;
+  t.header = {"claim", "transfer", "verdict", "the deciding numbers"};
   for (const ClaimSet& set : s.claim_sets) {
     for (const ClaimResult& c : set.claims) {
-      t.push_back({"(" + c.id + ") " + c.claim, set.transfer + " (" + set.nas + " vs " + set.random + ")",
+      t.rows.push_back({"(" + c.id + ") " + c.claim, set.transfer + " (" + set.nas + " vs " + set.random + ")",
                    verdict_phrase(c), c.evidence});
     }
   }
@@ -63,31 +66,8 @@ std::string yardstick_line(const ScenarioResult& s) {
          " (dynamic programming on the scenario's pendulum, as `nasdqn optimal`)";
 }
 
-std::string markdown_table(const Table& t) {
-  std::string out = "|";
-  for (const std::string& h : t[0]) out += " " + md_cell(h) + " |";
-  out += "\n|";
-  for (std::size_t k = 0; k < t[0].size(); ++k) out += "---|";
-  out += "\n";
-  for (std::size_t r = 1; r < t.size(); ++r) {
-    out += "|";
-    for (const std::string& c : t[r]) out += " " + md_cell(c) + " |";
-    out += "\n";
-  }
-  return out;
-}
-
-std::string html_table(const Table& t) {
-  std::string out = "<table>\n<tr>";
-  for (const std::string& h : t[0]) out += "<th>" + html_escape(h) + "</th>";
-  out += "</tr>\n";
-  for (std::size_t r = 1; r < t.size(); ++r) {
-    out += "<tr>";
-    for (const std::string& c : t[r]) out += "<td>" + html_escape(c) + "</td>";
-    out += "</tr>\n";
-  }
-  return out + "</table>\n";
-}
+std::string as_markdown(const Table& t) { return md_table(t.header, t.rows); }
+std::string as_html(const Table& t) { return html_table(t.header, t.rows); }
 
 const char* const kProfileNote =
     "A performance profile: for each x, the fraction of the agent's runs whose final mean (last 100 "
@@ -98,10 +78,10 @@ const char* const kProfileNote =
 std::string study_markdown(const StudyContents& study) {
   std::string out = "# Study report\n\n";
   for (const ScenarioResult& s : study.scenarios) {
-    out += "## Scenario `" + s.name + "`\n\n" + yardstick_line(s) + ".\n\n" + markdown_table(headline(s)) + "\n";
+    out += "## Scenario `" + s.name + "`\n\n" + yardstick_line(s) + ".\n\n" + as_markdown(headline(s)) + "\n";
     out += "P(A beats B): the fraction of (run of A, run of B) pairs in which A's final mean is higher (ties "
-           "count half).\n\n" + markdown_table(pairs_table(s)) + "\n";
-    out += "The paper's claims, per transfer mode:\n\n" + markdown_table(claims_table(s)) + "\n";
+           "count half).\n\n" + as_markdown(pairs_table(s)) + "\n";
+    out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
     out += "Figure: `figures/performance_profile_" + s.name + ".svg`. The scenario's full report: `" + s.name +
            "/report.html`.\n\n";
   }
@@ -175,10 +155,10 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
   for (std::size_t k = 0; k < study.scenarios.size(); ++k) {
     const ScenarioResult& s = study.scenarios[k];
     out += "<h2>Scenario " + html_escape(s.name) + "</h2>\n<p>" + html_escape(yardstick_line(s)) + ".</p>\n";
-    out += html_table(headline(s));
+    out += as_html(headline(s));
     if (k < profile_svgs.size()) out += "<figure>" + profile_svgs[k] + "<figcaption>" + html_escape(kProfileNote) + "</figcaption></figure>\n";
-    out += "<h3>Which agent beats which</h3>\n" + html_table(pairs_table(s));
-    out += "<h3>The paper's claims, per transfer mode</h3>\n" + html_table(claims_table(s));
+    out += "<h3>Which agent beats which</h3>\n" + as_html(pairs_table(s));
+    out += "<h3>The paper's claims, per transfer mode</h3>\n" + as_html(claims_table(s));
     out += "<details><summary>The rules behind the verdicts</summary><ul>\n";
     if (!s.claim_sets.empty()) {
       for (const ClaimResult& c : s.claim_sets[0].claims) out += "<li>(" + html_escape(c.id) + ") " + html_escape(c.rule) + "</li>\n";
