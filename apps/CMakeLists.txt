@@ -49,11 +49,14 @@ add_library(nasdqn_app_core STATIC
   src/report/run_parse_json.cpp
   src/report/run_reader.cpp
   src/report/stats.cpp
+  src/report/study.cpp
   src/report/study_contents.cpp
   src/report/study_report.cpp
+  src/report/summary_parse.cpp
   src/report/switch_cost.cpp
   src/report/text_fields.cpp
   src/report/transfer_table.cpp
+  src/report/yardstick.cpp
   # svg/: the drawing primitives and chart kinds of the report's figures
   src/svg/svg_axes.cpp
   src/svg/svg_canvas.cpp

@@ -27,7 +27,10 @@ namespace {
 // Private memory (MiB) after the early episode and at the end of the run.
 void check_flat(const std::string& args, const std::string& stem) {
   const std::string dir = scratch_dir("memory-" + stem);
-  const Outcome o = run_cli("train " + args + " --episodes 2000 --out m", dir);
+  // A progress line every second (not every 30 s): the run's other thread
+  // then prints while it runs, on a fast machine as on a slow one, and what
+  // it allocates must not show as growth either.
+  const Outcome o = run_cli("train " + args + " --episodes 2000 --out m", dir, "NASDQN_PROGRESS_SECONDS=1");
   REQUIRE(o.exit_code == 0);
   nasdqn_app::JsonValue run;
   std::string error;

@@ -106,3 +106,37 @@ TEST_CASE("label_hash is 64-bit FNV-1a") {
   CHECK(label_hash("a") == 0xaf63dc4c8601ec8cull);
   CHECK(label_hash("nas/final_mean") != label_hash("nas/final_std"));
 }
+
+TEST_CASE("bootstrap CI of P(A > B): degenerate cases, a hand-computed one, and determinism") {
+  BootstrapConfig config;
+  config.resamples = 4000;
+  // A beats B in every pair of every resample.
+  Interval all = bootstrap_probability_greater_ci({10, 20, 30}, {1, 2, 3}, config);
+  CHECK(all.lo == 1.0);
+  CHECK(all.hi == 1.0);
+  Interval ties = bootstrap_probability_greater_ci({1}, {1}, config);
+  CHECK(ties.lo == 0.5);
+  CHECK(ties.hi == 0.5);
+  // A = {1}, B = {0, 2}: a resample of B is {0,0} (P = 1), {2,2} (P = 0) or
+  // mixed (P = 1/2), with chances 1/4, 1/4, 1/2, so the central 95% spans
+  // 0 to 1 while the point estimate is 1/2.
+  CHECK(probability_greater({1}, {0, 2}) == 0.5);
+  Interval mixed = bootstrap_probability_greater_ci({1}, {0, 2}, config);
+  CHECK(mixed.lo == 0.0);
+  CHECK(mixed.hi == 1.0);
+  // Same seed, same interval; an interval around a clear but noisy win
+  // contains its point estimate and is narrower than [0, 1].
+  const std::vector<double> a = {5, 6, 7, 8, 9, 3}, b = {1, 2, 3, 4, 6, 7};
+  const Interval first = bootstrap_probability_greater_ci(a, b, config);
+  const Interval again = bootstrap_probability_greater_ci(a, b, config);
+  CHECK(first.lo == again.lo);
+  CHECK(first.hi == again.hi);
+  const double p = probability_greater(a, b);
+  CHECK(first.lo <= p);
+  CHECK(p <= first.hi);
+  CHECK(first.hi - first.lo < 1.0);
+  CHECK(first.lo > 0.0);
+  Interval none = bootstrap_probability_greater_ci({}, {1}, config);
+  CHECK(std::isnan(none.lo));
+  CHECK(std::isnan(none.hi));
+}

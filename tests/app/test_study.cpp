@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "crash_harness.h"
+#include "text_files.h"
 
 namespace fs = std::filesystem;
 using namespace nasdqn_app_test;
@@ -15,6 +16,15 @@ const char* const kTinyStudy =
     "--scenarios balance,recover --agents nas,small --seeds 2 --episodes 6 --interval 2 "
     "--set env.horizon=30 --set dqn.learning_starts=40 --set dqn.batch_size=8 --set dqn.replay_capacity=200 "
     "--checkpoint-every 2 --jobs 1";
+
+// The study's CSV quotes no field here (names and numbers only).
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1) out.push_back(line.substr(from, at - from));
+  out.push_back(line.substr(from));
+  return out;
+}
 
 std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
@@ -60,26 +70,74 @@ TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario
   std::istringstream rows(csv);
   std::string row;
   std::getline(rows, row);  // header
-  CHECK(row.rfind("scenario,agent,runs,optimal,final_mean,final_ci_lo,final_ci_hi,final_pct_optimal,", 0) == 0);
+  CHECK(row.rfind("scenario,agent,runs,optimal,threshold,reached,final_mean,final_ci_lo,final_ci_hi,final_iqm,", 0) ==
+        0);
+  const std::vector<std::string> header = split_csv_line(row);
+  const auto column = [&](const char* name) {
+    const std::size_t at = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    REQUIRE(at < header.size());
+    return at;
+  };
   while (std::getline(rows, row)) {
     CAPTURE(row);
-    std::vector<std::string> f;
-    std::istringstream cells(row);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) f.push_back(cell);
-    REQUIRE(f.size() >= 8);
-    const double optimal = std::stod(f[3]), final_mean = std::stod(f[4]), pct = std::stod(f[7]);
+    const std::vector<std::string> f = split_csv_line(row);
+    REQUIRE(f.size() == header.size());
+    const double optimal = std::stod(f[column("optimal")]), final_mean = std::stod(f[column("final_mean")]),
+                 pct = std::stod(f[column("final_pct_optimal")]);
     // Horizon 30: at most 30 reward per episode, and no agent beats the optimum.
     CHECK(optimal > 0.0);
     CHECK(optimal <= 30.0);
     CHECK(final_mean <= optimal * 1.005);
+    // Horizon 30 is not the paper's pendulum, so episodes to threshold is
+    // judged at 75% of the scenario's optimum, in the scenario's own report
+    // as in the study's (the paper's 150 is out of reach in 30 steps).
+    CHECK(std::stod(f[column("threshold")]) == doctest::Approx(0.75 * optimal).epsilon(1e-6));
     CHECK(pct == doctest::Approx(100.0 * final_mean / optimal).epsilon(1e-6));
+    const std::string threshold = "\"threshold\": ";
+    const std::string json = slurp(dir + "/s/" + f[column("scenario")] + "/summary.json");
+    const std::size_t at = json.find(threshold);
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(json.substr(at + threshold.size())) == doctest::Approx(0.75 * optimal).epsilon(1e-6));
+    CHECK(contains(slurp(dir + "/s/" + f[column("scenario")] + "/summary.md"),
+                   "is 75% of this pendulum's optimal mean return"));
   }
   CHECK(contains(slurp(dir + "/s/study.md"), "## Scenario `recover`"));
   CHECK(contains(slurp(dir + "/s/study.html"), "<h2>Scenario balance</h2>"));
   CHECK(contains(slurp(dir + "/s/study.html"), "preserve+distill") == false);  // no nas-fp agent here
   CHECK(fs::exists(dir + "/s/figures/performance_profile_balance.svg"));
   CHECK(fs::exists(dir + "/s/figures/performance_profile_recover.svg"));
+
+  // Without its runs, each scenario's config.json and summary.json rebuild
+  // the same study report, byte for byte (how the committed reference
+  // study is rebuilt).
+  for (const std::string scenario : {"balance", "recover"}) {
+    fs::create_directories(dir + "/s2/" + scenario);
+    for (const char* file : {"config.json", "summary.json"}) {
+      fs::copy_file(dir + "/s/" + scenario + "/" + file, dir + "/s2/" + scenario + "/" + file);
+    }
+  }
+  const Outcome rebuilt = run_cli("report --study s2", dir);
+  CAPTURE(rebuilt.err);
+  REQUIRE(rebuilt.exit_code == 0);
+  for (const char* file : {"study.md", "study.csv", "study.html", "figures/performance_profile_recover.svg"}) {
+    CAPTURE(file);
+    CHECK(slurp(dir + "/s2/" + file) == slurp(dir + "/s/" + file));
+  }
+  // A summary judged at another threshold than the rule gives is refused.
+  const std::string json = slurp(dir + "/s2/recover/summary.json");
+  const std::size_t at = json.find("\"threshold\": ");
+  REQUIRE(at != std::string::npos);
+  std::string other_threshold = json;
+  other_threshold.replace(at, json.find(',', at) - at, "\"threshold\": 150");
+  write_text(dir + "/s2/recover/summary.json", other_threshold);
+  const Outcome refused = run_cli("report --study s2", dir);
+  CHECK(refused.exit_code == 2);
+  CHECK(contains(refused.err, "judged episodes to threshold at 150"));
+  write_text(dir + "/s2/recover/summary.json", "{\"parameters\": {}, \"runs\": []}");
+  const Outcome broken = run_cli("report --study s2", dir);
+  CHECK(broken.exit_code == 2);
+  CHECK(contains(broken.err, "summary.json: parameters: \"final_window\" is missing"));
+  CHECK(run_cli("report --study nowhere", dir).exit_code == 2);
 
   // A finished study resumed changes nothing; other options are refused.
   const std::string before = slurp(dir + "/s/recover/runs/nas-seed2.csv");

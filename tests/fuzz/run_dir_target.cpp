@@ -14,6 +14,10 @@
 #include "report/report_json.h"
 #include "report/report_tables.h"
 #include "report/run_reader.h"
+#include "report/study_contents.h"
+#include "report/study_report.h"
+#include "report/summary_parse.h"
+#include "report/yardstick.h"
 #include "run/switch_summary.h"
 
 namespace nasdqn_fuzz {
@@ -91,6 +95,42 @@ nasdqn_app::ReportOptions fuzz_options() {
   return o;
 }
 
+// Equal doubles, bit for bit when finite; JSON has no NaN or infinity, so
+// the writer's null reads back as NaN for either.
+bool same(double written, double read) { return (!std::isfinite(written) && std::isnan(read)) || written == read; }
+
+bool same_metrics(const std::vector<nasdqn_app::RunMetrics>& a, const std::vector<nasdqn_app::RunMetrics>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const nasdqn_app::RunMetrics& x = a[k];
+    const nasdqn_app::RunMetrics& y = b[k];
+    if (x.agent != y.agent || x.seed != y.seed || x.episodes != y.episodes || x.final_count != y.final_count ||
+        !same(x.final_mean, y.final_mean) || !same(x.final_std, y.final_std) || !same(x.peak, y.peak) ||
+        x.episodes_to_threshold != y.episodes_to_threshold || !same(x.train_seconds, y.train_seconds) ||
+        !same(x.switch_seconds, y.switch_seconds) || x.updates != y.updates || x.switches != y.switches ||
+        !same(x.greedy_mean, y.greedy_mean) || !same(x.greedy_std, y.greedy_std) ||
+        x.has_switch_cost != y.has_switch_cost) {
+      return false;
+    }
+    const nasdqn_app::RunSwitchCost& c = x.switch_cost;
+    const nasdqn_app::RunSwitchCost& d = y.switch_cost;
+    if (c.switches.size() != d.switches.size() || c.excluded != d.excluded || !same(c.mean_dip, d.mean_dip) ||
+        !same(c.ratio, d.ratio) || !same(c.median_recovery, d.median_recovery) ||
+        c.never_recovered != d.never_recovered) {
+      return false;
+    }
+    for (std::size_t i = 0; i < c.switches.size(); ++i) {
+      const nasdqn_app::SwitchCost& s = c.switches[i];
+      const nasdqn_app::SwitchCost& t = d.switches[i];
+      if (s.episode != t.episode || !same(s.before, t.before) || !same(s.after, t.after) || !same(s.dip, t.dip) ||
+          !same(s.ratio, t.ratio) || s.recovery != t.recovery) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 std::string read_whole(const std::string& path, bool* ok) {
   std::ifstream in(path, std::ios::binary);
   *ok = *ok && static_cast<bool>(in);
@@ -127,9 +167,31 @@ void run_dir_one(const std::uint8_t* data, std::size_t size) {
   // summary.json is valid JSON always (report_json.h): whatever the runs hold.
   nasdqn_app::JsonValue v;
   std::string error;
-  if (!nasdqn_app::parse_json(nasdqn_app::summary_json(report), &v, &error)) std::abort();
+  const std::string json = nasdqn_app::summary_json(report);
+  if (!nasdqn_app::parse_json(json, &v, &error)) std::abort();
+  // ... and reads back as the very metrics it was written from.
+  nasdqn_app::SummaryRuns back;
+  if (!nasdqn_app::parse_summary_runs(json, &back, &error)) std::abort();
+  if (!same_metrics(back.runs, report.run_metrics)) std::abort();
   const std::vector<nasdqn_app::Figure> figures = nasdqn_app::build_figures(report);
   (void)nasdqn_app::report_html(report, figures);
+
+  // The study's writers over the same runs, with the balance yardstick
+  // given rather than solved (a DP solve per input would take seconds).
+  (void)nasdqn_app::is_paper_pendulum(report.params);
+  nasdqn_app::Yardstick yardstick;
+  yardstick.optimal = 199.93;
+  yardstick.zero_torque = 133.92;
+  yardstick.random_action = 87.87;
+  yardstick.known = true;
+  nasdqn_app::StudyContents study;
+  study.scenarios.push_back(nasdqn_app::scenario_result_of("fuzz", report, yardstick));
+  study.scenarios.push_back(nasdqn_app::scenario_result_of(
+      "from-summary", nasdqn_app::report_from_metrics(back.runs, report.params, report.options), yardstick));
+  const std::vector<std::string> profiles = {nasdqn_app::performance_profile_svg(study.scenarios[0])};
+  (void)nasdqn_app::study_markdown(study);
+  (void)nasdqn_app::study_csv(study);
+  (void)nasdqn_app::study_html(study, profiles);
 }
 
 bool write_run_dir_seeds(const std::string& out_dir, const std::string& fixture_dir, int* count) {

@@ -12,7 +12,7 @@
 #include "cli/text_parse.h"
 #include "host/host.h"
 #include "report/report.h"
-#include "report/study_report.h"
+#include "report/study.h"
 #include "run/run_files.h"
 #include "run/scenarios.h"
 
@@ -204,7 +204,7 @@ int cmd_study(int argc, char** argv, int first) {
   // a study may be run a scenario (or an agent set) at a time.
   std::vector<std::string> present;
   for (const Scenario& scenario : scenarios()) {
-    if (nasdqn_host::path_exists(s.base.out_dir + "/" + scenario.name + "/runs")) present.push_back(scenario.name);
+    if (study_scenario_present(s.base.out_dir, scenario.name)) present.push_back(scenario.name);
   }
   std::string error;
   if (!build_study_report(s.base.out_dir, present, &error)) {

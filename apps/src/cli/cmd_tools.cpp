@@ -12,6 +12,8 @@
 #include "run/owned_trainer.h"
 #include "cli/param_table.h"
 #include "report/report.h"
+#include "report/study.h"
+#include "run/scenarios.h"
 #include "cli/text_parse.h"
 
 namespace nasdqn_app {
@@ -173,15 +175,34 @@ int cmd_report(int argc, char** argv, int first) {
   if (wants_help(args)) {
     std::fputs(
         "usage: nasdqn report DIR\n"
+        "       nasdqn report --study DIR\n"
         "\n(Re)builds DIR/summary.{csv,md,json}, DIR/figures/*.svg and DIR/report.html from\n"
-        "whatever run files are in DIR/runs.\n",
+        "whatever run files are in DIR/runs.\n"
+        "\nWith --study, DIR is a `nasdqn study` directory: (re)builds DIR/study.{md,csv,html}\n"
+        "and DIR/figures/performance_profile_*.svg from every scenario directory in it\n"
+        "(balance, recover, swingup), each from its runs/ or, where those are gone, its\n"
+        "summary.json (scenarios run elsewhere can be copied in as config.json + summary.json).\n",
         stdout);
     return kExitOk;
   }
+  const bool study = !args.done() && args.peek() == std::string("--study");
+  if (study) args.take();
   if (args.done()) return usage_error("report", "DIR is required");
   const std::string dir = args.take();
   if (!args.done()) return usage_error("report", "takes exactly one DIR");
   std::string error;
+  if (study) {
+    std::vector<std::string> present;
+    for (const Scenario& scenario : scenarios()) {
+      if (study_scenario_present(dir, scenario.name)) present.push_back(scenario.name);
+    }
+    if (present.empty()) {
+      return usage_error("report", dir + " holds no scenario directory with runs/ or summary.json");
+    }
+    if (!build_study_report(dir, present, &error)) return usage_error("report", error);
+    std::fprintf(stderr, "nasdqn report: wrote %s/study.html\n", dir.c_str());
+    return kExitOk;
+  }
   if (!build_report(dir, &error)) return usage_error("report", error);
   std::fprintf(stderr, "nasdqn report: wrote %s/report.html\n", dir.c_str());
   return kExitOk;

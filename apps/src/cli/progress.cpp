@@ -45,6 +45,11 @@ void ProgressBoard::stop() {
 }
 
 void ProgressBoard::loop() {
+  // Format one line at once, unprinted: the thread's first allocation
+  // creates its malloc arena and its first formatting touches its stack, and
+  // both should happen before a run's early memory sample (episode 200),
+  // not at the first line 30 s in, where they would read as growth.
+  (void)overall(nasdqn_host::monotonic_seconds());
   unsigned slept_ms = 0;
   while (!stop_.load()) {
     if (terminal_) {

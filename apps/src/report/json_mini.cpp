@@ -347,4 +347,11 @@ std::string json_number_literal(double value) {
   return buf;
 }
 
+std::string json_exact_number_literal(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  return buf;
+}
+
 }  // namespace nasdqn_app

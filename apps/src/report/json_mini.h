@@ -48,4 +48,8 @@ std::string json_string_literal(const std::string& text);
 // %.9g for finite values; null for NaN and infinities (JSON has neither).
 std::string json_number_literal(double value);
 
+// %.17g, which reads back as the same double: for numbers that are read
+// back and computed on (summary.json's per-run metrics, summary_parse.h).
+std::string json_exact_number_literal(double value);
+
 }  // namespace nasdqn_app

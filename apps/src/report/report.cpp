@@ -6,6 +6,7 @@
 #include "report/report_json.h"
 #include "report/report_tables.h"
 #include "report/run_reader.h"
+#include "report/yardstick.h"
 
 namespace nasdqn_app {
 namespace {
@@ -37,7 +38,11 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   std::vector<std::string> config_warnings;
   const bool config_ok = read_config_params(dir, &params, &config_error, &config_warnings);
 
-  ReportContents report = assemble_report(std::move(runs), std::move(params), options);
+  // A DP solve only for a pendulum that is not the paper's: its threshold
+  // follows from its optimal return (yardstick.h).
+  ReportOptions adapted = options;
+  if (config_ok && !is_paper_pendulum(params)) adapt_threshold(params, yardstick_of(params), &adapted);
+  ReportContents report = assemble_report(std::move(runs), std::move(params), adapted);
   // config.json's warnings first: they concern every run.
   if (!config_ok) config_warnings.insert(config_warnings.begin(), config_error + "; parameters not shown");
   report.warnings.insert(report.warnings.begin(), config_warnings.begin(), config_warnings.end());

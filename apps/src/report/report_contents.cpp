@@ -55,6 +55,18 @@ ReportContents assemble_report(std::vector<RunData> runs,
   return r;
 }
 
+ReportContents report_from_metrics(std::vector<RunMetrics> metrics,
+                                   std::vector<std::pair<std::string, std::string>> params,
+                                   const ReportOptions& options) {
+  ReportContents r;
+  r.options = options;
+  r.params = std::move(params);
+  r.run_metrics = std::move(metrics);
+  r.agents = summarise_agents(r.run_metrics, options.bootstrap);
+  r.claims = judge_claims(r.agents, options.claims);
+  return r;
+}
+
 std::vector<MetricColumn> summary_metrics(const ReportOptions& o) {
   const std::string w = std::to_string(o.metrics.final_window);
   const std::string rw = std::to_string(o.metrics.rolling_window);
@@ -99,7 +111,7 @@ std::vector<std::string> method_notes(const ReportOptions& o) {
       std::to_string(o.metrics.rolling_window - 1) + "..e exceeds " + fmt_num(o.metrics.threshold) +
       " (strictly); it is empty for a run that never got there or has fewer than " + rw + " episodes. Each agent "
       "shows how many runs reached it, and its statistics are over those runs only; claim (b) explains how runs "
-      "that never reached it enter the speed-up.",
+      "that never reached it enter the speed-up." + (o.threshold_note.empty() ? "" : " " + o.threshold_note),
       "P(NAS-DQN beats X) is the fraction of (NAS-DQN run, X run) pairs in which the NAS-DQN run has the higher "
       "final_mean; ties count 1/2.",
       "train_seconds and switch_seconds come from each run's run.json and are empty when that file is missing. Wall "

@@ -18,6 +18,9 @@ struct ReportOptions {
   MetricsConfig metrics;
   BootstrapConfig bootstrap;
   ClaimRules claims;
+  // Why metrics.threshold is not the paper's 150 (yardstick.h), shown with
+  // the method notes; empty when it is.
+  std::string threshold_note;
 };
 
 struct ReportContents {
@@ -33,6 +36,14 @@ struct ReportContents {
 ReportContents assemble_report(std::vector<RunData> runs,
                                std::vector<std::pair<std::string, std::string>> params,
                                const ReportOptions& options);
+
+// The same from runs known only by their metrics (a summary.json read back,
+// summary_parse.h): `runs` stays empty, so there are no learning curves and
+// no run-file warnings; the per-agent summaries and the claims are
+// computed as assemble_report computes them.
+ReportContents report_from_metrics(std::vector<RunMetrics> metrics,
+                                   std::vector<std::pair<std::string, std::string>> params,
+                                   const ReportOptions& options);
 
 // The per-agent metrics in table order, with what each one means.
 struct MetricColumn {

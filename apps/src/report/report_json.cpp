@@ -7,6 +7,8 @@ namespace {
 
 std::string q(const std::string& s) { return json_string_literal(s); }
 std::string num(double v) { return json_number_literal(v); }
+// Per-run metrics are read back by summary_parse.h and computed on again.
+std::string exact(double v) { return json_exact_number_literal(v); }
 
 std::string number_array(const std::vector<double>& values) {
   std::string out = "[";
@@ -35,14 +37,14 @@ std::string run_switch_cost_json(const RunMetrics& m) {
   if (!m.has_switch_cost) return "null";
   const RunSwitchCost& c = m.switch_cost;
   std::string out = "{\"counted\": " + std::to_string(c.switches.size()) + ", \"excluded\": " +
-                    std::to_string(c.excluded) + ", \"mean_dip\": " + num(c.mean_dip) + ", \"ratio\": " +
-                    num(c.ratio) + ", \"median_recovery\": " + num(c.median_recovery) + ", \"never_recovered\": " +
+                    std::to_string(c.excluded) + ", \"mean_dip\": " + exact(c.mean_dip) + ", \"ratio\": " +
+                    exact(c.ratio) + ", \"median_recovery\": " + exact(c.median_recovery) + ", \"never_recovered\": " +
                     std::to_string(c.never_recovered) + ",\n      \"switches\": [";
   for (std::size_t i = 0; i < c.switches.size(); ++i) {
     const SwitchCost& s = c.switches[i];
     out += std::string(i > 0 ? ", " : "") + "{\"episode\": " + std::to_string(s.episode) + ", \"before\": " +
-           num(s.before) + ", \"after\": " + num(s.after) + ", \"dip\": " + num(s.dip) + ", \"ratio\": " +
-           num(s.ratio) + ", \"recovery\": " + (s.recovery ? std::to_string(*s.recovery) : std::string("null")) + "}";
+           exact(s.before) + ", \"after\": " + exact(s.after) + ", \"dip\": " + exact(s.dip) + ", \"ratio\": " +
+           exact(s.ratio) + ", \"recovery\": " + (s.recovery ? std::to_string(*s.recovery) : std::string("null")) + "}";
   }
   return out + "]}";
 }
@@ -54,7 +56,7 @@ std::string summary_json(const ReportContents& r) {
   std::string out = "{\n";
   out += "  \"parameters\": {\"final_window\": " + std::to_string(o.metrics.final_window) +
          ", \"rolling_window\": " + std::to_string(o.metrics.rolling_window) + ", \"threshold\": " +
-         num(o.metrics.threshold) + ", \"switch_window\": " + std::to_string(o.metrics.switch_cost.window) +
+         exact(o.metrics.threshold) + ", \"switch_window\": " + std::to_string(o.metrics.switch_cost.window) +
          ", \"switch_tolerance\": " + num(o.metrics.switch_cost.tolerance) + ", \"bootstrap_resamples\": " + std::to_string(o.bootstrap.resamples) +
          ", \"confidence\": " + num(o.bootstrap.confidence) + "},\n";
   out += "  \"conventions\": {\n";
@@ -112,13 +114,13 @@ std::string summary_json(const ReportContents& r) {
     const RunData& run = r.runs[i];
     out += std::string(i > 0 ? "," : "") + "\n    {\"agent\": " + q(m.agent) + ", \"seed\": " +
            std::to_string(m.seed) + ", \"episodes\": " + std::to_string(m.episodes) + ", \"final_mean\": " +
-           num(m.final_mean) + ", \"final_std\": " + num(m.final_std) + ", \"peak\": " + num(m.peak) +
+           exact(m.final_mean) + ", \"final_std\": " + exact(m.final_std) + ", \"peak\": " + exact(m.peak) +
            ", \"episodes_to_threshold\": " +
            (m.episodes_to_threshold ? std::to_string(*m.episodes_to_threshold) : std::string("null")) +
-           ", \"train_seconds\": " + num(m.train_seconds) + ", \"switch_seconds\": " + num(m.switch_seconds) +
+           ", \"train_seconds\": " + exact(m.train_seconds) + ", \"switch_seconds\": " + exact(m.switch_seconds) +
            ", \"updates\": " + (run.has_decisions ? std::to_string(m.updates) : std::string("null")) +
            ", \"switches\": " + (run.has_decisions ? std::to_string(m.switches) : std::string("null")) +
-           ", \"greedy_mean\": " + num(m.greedy_mean) + ", \"greedy_std\": " + num(m.greedy_std) +
+           ", \"greedy_mean\": " + exact(m.greedy_mean) + ", \"greedy_std\": " + exact(m.greedy_std) +
            ", \"files\": {\"episodes\": " + (run.has_episodes ? "true" : "false") + ", \"decisions\": " +
            (run.has_decisions ? "true" : "false") + ", \"run_json\": " + (run.has_run_json ? "true" : "false") +
            "},\n     \"switch_cost\": " + run_switch_cost_json(m) + "}";

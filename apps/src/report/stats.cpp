@@ -104,6 +104,26 @@ Interval bootstrap_mean_ci(const std::vector<double>& values, const BootstrapCon
   return out;
 }
 
+Interval bootstrap_probability_greater_ci(const std::vector<double>& a, const std::vector<double>& b,
+                                          const BootstrapConfig& config) {
+  Interval out{kNaN, kNaN};
+  if (a.empty() || b.empty() || config.resamples == 0) return out;
+  nasdqn::Rng rng = nasdqn::rng_from_seed(config.seed);
+  const auto na = static_cast<std::uint32_t>(a.size());
+  const auto nb = static_cast<std::uint32_t>(b.size());
+  std::vector<double> ra(na), rb(nb), probabilities(config.resamples);
+  for (double& p : probabilities) {
+    for (double& x : ra) x = a[nasdqn::rng_below(rng, na)];
+    for (double& y : rb) y = b[nasdqn::rng_below(rng, nb)];
+    p = probability_greater(ra, rb);
+  }
+  std::sort(probabilities.begin(), probabilities.end());
+  const double tail = (1.0 - config.confidence) / 2.0;
+  out.lo = sorted_quantile(probabilities, tail);
+  out.hi = sorted_quantile(probabilities, 1.0 - tail);
+  return out;
+}
+
 BoxStats box_stats(const std::vector<double>& values) {
   BoxStats b{kNaN, kNaN, kNaN, kNaN, kNaN};
   if (values.empty()) return b;

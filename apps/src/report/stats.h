@@ -58,6 +58,14 @@ struct Interval {
 // when empty; a single value gives the zero-width interval at that value.
 Interval bootstrap_mean_ci(const std::vector<double>& values, const BootstrapConfig& config);
 
+// Percentile bootstrap CI of probability_greater(a, b), stratified: each
+// resample draws a.size() runs of A and b.size() runs of B with
+// replacement, independently (A's draws first, then B's, from one stream
+// of nasdqn::rng_below), as rliable does for its probability of
+// improvement. NaN bounds when either side is empty.
+Interval bootstrap_probability_greater_ci(const std::vector<double>& a, const std::vector<double>& b,
+                                          const BootstrapConfig& config);
+
 struct BoxStats {
   double min = 0.0, q1 = 0.0, median = 0.0, q3 = 0.0, max = 0.0;  // quartiles: type 7
 };

@@ -1,38 +1,14 @@
 #include "report/study_contents.h"
 
-#include <cmath>
-#include <limits>
+#include <utility>
 
-#include "cli/param_table.h"
-#include "optimal/optimal_return.h"
 #include "report/report_claims.h"
-#include "report/run_reader.h"
 #include "report/stats.h"
 
 namespace nasdqn_app {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The scenario's pendulum from its config.json; the DP's three means.
-Yardstick yardstick_of(const std::vector<std::pair<std::string, std::string>>& params) {
-  nasdqn::TrainerConfig config;
-  std::string ignored;
-  for (const auto& kv : params) {
-    if (kv.first.compare(0, 4, "env.") == 0) set_param(config, kv.first, kv.second, &ignored);
-  }
-  Yardstick y;
-  const DpGrid grid;
-  if (!dp_validate(config.env, grid, &ignored)) return y;
-  const DpSolution solution = dp_solve(config.env, grid);
-  y.optimal = dp_mean_return(solution, DpPolicy::kOptimal);
-  y.zero_torque = dp_mean_return(solution, DpPolicy::kZeroTorque);
-  y.random_action = dp_mean_return(solution, DpPolicy::kRandom);
-  y.known = true;
-  return y;
-}
-
-std::vector<PairComparison> pairs_of(const std::vector<AgentSummary>& agents) {
+std::vector<PairComparison> pairs_of(const std::vector<AgentSummary>& agents, const BootstrapConfig& bootstrap) {
   // The pairs issue #13 names: the search against its control, the
   // transfer against the paper's switch, the transfer against each fixed
   // network.
@@ -50,6 +26,13 @@ std::vector<PairComparison> pairs_of(const std::vector<AgentSummary>& agents) {
     c.runs_a = a->final_mean.values.size();
     c.runs_b = b->final_mean.values.size();
     c.p = probability_greater(a->final_mean.values, b->final_mean.values);
+    // One bootstrap seed per pair, so a pair's interval does not depend on
+    // which other agents were run.
+    BootstrapConfig config = bootstrap;
+    config.seed = bootstrap.seed ^ label_hash(std::string("P(") + pair[0] + ">" + pair[1] + ")");
+    const Interval ci = bootstrap_probability_greater_ci(a->final_mean.values, b->final_mean.values, config);
+    c.ci_lo = ci.lo;
+    c.ci_hi = ci.hi;
     out.push_back(c);
   }
   return out;
@@ -86,37 +69,14 @@ std::vector<ClaimSet> claim_sets_of(const ReportContents& report) {
 
 }  // namespace
 
-double percent_of_optimal(const Yardstick& y, double value) {
-  if (!y.known || !std::isfinite(value) || !(y.optimal > 0.0)) return kNaN;
-  return 100.0 * value / y.optimal;
-}
-
-bool assemble_study(const std::string& dir, const std::vector<std::string>& scenarios, const ReportOptions& options,
-                    StudyContents* out, std::string* error) {
-  out->scenarios.clear();
-  for (const std::string& name : scenarios) {
-    const std::string scenario_dir = dir + "/" + name;
-    std::vector<RunData> runs;
-    if (!read_runs(scenario_dir, &runs, error)) return false;
-    if (runs.empty()) {
-      *error = "no runs in " + scenario_dir + "/runs/";
-      return false;
-    }
-    std::vector<std::pair<std::string, std::string>> params;
-    std::string config_error;
-    if (!read_config_params(scenario_dir, &params, &config_error)) {
-      *error = scenario_dir + "/" + config_error;
-      return false;
-    }
-    ScenarioResult s;
-    s.name = name;
-    s.yardstick = yardstick_of(params);
-    s.report = assemble_report(std::move(runs), std::move(params), options);
-    s.pairs = pairs_of(s.report.agents);
-    s.claim_sets = claim_sets_of(s.report);
-    out->scenarios.push_back(std::move(s));
-  }
-  return true;
+ScenarioResult scenario_result_of(const std::string& name, ReportContents report, const Yardstick& yardstick) {
+  ScenarioResult s;
+  s.name = name;
+  s.yardstick = yardstick;
+  s.report = std::move(report);
+  s.pairs = pairs_of(s.report.agents, s.report.options.bootstrap);
+  s.claim_sets = claim_sets_of(s.report);
+  return s;
 }
 
 }  // namespace nasdqn_app

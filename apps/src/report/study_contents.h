@@ -9,22 +9,15 @@
 #include <vector>
 
 #include "report/report_contents.h"
+#include "report/yardstick.h"
 
 namespace nasdqn_app {
-
-// nasdqn optimal's three numbers for a scenario's pendulum (config.json's
-// env.* values), on the default DP grid.
-struct Yardstick {
-  double optimal = 0.0;
-  double zero_torque = 0.0;
-  double random_action = 0.0;
-  bool known = false;  // false when config.json lacks a valid pendulum
-};
 
 // P(A's final mean > B's) over all (run of A, run of B) pairs.
 struct PairComparison {
   std::string a, b;
   double p = 0.0;  // NaN when either has no run
+  double ci_lo = 0.0, ci_hi = 0.0;  // stratified bootstrap (stats.h); NaN when either has no run
   std::size_t runs_a = 0, runs_b = 0;
 };
 
@@ -49,13 +42,9 @@ struct StudyContents {
   std::vector<ScenarioResult> scenarios;
 };
 
-// Reads DIR/<scenario>/ for each name. false with *error when a scenario's
-// runs cannot be read or it has none.
-bool assemble_study(const std::string& dir, const std::vector<std::string>& scenarios, const ReportOptions& options,
-                    StudyContents* out, std::string* error);
-
-// A return as a percentage of the scenario's optimal return (NaN when the
-// yardstick is unknown or the value is NaN).
-double percent_of_optimal(const Yardstick& y, double value);
+// One scenario's part of the study from its report contents (from its runs
+// or its summary.json; study.h reads them) and its yardstick; pure, so the
+// fuzz target and the tests can call it without a disk or a DP solve.
+ScenarioResult scenario_result_of(const std::string& name, ReportContents report, const Yardstick& yardstick);
 
 }  // namespace nasdqn_app

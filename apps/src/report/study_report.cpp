@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "host/host.h"
 #include "report/report_claims.h"
 #include "report/report_format.h"
 #include "report/report_html.h"
@@ -23,26 +22,50 @@ std::string percent_ci(const Yardstick& y, const MetricSummary& m) {
          fmt_interval(percent_of_optimal(y, m.ci_lo), percent_of_optimal(y, m.ci_hi));
 }
 
-// The headline: one row per agent.
+// The headline: one row per agent, each metric's mean over the seeds with
+// its 95% bootstrap CI.
 Table headline(const ScenarioResult& s) {
   Table t;
-  t.header = {"agent", "runs", "final mean [95% CI]", "% of optimal", "IQM", "greedy mean [95% CI]",
-              "greedy % of optimal", "episodes to threshold [95% CI]", "reached", "post-switch dip [95% CI]",
-              "train s"};
+  t.header = {"agent", "runs", "final mean [95% CI]", "% of optimal", "greedy mean [95% CI]", "greedy % of optimal",
+              "episodes to threshold [95% CI]", "reached", "post-switch dip [95% CI]", "train s [95% CI]"};
   for (const AgentSummary& a : s.report.agents) {
-    t.rows.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci_text(a.final_mean), percent_ci(s.yardstick, a.final_mean),
-                 fmt_num(a.final_mean.iqm), mean_ci_text(a.greedy_mean), percent_ci(s.yardstick, a.greedy_mean),
-                 mean_ci_text(a.episodes_to_threshold), std::to_string(a.reached) + "/" + std::to_string(a.runs_with_episodes),
-                 mean_ci_text(a.switch_dip), fmt_num(a.train_seconds.mean)});
+    t.rows.push_back({a.label, std::to_string(a.runs_with_episodes), mean_ci_text(a.final_mean),
+                      percent_ci(s.yardstick, a.final_mean), mean_ci_text(a.greedy_mean),
+                      percent_ci(s.yardstick, a.greedy_mean), mean_ci_text(a.episodes_to_threshold),
+                      std::to_string(a.reached) + "/" + std::to_string(a.runs_with_episodes),
+                      mean_ci_text(a.switch_dip), mean_ci_text(a.train_seconds)});
   }
   return t;
 }
 
+std::string iqm_text(const MetricSummary& m) { return m.n == 0 ? std::string("n/a") : fmt_num(m.iqm); }
+
+// The same metrics as interquartile means over the seeds: robust to the
+// one run in ten that collapses or shines (Agarwal et al. 2021).
+Table iqm_table(const ScenarioResult& s) {
+  Table t;
+  t.header = {"agent", "final mean", "% of optimal", "greedy mean", "episodes to threshold", "post-switch dip",
+              "train s"};
+  for (const AgentSummary& a : s.report.agents) {
+    const std::string pct = a.final_mean.n == 0 || !s.yardstick.known
+                                ? std::string("n/a")
+                                : fmt_num(percent_of_optimal(s.yardstick, a.final_mean.iqm)) + "%";
+    t.rows.push_back({a.label, iqm_text(a.final_mean), pct, iqm_text(a.greedy_mean),
+                      iqm_text(a.episodes_to_threshold), iqm_text(a.switch_dip), iqm_text(a.train_seconds)});
+  }
+  return t;
+}
+
+std::string prob_interval(double lo, double hi) {
+  return std::isfinite(lo) && std::isfinite(hi) ? "[" + fmt_prob(lo) + ", " + fmt_prob(hi) + "]" : "n/a";
+}
+
 Table pairs_table(const ScenarioResult& s) {
   Table t;
-  t.header = {"A", "B", "P(A's final mean > B's)", "runs"};
+  t.header = {"A", "B", "P(A's final mean > B's) [95% CI]", "runs"};
   for (const PairComparison& p : s.pairs) {
-    t.rows.push_back({p.a, p.b, fmt_prob(p.p), std::to_string(p.runs_a) + " x " + std::to_string(p.runs_b)});
+    t.rows.push_back({p.a, p.b, fmt_prob(p.p) + " " + prob_interval(p.ci_lo, p.ci_hi),
+                      std::to_string(p.runs_a) + " x " + std::to_string(p.runs_b)});
   }
   return t;
 }
@@ -60,14 +83,22 @@ Table claims_table(const ScenarioResult& s) {
 }
 
 std::string yardstick_line(const ScenarioResult& s) {
-  if (!s.yardstick.known) return "optimal return unknown (no valid pendulum in config.json)";
+  const std::string threshold = "; episodes to threshold: the first episode whose " +
+                                std::to_string(s.report.options.metrics.rolling_window) + "-episode mean exceeds " +
+                                fmt_num(s.report.options.metrics.threshold) +
+                                (s.report.options.threshold_note.empty() ? " (the paper's)" : " (75% of optimal)");
+  if (!s.yardstick.known) return "optimal return unknown (no valid pendulum in config.json)" + threshold;
   return "optimal mean return " + fmt_num(s.yardstick.optimal) + ", zero torque " + fmt_num(s.yardstick.zero_torque) +
          ", uniformly random actions " + fmt_num(s.yardstick.random_action) +
-         " (dynamic programming on the scenario's pendulum, as `nasdqn optimal`)";
+         " (dynamic programming on the scenario's pendulum, as `nasdqn optimal`)" + threshold;
 }
 
 std::string as_markdown(const Table& t) { return md_table(t.header, t.rows); }
 std::string as_html(const Table& t) { return html_table(t.header, t.rows); }
+
+const char* const kPairsNote =
+    "P(A beats B): the fraction of (run of A, run of B) pairs in which A's final mean is higher (ties count half); "
+    "its 95% CI is a bootstrap that resamples the runs of A and of B independently.";
 
 const char* const kProfileNote =
     "A performance profile: for each x, the fraction of the agent's runs whose final mean (last 100 "
@@ -79,8 +110,8 @@ std::string study_markdown(const StudyContents& study) {
   std::string out = "# Study report\n\n";
   for (const ScenarioResult& s : study.scenarios) {
     out += "## Scenario `" + s.name + "`\n\n" + yardstick_line(s) + ".\n\n" + as_markdown(headline(s)) + "\n";
-    out += "P(A beats B): the fraction of (run of A, run of B) pairs in which A's final mean is higher (ties "
-           "count half).\n\n" + as_markdown(pairs_table(s)) + "\n";
+    out += "The same, as interquartile means (IQM) over the seeds:\n\n" + as_markdown(iqm_table(s)) + "\n";
+    out += std::string(kPairsNote) + "\n\n" + as_markdown(pairs_table(s)) + "\n";
     out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
     out += "Figure: `figures/performance_profile_" + s.name + ".svg`. The scenario's full report: `" + s.name +
            "/report.html`.\n\n";
@@ -88,24 +119,29 @@ std::string study_markdown(const StudyContents& study) {
   return out;
 }
 
+// Per metric: mean, CI bounds and IQM, so a reader can redo any table.
 std::string study_csv(const StudyContents& study) {
-  std::string out =
-      "scenario,agent,runs,optimal,final_mean,final_ci_lo,final_ci_hi,final_pct_optimal,final_iqm,greedy_mean,"
-      "greedy_ci_lo,greedy_ci_hi,greedy_pct_optimal,ett_mean,ett_ci_lo,ett_ci_hi,reached,dip_mean,dip_ci_lo,"
-      "dip_ci_hi,train_seconds_mean\n";
+  const char* const kMetrics[] = {"final", "greedy", "ett", "dip", "train_seconds"};
+  std::string out = "scenario,agent,runs,optimal,threshold,reached";
+  for (const char* m : kMetrics) {
+    const std::string p = m;
+    out += "," + p + "_mean," + p + "_ci_lo," + p + "_ci_hi," + p + "_iqm";
+  }
+  out += ",final_pct_optimal,greedy_pct_optimal\n";
   for (const ScenarioResult& s : study.scenarios) {
     for (const AgentSummary& a : s.report.agents) {
       const double opt = s.yardstick.known ? s.yardstick.optimal : std::nan("");
       out += csv_field(s.name) + "," + csv_field(a.agent) + "," + std::to_string(a.runs_with_episodes) + "," +
-             csv_number(opt) + "," + csv_number(a.final_mean.mean) + "," + csv_number(a.final_mean.ci_lo) + "," +
-             csv_number(a.final_mean.ci_hi) + "," + csv_number(percent_of_optimal(s.yardstick, a.final_mean.mean)) +
-             "," + csv_number(a.final_mean.iqm) + "," + csv_number(a.greedy_mean.mean) + "," +
-             csv_number(a.greedy_mean.ci_lo) + "," + csv_number(a.greedy_mean.ci_hi) + "," +
-             csv_number(percent_of_optimal(s.yardstick, a.greedy_mean.mean)) + "," +
-             csv_number(a.episodes_to_threshold.mean) + "," + csv_number(a.episodes_to_threshold.ci_lo) + "," +
-             csv_number(a.episodes_to_threshold.ci_hi) + "," + std::to_string(a.reached) + "," +
-             csv_number(a.switch_dip.mean) + "," + csv_number(a.switch_dip.ci_lo) + "," +
-             csv_number(a.switch_dip.ci_hi) + "," + csv_number(a.train_seconds.mean) + "\n";
+             csv_number(opt) + "," + csv_number(s.report.options.metrics.threshold) + "," + std::to_string(a.reached);
+      for (const MetricSummary* m :
+           {&a.final_mean, &a.greedy_mean, &a.episodes_to_threshold, &a.switch_dip, &a.train_seconds}) {
+        const double none = std::nan("");  // an agent without a value leaves all four empty
+        const bool have = m->n > 0;
+        out += "," + csv_number(have ? m->mean : none) + "," + csv_number(have ? m->ci_lo : none) + "," +
+               csv_number(have ? m->ci_hi : none) + "," + csv_number(have ? m->iqm : none);
+      }
+      out += "," + csv_number(percent_of_optimal(s.yardstick, a.final_mean.mean)) + "," +
+             csv_number(percent_of_optimal(s.yardstick, a.greedy_mean.mean)) + "\n";
     }
   }
   return out;
@@ -156,8 +192,9 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
     const ScenarioResult& s = study.scenarios[k];
     out += "<h2>Scenario " + html_escape(s.name) + "</h2>\n<p>" + html_escape(yardstick_line(s)) + ".</p>\n";
     out += as_html(headline(s));
+    out += "<p>The same, as interquartile means (IQM) over the seeds:</p>\n" + as_html(iqm_table(s));
     if (k < profile_svgs.size()) out += "<figure>" + profile_svgs[k] + "<figcaption>" + html_escape(kProfileNote) + "</figcaption></figure>\n";
-    out += "<h3>Which agent beats which</h3>\n" + as_html(pairs_table(s));
+    out += "<h3>Which agent beats which</h3>\n<p>" + html_escape(kPairsNote) + "</p>\n" + as_html(pairs_table(s));
     out += "<h3>The paper's claims, per transfer mode</h3>\n" + as_html(claims_table(s));
     out += "<details><summary>The rules behind the verdicts</summary><ul>\n";
     if (!s.claim_sets.empty()) {
@@ -167,23 +204,6 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
            html_escape(s.name) + "/report.html</a>.</p>\n";
   }
   return out + "</body></html>\n";
-}
-
-bool build_study_report(const std::string& dir, const std::vector<std::string>& scenarios, std::string* error) {
-  StudyContents study;
-  if (!assemble_study(dir, scenarios, ReportOptions{}, &study, error)) return false;
-  if (!nasdqn_host::make_dirs(dir + "/figures", error)) return false;
-  std::vector<std::string> profiles;
-  for (const ScenarioResult& s : study.scenarios) {
-    profiles.push_back(performance_profile_svg(s));
-    if (!nasdqn_host::write_file_atomic(dir + "/figures/performance_profile_" + s.name + ".svg", profiles.back(),
-                                        error)) {
-      return false;
-    }
-  }
-  return nasdqn_host::write_file_atomic(dir + "/study.md", study_markdown(study), error) &&
-         nasdqn_host::write_file_atomic(dir + "/study.csv", study_csv(study), error) &&
-         nasdqn_host::write_file_atomic(dir + "/study.html", study_html(study, profiles), error);
 }
 
 }  // namespace nasdqn_app

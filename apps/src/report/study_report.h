@@ -1,12 +1,11 @@
-// The report of a study (issue #13): DIR/study.md, DIR/study.csv,
-// DIR/study.html and DIR/figures/performance_profile_<scenario>.svg, from
-// the scenario directories `nasdqn study` wrote (each keeps its own full
-// report). Per scenario: the yardstick (optimal, zero-torque and
-// random-action returns), a headline table per agent (final and greedy
-// means with 95% bootstrap CIs, as % of optimal too, IQM, episodes to
-// threshold, the post-switch dip, train seconds), P(A beats B) for the
-// pairs that matter, a performance profile, and the paper's claims per
-// transfer mode.
+// The text of a study's report (issue #13), from its assembled contents
+// only: study.md, study.csv, study.html and the performance profiles
+// (study.h reads the scenarios and writes the files). Per scenario: the
+// yardstick (optimal, zero-torque and random-action returns), a headline
+// table per agent (final and greedy means with 95% bootstrap CIs, as % of
+// optimal too, IQM, episodes to threshold, the post-switch dip, train
+// seconds), P(A beats B) for the pairs that matter, a performance profile,
+// and the paper's claims per transfer mode.
 #pragma once
 
 #include <string>
@@ -15,8 +14,6 @@
 #include "report/study_contents.h"
 
 namespace nasdqn_app {
-
-bool build_study_report(const std::string& dir, const std::vector<std::string>& scenarios, std::string* error);
 
 // The writers, each from the assembled contents only.
 std::string study_markdown(const StudyContents& study);

@@ -1,0 +1,107 @@
+#include "report/study.h"
+
+#include <cmath>
+#include <utility>
+
+#include "host/host.h"
+#include "report/report_format.h"
+#include "report/run_reader.h"
+#include "report/study_contents.h"
+#include "report/study_report.h"
+#include "report/summary_parse.h"
+#include "report/yardstick.h"
+
+namespace nasdqn_app {
+namespace {
+
+// The report contents from the scenario's summary.json: the per-run
+// metrics as its report computed them, judged with the windows and the
+// threshold it was built with. That threshold must be the one the
+// yardstick rule gives today, or the study would mix two definitions of
+// episodes to threshold.
+bool contents_from_summary(const std::string& scenario_dir, ConfigParams params, ReportOptions options,
+                           ReportContents* out, std::string* error) {
+  const std::string path = scenario_dir + "/summary.json";
+  std::string text, why;
+  if (nasdqn_host::read_file(path, &text, &why) != nasdqn_host::ReadResult::kRead) {
+    *error = "no runs in " + scenario_dir + "/runs/ and no readable " + path + (why.empty() ? "" : ": " + why);
+    return false;
+  }
+  SummaryRuns summary;
+  if (!parse_summary_runs(text, &summary, &why)) {
+    *error = path + ": " + why;
+    return false;
+  }
+  if (summary.runs.empty()) {
+    *error = path + " holds no runs";
+    return false;
+  }
+  const double rule = options.metrics.threshold;
+  if (!(std::fabs(summary.metrics.threshold - rule) <= 1e-9 * std::fabs(rule))) {
+    *error = path + " judged episodes to threshold at " + fmt_num(summary.metrics.threshold) + ", this nasdqn at " +
+             fmt_num(rule) + "; rebuild it from its runs (nasdqn report " + scenario_dir + ")";
+    return false;
+  }
+  options.metrics = summary.metrics;
+  options.bootstrap.resamples = summary.bootstrap.resamples;
+  options.bootstrap.confidence = summary.bootstrap.confidence;
+  *out = report_from_metrics(std::move(summary.runs), std::move(params), options);
+  return true;
+}
+
+bool read_scenario(const std::string& dir, const std::string& name, ScenarioResult* out, std::string* error) {
+  const std::string scenario_dir = dir + "/" + name;
+  ConfigParams params;
+  std::string config_error;
+  if (!read_config_params(scenario_dir, &params, &config_error)) {
+    *error = scenario_dir + "/" + config_error;
+    return false;
+  }
+  const Yardstick yardstick = yardstick_of(params);
+  ReportOptions options;
+  adapt_threshold(params, yardstick, &options);
+  ReportContents report;
+  if (nasdqn_host::path_exists(scenario_dir + "/runs")) {
+    std::vector<RunData> runs;
+    if (!read_runs(scenario_dir, &runs, error)) return false;
+    if (runs.empty()) {
+      *error = "no runs in " + scenario_dir + "/runs/";
+      return false;
+    }
+    report = assemble_report(std::move(runs), std::move(params), options);
+  } else if (!contents_from_summary(scenario_dir, std::move(params), options, &report, error)) {
+    return false;
+  }
+  *out = scenario_result_of(name, std::move(report), yardstick);
+  return true;
+}
+
+}  // namespace
+
+bool study_scenario_present(const std::string& dir, const std::string& name) {
+  const std::string scenario_dir = dir + "/" + name;
+  return nasdqn_host::path_exists(scenario_dir + "/runs") || nasdqn_host::path_exists(scenario_dir + "/summary.json");
+}
+
+bool build_study_report(const std::string& dir, const std::vector<std::string>& scenarios, std::string* error) {
+  StudyContents study;
+  for (const std::string& name : scenarios) {
+    ScenarioResult s;
+    if (!read_scenario(dir, name, &s, error)) return false;
+    study.scenarios.push_back(std::move(s));
+  }
+  if (!nasdqn_host::make_dirs(dir + "/figures", error)) return false;
+  std::vector<std::string> profiles;
+  for (const ScenarioResult& s : study.scenarios) {
+    profiles.push_back(performance_profile_svg(s));
+    if (!nasdqn_host::write_file_atomic(dir + "/figures/performance_profile_" + s.name + ".svg", profiles.back(),
+                                        error)) {
+      return false;
+    }
+  }
+  return nasdqn_host::write_file_atomic(dir + "/study.md", study_markdown(study), error) &&
+         nasdqn_host::write_file_atomic(dir + "/study.csv", study_csv(study), error) &&
+         nasdqn_host::write_file_atomic(dir + "/study.html", study_html(study, profiles), error);
+}
+
+}  // namespace nasdqn_app

@@ -1,0 +1,177 @@
+#include "report/summary_parse.h"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "report/json_mini.h"
+
+namespace nasdqn_app {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Reads members of one object, remembering the first problem.
+struct Fields {
+  const JsonValue& object;
+  std::string where;
+  std::string* error;
+
+  bool fail(const std::string& key, const char* what) {
+    if (error->empty()) *error = where + ": \"" + key + "\" " + what;
+    return false;
+  }
+  // A number, or NaN for null (how the writer spells a missing value).
+  double number(const std::string& key) {
+    const JsonValue* v = json_member(object, key);
+    if (v == nullptr) {
+      fail(key, "is missing");
+      return kNaN;
+    }
+    if (v->kind == JsonKind::kNull) return kNaN;
+    if (v->kind != JsonKind::kNumber) {
+      fail(key, "is not a number");
+      return kNaN;
+    }
+    return v->number;
+  }
+  // A count: a whole number >= 0 (null allowed when `nullable`).
+  bool count(const std::string& key, std::size_t* out, bool nullable = false, bool* present = nullptr) {
+    const JsonValue* v = json_member(object, key);
+    if (present != nullptr) *present = false;
+    if (v == nullptr) return fail(key, "is missing");
+    if (v->kind == JsonKind::kNull) return nullable ? true : fail(key, "is null");
+    if (v->kind != JsonKind::kNumber || !(v->number >= 0.0) || v->number != std::floor(v->number) ||
+        v->number > 1e15) {
+      return fail(key, "is not a count");
+    }
+    *out = static_cast<std::size_t>(v->number);
+    if (present != nullptr) *present = true;
+    return true;
+  }
+  const JsonValue* member(const std::string& key, JsonKind kind, bool nullable) {
+    const JsonValue* v = json_member(object, key);
+    if (v == nullptr) {
+      fail(key, "is missing");
+      return nullptr;
+    }
+    if (v->kind == JsonKind::kNull && nullable) return nullptr;
+    if (v->kind != kind) {
+      fail(key, "has the wrong type");
+      return nullptr;
+    }
+    return v;
+  }
+};
+
+bool parse_switch_cost(const JsonValue& v, const std::string& where, RunSwitchCost* out, std::string* error) {
+  Fields f{v, where + " switch_cost", error};
+  f.count("excluded", &out->excluded);
+  out->mean_dip = f.number("mean_dip");
+  out->ratio = f.number("ratio");
+  out->median_recovery = f.number("median_recovery");
+  f.count("never_recovered", &out->never_recovered);
+  const JsonValue* list = f.member("switches", JsonKind::kArray, false);
+  if (list == nullptr) return false;
+  for (const JsonValue& item : list->items) {
+    if (item.kind != JsonKind::kObject) return f.fail("switches", "holds a non-object");
+    Fields s{item, f.where + " switch", error};
+    SwitchCost c;
+    std::size_t episode = 0, recovery = 0;
+    bool recovered = false;
+    s.count("episode", &episode);
+    c.episode = static_cast<unsigned>(episode);
+    c.before = s.number("before");
+    c.after = s.number("after");
+    c.dip = s.number("dip");
+    c.ratio = s.number("ratio");
+    s.count("recovery", &recovery, true, &recovered);
+    if (recovered) c.recovery = recovery;
+    out->switches.push_back(c);
+  }
+  return error->empty();
+}
+
+bool parse_run(const JsonValue& v, std::size_t index, RunMetrics* m, std::string* error) {
+  const std::string where = "runs[" + std::to_string(index) + "]";
+  if (v.kind != JsonKind::kObject) {
+    *error = where + " is not an object";
+    return false;
+  }
+  Fields f{v, where, error};
+  const JsonValue* agent = f.member("agent", JsonKind::kString, false);
+  if (agent != nullptr) m->agent = agent->text;
+  std::size_t seed = 0, ett = 0;
+  bool reached = false;
+  f.count("seed", &seed);
+  m->seed = static_cast<unsigned>(seed);
+  f.count("episodes", &m->episodes);
+  m->final_mean = f.number("final_mean");
+  m->final_std = f.number("final_std");
+  m->peak = f.number("peak");
+  f.count("episodes_to_threshold", &ett, true, &reached);
+  if (reached) m->episodes_to_threshold = ett;
+  m->train_seconds = f.number("train_seconds");
+  m->switch_seconds = f.number("switch_seconds");
+  f.count("updates", &m->updates, true);
+  f.count("switches", &m->switches, true);
+  m->greedy_mean = f.number("greedy_mean");
+  m->greedy_std = f.number("greedy_std");
+  if (!error->empty()) return false;
+  const JsonValue* cost = f.member("switch_cost", JsonKind::kObject, true);
+  if (!error->empty()) return false;
+  m->has_switch_cost = cost != nullptr;
+  return cost == nullptr || parse_switch_cost(*cost, where, &m->switch_cost, error);
+}
+
+}  // namespace
+
+bool parse_summary_runs(const std::string& text, SummaryRuns* result, std::string* error) {
+  *result = SummaryRuns{};
+  error->clear();
+  SummaryRuns read;  // moved to *result only when all of it parsed
+  SummaryRuns* out = &read;
+  JsonValue root;
+  std::string why;
+  if (!parse_json(text, &root, &why)) {
+    *error = why;
+    return false;
+  }
+  if (root.kind != JsonKind::kObject) {
+    *error = "not a JSON object";
+    return false;
+  }
+  const JsonValue* params = json_member(root, "parameters");
+  const JsonValue* runs = json_member(root, "runs");
+  if (params == nullptr || params->kind != JsonKind::kObject) {
+    *error = "no \"parameters\" object";
+    return false;
+  }
+  if (runs == nullptr || runs->kind != JsonKind::kArray) {
+    *error = "no \"runs\" array";
+    return false;
+  }
+  Fields p{*params, "parameters", error};
+  p.count("final_window", &out->metrics.final_window);
+  p.count("rolling_window", &out->metrics.rolling_window);
+  out->metrics.threshold = p.number("threshold");
+  p.count("switch_window", &out->metrics.switch_cost.window);
+  out->metrics.switch_cost.tolerance = p.number("switch_tolerance");
+  p.count("bootstrap_resamples", &out->bootstrap.resamples);
+  out->bootstrap.confidence = p.number("confidence");
+  if (!error->empty()) return false;
+  if (!std::isfinite(out->metrics.threshold) || !(out->bootstrap.confidence > 0.0 && out->bootstrap.confidence < 1.0)) {
+    *error = "parameters: threshold or confidence out of range";
+    return false;
+  }
+  for (std::size_t k = 0; k < runs->items.size(); ++k) {
+    RunMetrics m;
+    if (!parse_run(runs->items[k], k, &m, error)) return false;
+    m.final_count = m.episodes < out->metrics.final_window ? m.episodes : out->metrics.final_window;
+    out->runs.push_back(m);
+  }
+  *result = std::move(read);
+  return true;
+}
+
+}  // namespace nasdqn_app

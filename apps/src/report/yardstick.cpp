@@ -1,0 +1,61 @@
+#include "report/yardstick.h"
+
+#include <cmath>
+#include <limits>
+
+#include "cli/param_table.h"
+#include "optimal/optimal_return.h"
+#include "report/report_format.h"
+
+namespace nasdqn_app {
+namespace {
+
+nasdqn::PendulumConfig pendulum_of(const ConfigParams& params) {
+  nasdqn::TrainerConfig config;
+  std::string ignored;
+  for (const auto& kv : params) {
+    if (kv.first.compare(0, 4, "env.") == 0) set_param(config, kv.first, kv.second, &ignored);
+  }
+  return config.env;
+}
+
+bool same_pendulum(const nasdqn::PendulumConfig& a, const nasdqn::PendulumConfig& b) {
+  return a.gravity == b.gravity && a.mass == b.mass && a.length == b.length && a.dt == b.dt &&
+         a.max_speed == b.max_speed && a.max_torque == b.max_torque && a.torque_cost == b.torque_cost &&
+         a.horizon == b.horizon && a.init_theta == b.init_theta && a.init_omega == b.init_omega;
+}
+
+}  // namespace
+
+Yardstick yardstick_of(const ConfigParams& params) {
+  const nasdqn::PendulumConfig env = pendulum_of(params);
+  Yardstick y;
+  const DpGrid grid;
+  std::string ignored;
+  if (!dp_validate(env, grid, &ignored)) return y;
+  const DpSolution solution = dp_solve(env, grid);
+  y.optimal = dp_mean_return(solution, DpPolicy::kOptimal);
+  y.zero_torque = dp_mean_return(solution, DpPolicy::kZeroTorque);
+  y.random_action = dp_mean_return(solution, DpPolicy::kRandom);
+  y.known = true;
+  return y;
+}
+
+bool is_paper_pendulum(const ConfigParams& params) {
+  return same_pendulum(pendulum_of(params), nasdqn::PendulumConfig{});
+}
+
+void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, ReportOptions* options) {
+  if (is_paper_pendulum(params) || !yardstick.known || !(yardstick.optimal > 0.0)) return;
+  options->metrics.threshold = kThresholdFractionOfOptimal * yardstick.optimal;
+  options->threshold_note = "The threshold " + fmt_num(options->metrics.threshold) + " is 75% of this pendulum's "
+                            "optimal mean return " + fmt_num(yardstick.optimal) + " (the paper's 150 is 75% of the "
+                            "optimum from its own starts, and out of reach or trivial on another pendulum).";
+}
+
+double percent_of_optimal(const Yardstick& y, double value) {
+  if (!y.known || !std::isfinite(value) || !(y.optimal > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return 100.0 * value / y.optimal;
+}
+
+}  // namespace nasdqn_app

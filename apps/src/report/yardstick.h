@@ -1,0 +1,54 @@
+// What a directory's returns are measured against: the optimal,
+// zero-torque and random-action mean returns of its pendulum (config.json's
+// env.* values; `nasdqn optimal` computes the same), and the threshold of
+// "episodes to threshold" that follows from it.
+//
+// The paper's threshold, 150 on the 50-episode mean, is 75% of the most a
+// 200-step episode can earn and 75.03% of the optimal mean return from its
+// starts (199.93). It means nothing on another pendulum: from swing-up
+// starts the optimum is 51.5, so no agent could ever reach 150. So the
+// threshold stays the paper's 150 on the paper's pendulum, and on any other
+// it is the same fraction, 75%, of that pendulum's optimal mean return.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/report_contents.h"
+
+namespace nasdqn_app {
+
+using ConfigParams = std::vector<std::pair<std::string, std::string>>;
+
+// nasdqn optimal's three numbers, on the default DP grid.
+struct Yardstick {
+  double optimal = 0.0;
+  double zero_torque = 0.0;
+  double random_action = 0.0;
+  bool known = false;  // false when config.json lacks a valid pendulum
+};
+
+constexpr double kThresholdFractionOfOptimal = 0.75;
+
+// Solves the DP (about 2.5 s at -O3) for the pendulum of the params; env.*
+// values that do not parse leave the default, an invalid pendulum gives
+// known = false.
+Yardstick yardstick_of(const ConfigParams& params);
+
+// true when every env.* value of the params is the paper's default (or
+// absent): the report then keeps the paper's threshold without a DP solve.
+bool is_paper_pendulum(const ConfigParams& params);
+
+// On a pendulum that is not the paper's and a known yardstick: sets the
+// threshold to 75% of its optimal return and says so in
+// options->threshold_note. Otherwise (the paper's pendulum, an unknown
+// yardstick, or an optimum that is not positive, where a fraction of it
+// would lie above it) leaves the options as they are.
+void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, ReportOptions* options);
+
+// A return as a percentage of the optimal return (NaN when the yardstick is
+// unknown or the value is NaN).
+double percent_of_optimal(const Yardstick& y, double value);
+
+}  // namespace nasdqn_app

@@ -1,0 +1,65 @@
+// The threshold rule of yardstick.h: the paper's 150 on the paper's
+// pendulum, 75% of the optimal mean return on any other. The yardsticks
+// here are given, not solved (test_optimal covers the DP itself).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "report/yardstick.h"
+
+using namespace nasdqn_app;
+
+namespace {
+
+Yardstick given(double optimal) {
+  Yardstick y;
+  y.optimal = optimal;
+  y.zero_torque = -75.0;
+  y.random_action = -77.0;
+  y.known = true;
+  return y;
+}
+
+}  // namespace
+
+TEST_CASE("yardstick: the paper's pendulum is recognised however config.json spells it") {
+  CHECK(is_paper_pendulum({}));
+  CHECK(is_paper_pendulum({{"env.gravity", "9.80000019"}, {"env.init_theta", "0.100000001"}, {"dqn.gamma", "0.9"}}));
+  CHECK(is_paper_pendulum({{"env.horizon", "200"}, {"env.torque_cost", "0.001"}}));
+  CHECK_FALSE(is_paper_pendulum({{"env.init_theta", "0.5"}}));
+  CHECK_FALSE(is_paper_pendulum({{"env.init_omega", "0.5"}}));
+  CHECK_FALSE(is_paper_pendulum({{"env.horizon", "30"}}));
+  CHECK_FALSE(is_paper_pendulum({{"env.max_torque", "1"}}));
+}
+
+TEST_CASE("yardstick: the threshold stays 150 on the paper's pendulum, is 75% of the optimum elsewhere") {
+  const ReportOptions paper;
+  REQUIRE(paper.metrics.threshold == 150.0);
+  REQUIRE(paper.threshold_note.empty());
+
+  ReportOptions balance;
+  adapt_threshold({{"env.init_theta", "0.100000001"}}, given(199.93), &balance);
+  CHECK(balance.metrics.threshold == 150.0);
+  CHECK(balance.threshold_note.empty());
+
+  ReportOptions swingup;
+  adapt_threshold({{"env.init_theta", "3.14159274"}}, given(51.51), &swingup);
+  CHECK(swingup.metrics.threshold == doctest::Approx(0.75 * 51.51).epsilon(1e-12));
+  CHECK(swingup.threshold_note.find("75% of this pendulum's optimal mean return 51.51") != std::string::npos);
+
+  // No yardstick, or an optimum a fraction of which would lie above it:
+  // the threshold is left alone.
+  for (const Yardstick& y : {Yardstick{}, given(-3.0), given(0.0)}) {
+    ReportOptions o;
+    adapt_threshold({{"env.init_theta", "3.14159274"}}, y, &o);
+    CHECK(o.metrics.threshold == 150.0);
+    CHECK(o.threshold_note.empty());
+  }
+}
+
+TEST_CASE("yardstick: percent of optimal") {
+  CHECK(percent_of_optimal(given(200.0), 150.0) == doctest::Approx(75.0));
+  CHECK(std::isnan(percent_of_optimal(Yardstick{}, 150.0)));
+  CHECK(std::isnan(percent_of_optimal(given(200.0), std::nan(""))));
+  CHECK(std::isnan(percent_of_optimal(given(-5.0), 1.0)));
+}
