@@ -104,6 +104,7 @@ TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario
   CHECK(contains(slurp(dir + "/s/study.md"), "## Scenario `recover`"));
   CHECK(contains(slurp(dir + "/s/study.html"), "<h2>Scenario balance</h2>"));
   CHECK(contains(slurp(dir + "/s/study.html"), "preserve+distill") == false);  // no nas-fp agent here
+  CHECK(contains(slurp(dir + "/s/study.md"), "No pair to compare"));  // nas and small form no named pair
   CHECK(fs::exists(dir + "/s/figures/performance_profile_balance.svg"));
   CHECK(fs::exists(dir + "/s/figures/performance_profile_recover.svg"));
 

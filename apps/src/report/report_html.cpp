@@ -15,7 +15,7 @@ const char* const kStyle =
     "table{border-collapse:collapse;margin:.6em 0;font-size:14px}"
     "th,td{border:1px solid #ccc;padding:3px 8px;text-align:right}"
     "th:first-child,td:first-child{text-align:left}th{background:#f2f2f2}"
-    "table.params td{text-align:left;font-family:monospace}"
+    "table.params td{text-align:left;font-family:monospace}table.claims td,table.claims th{text-align:left}"
     "li.claim{margin-bottom:.6em}.verdict{font-weight:bold}"
     ".supported{color:#1b7837}.not-supported{color:#b2182b}.inconclusive{color:#8a6d00}"
     "figure{margin:1.5em 0}figcaption{font-size:14px;color:#444;max-width:900px}"
@@ -72,7 +72,7 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   }
 
   out += "<h2 id=\"claims\">Claims of the paper, judged by these runs</h2>\n";
-  out += "<table>\n<thead><tr><th>claim</th><th>verdict</th><th>the deciding numbers</th></tr></thead>\n<tbody>\n";
+  out += "<table class=\"claims\">\n<thead><tr><th>claim</th><th>verdict</th><th>the deciding numbers</th></tr></thead>\n<tbody>\n";
   for (const ClaimResult& c : report.claims) {
     out += "<tr><td>(" + html_escape(c.id) + ") " + html_escape(c.claim) + "</td><td class=\"verdict " +
            verdict_class(c.verdict) + "\">" + html_escape(verdict_phrase(c)) + "</td><td>" + html_escape(c.evidence) +

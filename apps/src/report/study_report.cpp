@@ -1,6 +1,7 @@
 #include "report/study_report.h"
 
 #include <cmath>
+#include <limits>
 
 #include "report/report_claims.h"
 #include "report/report_format.h"
@@ -10,6 +11,8 @@
 
 namespace nasdqn_app {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Table {
   std::vector<std::string> header;
@@ -100,6 +103,10 @@ const char* const kPairsNote =
     "P(A beats B): the fraction of (run of A, run of B) pairs in which A's final mean is higher (ties count half); "
     "its 95% CI is a bootstrap that resamples the runs of A and of B independently.";
 
+const char* const kNoPairs =
+    "No pair to compare: the pairs are nas vs random, nas-fp vs random-fp, nas-fp vs nas, random-fp vs random, "
+    "nas-fp vs each fixed network and nas vs medium, and no pair has both its agents in this scenario.";
+
 const char* const kProfileNote =
     "A performance profile: for each x, the fraction of the agent's runs whose final mean (last 100 "
     "episodes) reaches x; a curve further right and up is better everywhere (Agarwal et al. 2021).";
@@ -111,7 +118,8 @@ std::string study_markdown(const StudyContents& study) {
   for (const ScenarioResult& s : study.scenarios) {
     out += "## Scenario `" + s.name + "`\n\n" + yardstick_line(s) + ".\n\n" + as_markdown(headline(s)) + "\n";
     out += "The same, as interquartile means (IQM) over the seeds:\n\n" + as_markdown(iqm_table(s)) + "\n";
-    out += std::string(kPairsNote) + "\n\n" + as_markdown(pairs_table(s)) + "\n";
+    out += std::string(kPairsNote) + "\n\n" +
+           (s.pairs.empty() ? std::string(kNoPairs) + "\n" : as_markdown(pairs_table(s))) + "\n";
     out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
     out += "Figure: `figures/performance_profile_" + s.name + ".svg`. The scenario's full report: `" + s.name +
            "/report.html`.\n\n";
@@ -152,30 +160,33 @@ std::string performance_profile_svg(const ScenarioResult& s) {
   chart.frame.title = "Performance profile: " + s.name;
   chart.frame.x_label = s.yardstick.known ? "final mean return, % of optimal" : "final mean return";
   chart.frame.y_label = "fraction of runs reaching it";
+  // Every agent's runs on one x range: 0..100% of optimal, widened to any
+  // run below 0% (a swing-up run can end below zero) or above 100% (noise
+  // in the DP's last digit); the runs' own range when the optimum is
+  // unknown.
+  std::vector<std::vector<double>> scores;
+  double lo = s.yardstick.known ? 0.0 : kInf, hi = s.yardstick.known ? 100.0 : -kInf;
   for (const AgentSummary& a : s.report.agents) {
-    LineSeries line;
-    line.label = a.label;
-    line.colour = a.colour;
-    std::vector<double> scores;
-    for (double v : a.final_mean.values) scores.push_back(s.yardstick.known ? percent_of_optimal(s.yardstick, v) : v);
-    if (scores.empty()) continue;
-    // A step curve sampled finely: 0..100% of optimal in 0.5% steps (or
-    // the returns' own range).
-    double lo = 0.0, hi = 100.0;
-    if (!s.yardstick.known) {
-      lo = scores[0];
-      hi = scores[0];
-      for (double v : scores) {
-        lo = std::fmin(lo, v);
-        hi = std::fmax(hi, v);
-      }
+    scores.emplace_back();
+    for (double v : a.final_mean.values) {
+      const double x = s.yardstick.known ? percent_of_optimal(s.yardstick, v) : v;
+      scores.back().push_back(x);
+      lo = std::fmin(lo, x);
+      hi = std::fmax(hi, x);
     }
-    for (int k = 0; k <= 200; ++k) {
-      const double x = lo + (hi - lo) * k / 200.0;
+  }
+  for (std::size_t k = 0; k < s.report.agents.size(); ++k) {
+    if (scores[k].empty()) continue;
+    LineSeries line;
+    line.label = s.report.agents[k].label;
+    line.colour = s.report.agents[k].colour;
+    // A step curve sampled at 201 points of the range.
+    for (int step = 0; step <= 200; ++step) {
+      const double x = lo + (hi - lo) * step / 200.0;
       std::size_t reach = 0;
-      for (double v : scores) reach += v >= x ? 1 : 0;
+      for (double v : scores[k]) reach += v >= x ? 1 : 0;
       line.x.push_back(x);
-      line.y.push_back(static_cast<double>(reach) / static_cast<double>(scores.size()));
+      line.y.push_back(static_cast<double>(reach) / static_cast<double>(scores[k].size()));
     }
     chart.series.push_back(line);
   }
@@ -194,7 +205,8 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
     out += as_html(headline(s));
     out += "<p>The same, as interquartile means (IQM) over the seeds:</p>\n" + as_html(iqm_table(s));
     if (k < profile_svgs.size()) out += "<figure>" + profile_svgs[k] + "<figcaption>" + html_escape(kProfileNote) + "</figcaption></figure>\n";
-    out += "<h3>Which agent beats which</h3>\n<p>" + html_escape(kPairsNote) + "</p>\n" + as_html(pairs_table(s));
+    out += "<h3>Which agent beats which</h3>\n<p>" + html_escape(kPairsNote) + "</p>\n" +
+           (s.pairs.empty() ? "<p>" + html_escape(kNoPairs) + "</p>\n" : as_html(pairs_table(s)));
     out += "<h3>The paper's claims, per transfer mode</h3>\n" + as_html(claims_table(s));
     out += "<details><summary>The rules behind the verdicts</summary><ul>\n";
     if (!s.claim_sets.empty()) {
