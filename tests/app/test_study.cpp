@@ -117,6 +117,8 @@ TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario
       fs::copy_file(dir + "/s/" + scenario + "/" + file, dir + "/s2/" + scenario + "/" + file);
     }
   }
+  // A scenario begun but without a run file yet is left out.
+  fs::create_directories(dir + "/s2/swingup/runs");
   const Outcome rebuilt = run_cli("report --study s2", dir);
   CAPTURE(rebuilt.err);
   REQUIRE(rebuilt.exit_code == 0);

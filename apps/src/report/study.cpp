@@ -80,7 +80,14 @@ bool read_scenario(const std::string& dir, const std::string& name, ScenarioResu
 
 bool study_scenario_present(const std::string& dir, const std::string& name) {
   const std::string scenario_dir = dir + "/" + name;
-  return nasdqn_host::path_exists(scenario_dir + "/runs") || nasdqn_host::path_exists(scenario_dir + "/summary.json");
+  // An empty runs/ (a scenario begun and stopped before its first episode)
+  // does not count; an unlistable one does, so that its error is reported.
+  std::vector<std::string> files;
+  std::string ignored;
+  if (nasdqn_host::path_exists(scenario_dir + "/runs")) {
+    return !nasdqn_host::list_files(scenario_dir + "/runs", &files, &ignored) || !files.empty();
+  }
+  return nasdqn_host::path_exists(scenario_dir + "/summary.json");
 }
 
 bool build_study_report(const std::string& dir, const std::vector<std::string>& scenarios, std::string* error) {

@@ -15,7 +15,7 @@ namespace nasdqn_app {
 // false with *error when a scenario's runs or config.json cannot be read,
 // a scenario has no runs, or an output cannot be written. Each file is
 // replaced atomically, so a crash keeps the previous report.
-// DIR/<name> holds runs/ or a summary.json.
+// DIR/<name> holds run files under runs/, or no runs/ and a summary.json.
 bool study_scenario_present(const std::string& dir, const std::string& name);
 
 bool build_study_report(const std::string& dir, const std::vector<std::string>& scenarios, std::string* error);
