@@ -19,6 +19,9 @@ endforeach()
 if(TARGET app_test_memory)
   set_tests_properties(app_test_memory PROPERTIES LABELS "app;slow")
 endif()
+if(TARGET app_test_reference_study)
+  set_tests_properties(app_test_reference_study PROPERTIES LABELS "app;slow")
+endif()
 
 # The I/O-fault suite fails each file call of its runs in turn: every call
 # in optimised builds, every 5th (a different fifth per test case) under
