@@ -38,20 +38,20 @@ void note_run_files(const RunData& run, std::vector<std::string>* warnings) {
 ReportContents assemble_report(std::vector<RunData> runs,
                                std::vector<std::pair<std::string, std::string>> params,
                                const ReportOptions& options) {
-  ReportContents r;
-  r.options = options;
   std::stable_sort(runs.begin(), runs.end(), [](const RunData& a, const RunData& b) {
     if (a.agent != b.agent) return agent_before(a.agent, b.agent);
     return a.seed < b.seed;
   });
-  r.runs = std::move(runs);
-  r.params = std::move(params);
-  for (const RunData& run : r.runs) {
-    r.run_metrics.push_back(compute_run_metrics(run, options.metrics));
-    note_run_files(run, &r.warnings);
+  std::vector<RunMetrics> metrics;
+  std::vector<std::string> warnings;
+  for (const RunData& run : runs) {
+    metrics.push_back(compute_run_metrics(run, options.metrics));
+    note_run_files(run, &warnings);
   }
-  r.agents = summarise_agents(r.run_metrics, options.bootstrap);
-  r.claims = judge_claims(r.agents, options.claims);
+  // The agents and the claims from the metrics alone, as for a summary.json.
+  ReportContents r = report_from_metrics(std::move(metrics), std::move(params), options);
+  r.runs = std::move(runs);
+  r.warnings = std::move(warnings);
   return r;
 }
 
