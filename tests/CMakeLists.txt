@@ -50,8 +50,13 @@ add_executable(golden_print golden_print.cpp support/golden_text.cpp)
 target_link_libraries(golden_print PRIVATE nasdqn::nasdqn)
 target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 nasdqn_add_suite(learning LABELS slow)
+# distill_pairs runs as two ctest entries, each distilling from half of the
+# teachers (NASDQN_DISTILL_SHARD=k/n), so both cores share its 729 pairs:
+# alone it was the release suite's longest test (4-8 min on the AVX2 VM).
 nasdqn_add_suite(distill_pairs LABELS slow)
-set_tests_properties(distill_pairs PROPERTIES TIMEOUT 1200)
+add_test(NAME distill_pairs_odd COMMAND test_distill_pairs)
+set_tests_properties(distill_pairs PROPERTIES TIMEOUT 1200 ENVIRONMENT "NASDQN_DISTILL_SHARD=0/2")
+set_tests_properties(distill_pairs_odd PROPERTIES TIMEOUT 1200 LABELS "unit;slow" ENVIRONMENT "NASDQN_DISTILL_SHARD=1/2")
 set_tests_properties(learning PROPERTIES TIMEOUT 1200)
 
 # No allocation after init: global operator new/delete replaced and the C

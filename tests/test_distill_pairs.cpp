@@ -4,11 +4,14 @@
 // step) and distils a briefly trained teacher with the default settings.
 // The issue's targets (relative RMSE <= 1% and greedy agreement >= 99% on
 // the probes within the step cap) are reported pair by pair; the README
-// says which pairs miss them and why.
+// says which pairs miss them and why. NASDQN_DISTILL_SHARD=k/n keeps the
+// teachers s with s % n == k (ctest runs two halves side by side); unset,
+// every pair.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -35,6 +38,22 @@ TrainerConfig host_config() {
   c.dqn.batch_size = 16;  // distillation batches too: 729 pairs in about a minute
   c.total_episodes = 100;
   return c;
+}
+
+struct Shard {
+  unsigned index = 0, count = 1;
+};
+
+Shard shard_from_env() {
+  Shard sh;
+  const char* v = std::getenv("NASDQN_DISTILL_SHARD");
+  if (v == nullptr) return sh;
+  unsigned k = 0, n = 0;
+  REQUIRE_MESSAGE(std::sscanf(v, "%u/%u", &k, &n) == 2, "NASDQN_DISTILL_SHARD must be k/n");
+  REQUIRE((n >= 1 && k < n));
+  sh.index = k;
+  sh.count = n;
+  return sh;
 }
 
 struct PairResult {
@@ -69,10 +88,12 @@ TEST_CASE("distillation on all 729 ordered pairs: the stopping rule, the improve
   for (int e = 0; e < 2; ++e) trainer_run_episode(*host, nullptr);  // 80 replay states
   const TransferConfig& tc = host->config.transfer;
 
-  std::size_t met = 0, rmse_met = 0, at_cap = 0;
+  const Shard shard = shard_from_env();
+  std::size_t met = 0, rmse_met = 0, at_cap = 0, pairs = 0;
   std::uint64_t steps = 0;
   std::string misses;
   for (std::uint16_t s = 0; s < space.size; ++s) {
+    if (s % shard.count != shard.index) continue;
     const MlpView teacher{space.configs[s], trained[s].data()};
     for (std::uint16_t d = 0; d < space.size; ++d) {
       const ArchConfig to = space.configs[d];
@@ -96,6 +117,7 @@ TEST_CASE("distillation on all 729 ordered pairs: the stopping rule, the improve
         // It may trade a little RMSE for agreement, never beyond the tolerance.
         CHECK(f.rel_rmse <= std::max(r.before.rel_rmse, tc.distill_tolerance));
       }
+      ++pairs;
       met += ok ? 1u : 0u;
       rmse_met += f.rel_rmse <= tc.distill_tolerance ? 1u : 0u;
       at_cap += r.distilled.steps == tc.distill_max_steps ? 1u : 0u;
@@ -118,7 +140,9 @@ TEST_CASE("distillation on all 729 ordered pairs: the stopping rule, the improve
   CHECK(a.params == b.params);
   CHECK(a.distilled.steps == b.distilled.steps);
 
-  MESSAGE("distillation: " << met << " of 729 pairs met both targets, " << rmse_met
+  CHECK(pairs > 0);
+  MESSAGE("distillation (teachers " << shard.index << " mod " << shard.count << "): " << met << " of " << pairs
+                                    << " pairs met both targets, " << rmse_met
                            << " the RMSE tolerance; " << at_cap << " stopped at the cap of " << tc.distill_max_steps
                            << " steps; " << steps << " steps in all");
   if (!misses.empty()) MESSAGE("pairs that miss a target within the cap:\n" << misses);

@@ -21,10 +21,14 @@ namespace nasdqn_app_test {
 // Small enough that a run makes a few hundred file calls in tens of
 // milliseconds, big enough to switch architectures (interval 3), to write
 // several checkpoints (every 2 episodes) and to end with a final switch.
-inline const char* crash_run_options() {
-  return "--episodes 12 --interval 3 --set env.horizon=40 --set dqn.learning_starts=60 "
-         "--set dqn.batch_size=16 --set dqn.replay_capacity=300 --set space.layers=1,2 "
-         "--set space.units=8,16 --checkpoint-every 2";
+// Episodes of 40 steps keep training cheap; a `run` whose report is part of
+// the check passes 200, the paper's horizon, because on any other pendulum
+// the report solves the optimal return for its threshold (report/yardstick.h),
+// about 5 s under -O0 for every resume.
+inline std::string crash_run_options(int horizon = 40) {
+  return "--episodes 12 --interval 3 --set env.horizon=" + std::to_string(horizon) +
+         " --set dqn.learning_starts=60 --set dqn.batch_size=16 --set dqn.replay_capacity=300 "
+         "--set space.layers=1,2 --set space.units=8,16 --checkpoint-every 2";
 }
 
 // A scratch directory for suites that run the binary hundreds of times:

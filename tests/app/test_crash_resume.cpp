@@ -9,7 +9,9 @@
 // file call, half of the bytes of a write first), spread over the whole
 // run, plus the cases issue #14 names, plus wall-clock SIGKILLs from
 // outside. NASDQN_CRASH_SWEEP=all (ctest app_test_crash_resume_long) kills
-// at every single call instead of a spread.
+// at every single call instead of a spread; NASDQN_CRASH_SWEEP=light (set by
+// CMake for -O0 and sanitizer builds, where each of the hundred processes
+// takes seconds) kills at a quarter of the spread, the named cases kept.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,10 +28,17 @@ using namespace nasdqn_app_test;
 
 namespace {
 
-bool sweep_everything() {
+std::string sweep_mode() {
   const char* v = std::getenv("NASDQN_CRASH_SWEEP");
-  return v != nullptr && std::string(v) == "all";
+  return v != nullptr ? std::string(v) : std::string();
 }
+
+bool sweep_everything() { return sweep_mode() == "all"; }
+
+// How many evenly spread kill points a case gets: `full` in optimised
+// builds, a quarter (at least 3: the first call, one inside, the last) in
+// the light sweep.
+unsigned spread_of(unsigned full) { return sweep_mode() == "light" ? std::max(3u, full / 4) : full; }
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -93,7 +102,7 @@ void kill_and_resume(const std::string& dir, const std::string& command, const s
 
 TEST_CASE("kill -9 at any file call of `nasdqn run`, then --resume: byte-identical to an uninterrupted run") {
   const std::string dir = fast_scratch_dir("crash_run");
-  const std::string command = std::string("run --agents nas,small --seeds 1 --jobs 1 ") + crash_run_options();
+  const std::string command = std::string("run --agents nas,small --seeds 1 --jobs 1 ") + crash_run_options(200);
   const Outcome ref = run_cli(command + " --out ref", dir, frozen_env("NASDQN_TEST_IO_FAULT=trace"));
   REQUIRE(ref.exit_code == 0);
   const std::vector<TracedCall> calls = traced_calls(ref);
@@ -137,9 +146,9 @@ TEST_CASE("kill -9 at any file call of `nasdqn run`, then --resume: byte-identic
 
   SUBCASE("kill at calls spread over the whole run and at the named ones") {
     const std::vector<unsigned long> points =
-        kill_points(calls.size(), 48,
+        kill_points(calls.size(), spread_of(48),
                     {named.before_first_update, named.mid_checkpoint, named.mid_csv_line, named.mid_report});
-    CHECK(points.size() >= 40);
+    CHECK(points.size() >= spread_of(48) * 5 / 6);
     MESSAGE("killing at " << points.size() << " of " << calls.size() << " file calls");
     for (unsigned long n : points) kill_and_resume(dir, command, command + " --resume", "kill", n, want);
   }
@@ -148,7 +157,7 @@ TEST_CASE("kill -9 at any file call of `nasdqn run`, then --resume: byte-identic
     // Every fourth of the spread: the rows a checkpoint covers were synced
     // before it, so losing the page cache never leaves a checkpoint that
     // covers missing rows.
-    const std::vector<unsigned long> points = kill_points(calls.size(), 12, {named.mid_checkpoint});
+    const std::vector<unsigned long> points = kill_points(calls.size(), spread_of(12), {named.mid_checkpoint});
     for (unsigned long n : points) kill_and_resume(dir, command, command + " --resume", "powercut", n, want);
   }
 }
@@ -161,7 +170,7 @@ TEST_CASE("kill -9 at any file call of `nasdqn train` (the shared directory's co
   const unsigned long total = file_calls(ref);
   const DirSnapshot want = snapshot(dir + "/ref");
   // train --resume takes the same options as the run it continues.
-  for (unsigned long n : kill_points(total, 16, {})) kill_and_resume(dir, command, command + " --resume", "kill", n, want);
+  for (unsigned long n : kill_points(total, spread_of(16), {})) kill_and_resume(dir, command, command + " --resume", "kill", n, want);
 }
 
 TEST_CASE("wall-clock SIGKILLs from outside, then --resume: byte-identical") {
