@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "svg/svg_canvas.h"
+
 namespace nasdqn_app {
 
 std::string fmt_num(double v) {
@@ -68,21 +70,9 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// HTML text and attribute values need exactly what the figures' XML needs
+// (the five specials, and no control characters), so one escaper serves both.
+std::string html_escape(const std::string& text) { return svg_escape(text); }
 
 std::string md_cell(const std::string& text) {
   std::string out;

@@ -38,7 +38,8 @@ std::string csv_number(double v);
 // A CSV field, quoted (RFC 4180) only when it holds , " CR or LF.
 std::string csv_field(const std::string& text);
 
-// HTML text and attribute escaping (& < > " ').
+// HTML text and attribute escaping (& < > " '; a control character other
+// than tab and newline becomes '?'), the same as svg_escape.
 std::string html_escape(const std::string& text);
 
 // A Markdown table cell: '|' escaped, newlines as spaces.

@@ -8,6 +8,28 @@
 namespace nasdqn_app {
 namespace {
 
+// A cell that reads as a number: a digit first (after a sign), a
+// percentage or a "mean [CI]" included; "n/a" and empty cells say nothing.
+bool reads_as_number(const std::string& cell) {
+  std::size_t i = 0;
+  if (i < cell.size() && (cell[i] == '-' || cell[i] == '+')) ++i;
+  return i < cell.size() && cell[i] >= '0' && cell[i] <= '9';
+}
+
+bool is_blank_cell(const std::string& cell) { return cell.empty() || cell == "n/a"; }
+
+// Numbers align right so their digits line up; text (agent names, verdicts,
+// rules) aligns left. A column is numeric when it has a number and every
+// other cell is blank or n/a.
+bool numeric_column(const std::vector<std::vector<std::string>>& rows, std::size_t column) {
+  bool any = false;
+  for (const auto& row : rows) {
+    if (column >= row.size() || is_blank_cell(row[column])) continue;
+    if (!reads_as_number(row[column])) return false;
+    any = true;
+  }
+  return any;
+}
 
 std::string optional_count(const std::optional<std::size_t>& v) {
   return v ? std::to_string(*v) : std::string();
@@ -159,7 +181,7 @@ std::string md_table(const std::vector<std::string>& header, const std::vector<s
   std::string out = "|";
   for (const std::string& h : header) out += " " + md_cell(h) + " |";
   out += "\n|";
-  for (std::size_t i = 0; i < header.size(); ++i) out += i == 0 ? "---|" : "---:|";
+  for (std::size_t i = 0; i < header.size(); ++i) out += numeric_column(rows, i) ? "---:|" : "---|";
   out += "\n";
   for (const auto& row : rows) {
     out += "|";
