@@ -57,6 +57,29 @@ TEST_CASE("yardstick: the threshold stays 150 on the paper's pendulum, is 75% of
   }
 }
 
+TEST_CASE("yardstick_of: solved once per pendulum, remembered, and right after eviction") {
+  // Horizon 1 needs no grid: the optimum is the mean of cos(theta0) over
+  // the box (zero torque costs nothing), sin(b)/b for a box [-b, b].
+  const auto pendulum = [](double b) {
+    return ConfigParams{{"env.horizon", "1"}, {"env.init_omega", "0"}, {"env.init_theta", std::to_string(b)}};
+  };
+  const unsigned long before = yardstick_solves();
+  const Yardstick a = yardstick_of(pendulum(0.5));
+  const Yardstick b = yardstick_of(pendulum(1.0));
+  REQUIRE((a.known && b.known));
+  CHECK(a.optimal == doctest::Approx(std::sin(0.5) / 0.5).epsilon(1e-6));
+  CHECK(b.optimal == doctest::Approx(std::sin(1.0) / 1.0).epsilon(1e-6));
+  CHECK(yardstick_solves() == before + 2);
+  CHECK(yardstick_of(pendulum(0.5)).optimal == a.optimal);  // from the memo
+  CHECK(yardstick_of(pendulum(1.0)).optimal == b.optimal);
+  CHECK(yardstick_solves() == before + 2);
+  // Eight other pendulums push both out; asked again, they are solved again.
+  for (int k = 0; k < 8; ++k) yardstick_of(pendulum(0.1 + 0.05 * k));
+  CHECK(yardstick_solves() == before + 10);
+  CHECK(yardstick_of(pendulum(0.5)).optimal == a.optimal);
+  CHECK(yardstick_solves() == before + 11);
+}
+
 TEST_CASE("yardstick: percent of optimal") {
   CHECK(percent_of_optimal(given(200.0), 150.0) == doctest::Approx(75.0));
   CHECK(std::isnan(percent_of_optimal(Yardstick{}, 150.0)));

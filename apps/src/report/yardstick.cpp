@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include "cli/param_table.h"
 #include "optimal/optimal_return.h"
@@ -25,10 +26,7 @@ bool same_pendulum(const nasdqn::PendulumConfig& a, const nasdqn::PendulumConfig
          a.horizon == b.horizon && a.init_theta == b.init_theta && a.init_omega == b.init_omega;
 }
 
-}  // namespace
-
-Yardstick yardstick_of(const ConfigParams& params) {
-  const nasdqn::PendulumConfig env = pendulum_of(params);
+Yardstick solve_yardstick(const nasdqn::PendulumConfig& env) {
   Yardstick y;
   const DpGrid grid;
   std::string ignored;
@@ -39,6 +37,50 @@ Yardstick yardstick_of(const ConfigParams& params) {
   y.random_action = dp_mean_return(solution, DpPolicy::kRandom);
   y.known = true;
   return y;
+}
+
+// The yardstick is a pure function of the pendulum, and a study asks for
+// each scenario's twice (its report, then the study report): the last few
+// answers are kept for the life of the process.
+struct YardstickMemo {
+  static constexpr int kEntries = 8;
+  std::mutex lock;
+  nasdqn::PendulumConfig env[kEntries];
+  Yardstick value[kEntries];
+  int used = 0, next = 0;
+  unsigned long solves = 0;
+};
+
+YardstickMemo& memo() {
+  static YardstickMemo m;
+  return m;
+}
+
+}  // namespace
+
+Yardstick yardstick_of(const ConfigParams& params) {
+  const nasdqn::PendulumConfig env = pendulum_of(params);
+  YardstickMemo& m = memo();
+  {
+    std::lock_guard<std::mutex> hold(m.lock);
+    for (int k = 0; k < m.used; ++k) {
+      if (same_pendulum(m.env[k], env)) return m.value[k];
+    }
+  }
+  const Yardstick y = solve_yardstick(env);  // outside the lock: seconds
+  std::lock_guard<std::mutex> hold(m.lock);
+  ++m.solves;
+  m.env[m.next] = env;
+  m.value[m.next] = y;
+  m.next = (m.next + 1) % YardstickMemo::kEntries;
+  if (m.used < YardstickMemo::kEntries) ++m.used;
+  return y;
+}
+
+unsigned long yardstick_solves() {
+  YardstickMemo& m = memo();
+  std::lock_guard<std::mutex> hold(m.lock);
+  return m.solves;
 }
 
 bool is_paper_pendulum(const ConfigParams& params) {

@@ -33,8 +33,13 @@ constexpr double kThresholdFractionOfOptimal = 0.75;
 
 // Solves the DP (about 2.5 s at -O3) for the pendulum of the params; env.*
 // values that do not parse leave the default, an invalid pendulum gives
-// known = false.
+// known = false. The last 8 pendulums' answers are remembered for the life
+// of the process (thread-safe), so asking again costs nothing.
 Yardstick yardstick_of(const ConfigParams& params);
+
+// How many DP solves yardstick_of has run in this process (the memo's
+// misses), for tests.
+unsigned long yardstick_solves();
 
 // true when every env.* value of the params is the paper's default (or
 // absent): the report then keeps the paper's threshold without a DP solve.
