@@ -28,8 +28,13 @@ TEST_CASE("md_table: numbers align right, text left, decided by each column's ce
       {"Fixed large (4x128)", "10", "NAS-DQN", "0.6 [0.34, 0.86]", "n/a", "supported: 1.49x"},
   };
   CHECK(alignment_row(md_table(header, rows)) == "|---|---:|---|---:|---:|---|");
-  // A column of n/a or empty cells only is not a number column.
-  CHECK(alignment_row(md_table({"a", "b"}, {{"x", "n/a"}, {"y", ""}})) == "|---|---|");
+  // An interval alone is a number too; a bracketed word is not.
+  CHECK(alignment_row(md_table({"ci", "note"}, {{"[-14.13, 11.94]", "[sic]"}, {"[0.5, 1]", "[a]"}})) ==
+        "|---:|---|");
+  // A column of n/a, never or empty cells only is not a number column; with
+  // a number among them it is.
+  CHECK(alignment_row(md_table({"a", "b"}, {{"x", "n/a"}, {"y", ""}, {"z", "never"}})) == "|---|---|");
+  CHECK(alignment_row(md_table({"a", "b"}, {{"x", "583"}, {"y", "never"}})) == "|---|---:|");
   // A number-led row label (a seed) makes the first column numeric too.
   CHECK(alignment_row(md_table({"seed", "text"}, {{"1", "+ok"}, {"2", "-"}})) == "|---:|---|");
   // No rows: every column is text.

@@ -8,19 +8,23 @@
 namespace nasdqn_app {
 namespace {
 
-// A cell that reads as a number: a digit first (after a sign), a
-// percentage or a "mean [CI]" included; "n/a" and empty cells say nothing.
+// A cell that reads as a number: a digit first (after an opening bracket
+// and a sign), a percentage, a "mean [CI]" or a bare "[lo, hi]" included;
+// "n/a", "never" and empty cells say nothing.
 bool reads_as_number(const std::string& cell) {
   std::size_t i = 0;
+  if (i < cell.size() && (cell[i] == '[' || cell[i] == '(')) ++i;
   if (i < cell.size() && (cell[i] == '-' || cell[i] == '+')) ++i;
   return i < cell.size() && cell[i] >= '0' && cell[i] <= '9';
 }
 
-bool is_blank_cell(const std::string& cell) { return cell.empty() || cell == "n/a"; }
+// Cells that stand for a missing number: a run that never reached the
+// threshold, a metric that does not apply.
+bool is_blank_cell(const std::string& cell) { return cell.empty() || cell == "n/a" || cell == "never"; }
 
 // Numbers align right so their digits line up; text (agent names, verdicts,
 // rules) aligns left. A column is numeric when it has a number and every
-// other cell is blank or n/a.
+// other cell is blank.
 bool numeric_column(const std::vector<std::vector<std::string>>& rows, std::size_t column) {
   bool any = false;
   for (const auto& row : rows) {
