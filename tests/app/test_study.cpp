@@ -110,10 +110,10 @@ TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario
 
   // Without its runs, each scenario's config.json and summary.json rebuild
   // the same study report, byte for byte (how the committed reference
-  // study is rebuilt).
+  // study is rebuilt); the report.html beside them is what it links to.
   for (const std::string scenario : {"balance", "recover"}) {
     fs::create_directories(dir + "/s2/" + scenario);
-    for (const char* file : {"config.json", "summary.json"}) {
+    for (const char* file : {"config.json", "summary.json", "report.html"}) {
       fs::copy_file(dir + "/s/" + scenario + "/" + file, dir + "/s2/" + scenario + "/" + file);
     }
   }
@@ -126,6 +126,12 @@ TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario
     CAPTURE(file);
     CHECK(slurp(dir + "/s2/" + file) == slurp(dir + "/s/" + file));
   }
+  // Where a scenario's report.html is not kept, the study links its summary.md.
+  fs::remove(dir + "/s2/balance/report.html");
+  REQUIRE(run_cli("report --study s2", dir).exit_code == 0);
+  CHECK(contains(slurp(dir + "/s2/study.md"), "full report: `balance/summary.md`"));
+  CHECK(contains(slurp(dir + "/s2/study.md"), "full report: `recover/report.html`"));
+  CHECK(contains(slurp(dir + "/s2/study.html"), "<a href=\"balance/summary.md\">"));
   // A summary judged at another threshold than the rule gives is refused.
   const std::string json = slurp(dir + "/s2/recover/summary.json");
   const std::size_t at = json.find("\"threshold\": ");

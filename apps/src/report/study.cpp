@@ -73,6 +73,7 @@ bool read_scenario(const std::string& dir, const std::string& name, ScenarioResu
     return false;
   }
   *out = scenario_result_of(name, std::move(report), yardstick);
+  if (!nasdqn_host::path_exists(scenario_dir + "/report.html")) out->full_report = "summary.md";
   return true;
 }
 

@@ -36,6 +36,10 @@ struct ScenarioResult {
   Yardstick yardstick;
   std::vector<PairComparison> pairs;
   std::vector<ClaimSet> claim_sets;
+  // The scenario's own report, relative to its directory, that the study
+  // links to: report.html, or summary.md where only the summaries are kept
+  // (a committed reference study has no report.html).
+  std::string full_report = "report.html";
 };
 
 struct StudyContents {

@@ -121,8 +121,8 @@ std::string study_markdown(const StudyContents& study) {
     out += std::string(kPairsNote) + "\n\n" +
            (s.pairs.empty() ? std::string(kNoPairs) + "\n" : as_markdown(pairs_table(s))) + "\n";
     out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
-    out += "Figure: `figures/performance_profile_" + s.name + ".svg`. The scenario's full report: `" + s.name +
-           "/report.html`.\n\n";
+    out += "Figure: `figures/performance_profile_" + s.name + ".svg`. The scenario's full report: `" + s.name + "/" +
+           s.full_report + "`.\n\n";
   }
   return out;
 }
@@ -212,8 +212,8 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
     if (!s.claim_sets.empty()) {
       for (const ClaimResult& c : s.claim_sets[0].claims) out += "<li>(" + html_escape(c.id) + ") " + html_escape(c.rule) + "</li>\n";
     }
-    out += "</ul></details>\n<p>The scenario's full report: <a href=\"" + html_escape(s.name) + "/report.html\">" +
-           html_escape(s.name) + "/report.html</a>.</p>\n";
+    const std::string link = html_escape(s.name + "/" + s.full_report);
+    out += "</ul></details>\n<p>The scenario's full report: <a href=\"" + link + "\">" + link + "</a>.</p>\n";
   }
   return out + "</body></html>\n";
 }
