@@ -61,6 +61,17 @@ constexpr std::size_t param_count(const ArchConfig& c) {
   return layer_param_offset(c, static_cast<std::size_t>(c.layers) + 1u);
 }
 
+// Cost of one action: the multiply-accumulates of one forward pass,
+// sum over layers of n_in x n_out (biases and activations not counted). It
+// depends on the shape only, not on the compiler or the target, so it is the
+// library's figure for comparing what networks cost per action; measured
+// instructions on a target (tools/act-cost) sit beside it in the reports.
+constexpr std::size_t arch_macs(const ArchConfig& c) {
+  std::size_t macs = 0;
+  for (std::size_t l = 0; l <= c.layers; ++l) macs += layer_inputs(c, l) * layer_outputs(c, l);
+  return macs;
+}
+
 // Checks layers, units and activation against the bounds above.
 Status arch_validate(const ArchConfig& c);
 
