@@ -8,9 +8,12 @@ add_library(nasdqn STATIC
   src/dmath.cpp
   src/dmath_lanes.cpp
   src/distill.cpp
+  src/deploy.cpp
   src/dqn.cpp
   src/float_env.cpp
   src/golden.cpp
+  src/grow.cpp
+  src/grow_update.cpp
   src/hash.cpp
   src/kernels_fast.cpp
   src/kernels_ref.cpp

@@ -1,6 +1,7 @@
 #include "architecture_update.h"
 
 #include "distill.h"
+#include "grow_update.h"
 #include "params_copy.h"
 #include "sink_notify.h"
 
@@ -102,6 +103,15 @@ bool update_architecture(Trainer& t, const TrainerSink* sink) {
   rec.transfer_mode = t.config.transfer.mode;
   // Line 20: S(c_current) = mean(R_interval).
   rec.interval_score = t.interval_return_sum / static_cast<float>(t.interval_episodes);
+  if (t.config.agent == AgentKind::kGrow) {
+    // grow replaces lines 21-30 with its check (nasdqn/grow.h): no
+    // controller, no prune, and a growth keeps everything learned.
+    rec.replay_before = t.replay.size;
+    rec.replay_after = t.replay.size;
+    rec.sample.chosen = t.current;
+    rec.switched = grow_check(t, rec);
+    rec.sample.chosen = t.current;
+  } else {
   // Line 21: UpdateScore, skipped for Random-NAS.
   if (t.config.agent != AgentKind::kRandomNas) {
     controller_update_score(t.controller, t.current, rec.interval_score);
@@ -125,6 +135,7 @@ bool update_architecture(Trainer& t, const TrainerSink* sink) {
     }
     // Line 30: c_current = c_new.
     t.current = c_new;
+  }
   }
   // Line 31: reset the interval.
   t.interval_return_sum = 0.0f;

@@ -82,6 +82,16 @@ void io_config(IO& io, TrainerConfig& c) {
   io.u32(x.distill_check_every); io.f32(x.distill_learning_rate); io.f32(x.distill_grad_clip);
   io.f32(x.distill_box_fraction); io.f32(x.distill_advantage_weight);
   io.boolean(x.guard); io.f32(x.guard_max_relative_drift);
+  GrowConfig& g = c.grow;
+  io.u16(g.ladder.size);
+  if (g.ladder.size > kMaxLadderRungs) {
+    io.fail();
+    g.ladder.size = 0;
+  }
+  for (std::uint16_t r = 0; r < g.ladder.size; ++r) io_arch(io, g.ladder.rungs[r]);
+  io.u32(g.interval_episodes); io.u32(g.eval_episodes); io.u32(g.patience);
+  io.f32(g.plateau_tolerance); io.f32(g.epsilon_on_growth); io.boolean(g.stop_when_unhelped);
+  io.f32(c.deploy.smallest_within); io.boolean(c.deploy.best_evaluated);
 }
 
 template <typename IO>
@@ -136,6 +146,30 @@ void io_state(IO& io, Trainer& t) {
   io.u32(t.switches);
   io.boolean(t.deploy_previous);
   io.u16(t.previous_index);
+  // grow's state (its kept networks follow the weights). Bounded by the
+  // trainer's own ladder; empty for the other agents.
+  if (t.config.agent == AgentKind::kGrow) {
+    GrowState& g = t.grow;
+    for (std::uint16_t k = 0; k < t.space.size; ++k) {
+      io.boolean(g.snapshot_kept[k]);
+      io.f32(g.snapshot_eval[k]);
+    }
+    for (float& b : g.best_history) io.f32(b);
+    io.u32(g.checks_on_rung);
+    io.u32(g.checks);
+    io.u32(g.growths);
+    io.boolean(g.frozen);
+  }
+}
+
+// Floats of grow's kept networks in a state (0 for the other agents).
+std::size_t kept_param_count(const Trainer& t) {
+  if (t.config.agent != AgentKind::kGrow) return 0;
+  std::size_t n = 0;
+  for (std::uint16_t k = 0; k < t.space.size; ++k) {
+    if (t.grow.snapshot_kept[k]) n += param_count(t.space.configs[k]);
+  }
+  return n;
 }
 
 template <typename IO>
@@ -194,6 +228,13 @@ void write_payload(const Trainer& t, ByteWriter& w) {
     const std::size_t m = param_count(previous.arch);
     for (std::size_t k = 0; k < m; ++k) io.w.f32(previous.params[k]);
   }
+  if (t.config.agent == AgentKind::kGrow) {
+    for (std::uint16_t r = 0; r < t.space.size; ++r) {
+      if (!t.grow.snapshot_kept[r]) continue;
+      const std::size_t m = param_count(t.space.configs[r]);
+      for (std::size_t k = 0; k < m; ++k) io.w.f32(t.grow.snapshots[r][k]);
+    }
+  }
   for (std::uint32_t i = 0; i < t.replay.size; ++i) {
     Transition tr = replay_at(t.replay, i);
     io_transition(io, tr);
@@ -224,11 +265,14 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
   const std::uint64_t length = h.u64();
   if (version != kCheckpointVersion) {
     // Version 1 (before the transfer modes) lacks the transfer configuration
-    // and the distillation stream: resuming it would guess them.
+    // and the distillation stream, version 2 the grow and deploy
+    // configuration: resuming either would guess them.
     return make_error(StatusCode::kVersionMismatch,
-                      version == 1u ? "checkpoint format version 1 is not supported (this build reads version 2; "
-                                      "version 1 predates the transfer modes: rerun from the start)"
-                                    : "checkpoint format version is not supported (this build reads version 2)");
+                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 3; "
+                                        "version 1 predates the transfer modes: rerun from the start)"
+                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 3; "
+                                        "version 2 predates the grow agent: rerun from the start)"
+                                      : "checkpoint format version is not supported (this build reads version 3)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {
@@ -265,13 +309,22 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
            s.env.t > c.env.horizon)
     bad = "checkpoint episode step is out of range";
   else if (s.episodes_done > c.total_episodes) bad = "checkpoint episode count exceeds the run's total";
-  else if (s.interval_episodes >= c.interval_episodes) bad = "checkpoint interval counter is out of range";
+  else if (s.interval_episodes >= trainer_interval_episodes(c)) bad = "checkpoint interval counter is out of range";
   else if (s.total_updates > s.total_steps) bad = "checkpoint counts more updates than steps";
   if (bad == nullptr && s.deploy_previous &&
       (s.previous_index >= s.space.size || s.previous_index == s.current || s.episodes_done != c.total_episodes))
     bad = "checkpoint deployed network is not a finished run's previous architecture";
   for (std::uint32_t k = 0; bad == nullptr && k < s.controller.best_count; ++k) {
     if (s.controller.best_index[k] >= s.space.size) bad = "checkpoint C_best names a configuration outside the space";
+  }
+  if (bad == nullptr && c.agent == AgentKind::kGrow) {
+    if (s.grow.growths != s.current || s.switches != s.grow.growths || s.grow.checks > s.arch_updates ||
+        s.grow.checks_on_rung > s.grow.checks)
+      bad = "checkpoint grow counters are inconsistent";
+    for (std::uint16_t k = 0; bad == nullptr && k < s.space.size; ++k) {
+      if (s.grow.snapshot_kept[k] && (k > s.current || !is_finite(s.grow.snapshot_eval[k])))
+        bad = "checkpoint keeps a network for a rung the run has not reached";
+    }
   }
   for (float o : s.observation) {
     if (bad == nullptr && !is_finite(o)) bad = "checkpoint observation is not finite";
@@ -310,7 +363,12 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
     io_state(io, probe);
     w = io.w;
   }
-  *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u +
+  // grow keeps one network per rung beside them.
+  std::size_t kept = 0;
+  if (config.agent == AgentKind::kGrow) {
+    for (std::uint16_t k = 0; k < config.grow.ladder.size; ++k) kept += param_count(config.grow.ladder.rungs[k]);
+  }
+  *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u + kept * 4u +
            static_cast<std::size_t>(config.dqn.replay_capacity) * kTransitionBytes + 4u;
   return ok_status();
 }
@@ -411,7 +469,8 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   const std::size_t weights_at = io.r.pos;
   const std::size_t previous_count =
       staged.deploy_previous ? param_count(staged.space.configs[staged.previous_index]) : 0u;
-  if (!io.r.skip((2u * param_count(arch) + previous_count) * 4u)) {
+  const std::size_t kept_count = kept_param_count(staged);
+  if (!io.r.skip((2u * param_count(arch) + previous_count + kept_count) * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
   }
   const std::size_t replay_at_pos = io.r.pos;
@@ -436,6 +495,11 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   // The network a finished run deploys (trainer_trained_network) goes to
   // the idle slot, where the trainer left it.
   for (std::size_t k = 0; k < previous_count; ++k) staged.slot_params[1][0][k] = w.f32();
+  for (std::uint16_t r = 0; r < staged.space.size && kept_count > 0u; ++r) {
+    if (!staged.grow.snapshot_kept[r]) continue;
+    const std::size_t m = param_count(staged.space.configs[r]);
+    for (std::size_t k = 0; k < m; ++k) staged.grow.snapshots[r][k] = w.f32();
+  }
   ReadIO ring{ByteReader{payload.data, payload.size, replay_at_pos, false}};
   for (std::uint32_t i = 0; i < dims.replay_size; ++i) io_transition(ring, staged.replay.slots[i]);
   staged.replay.size = dims.replay_size;

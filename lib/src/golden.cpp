@@ -6,7 +6,8 @@
 namespace nasdqn {
 
 const char* golden_agent_name(std::uint32_t agent_index) {
-  static const char* const kNames[kGoldenAgentCount] = {"nas", "random", "small", "medium", "large", "nas-fp"};
+  static const char* const kNames[kGoldenAgentCount] = {"nas", "random", "small", "medium", "large", "nas-fp",
+                                                                "grow"};
   return agent_index < kGoldenAgentCount ? kNames[agent_index] : "unknown";
 }
 
@@ -23,6 +24,24 @@ void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchC
       c.transfer.distill_max_steps = 40;
       c.transfer.distill_check_every = 10;
       break;
+    case 6: {
+      // Three rungs, a check every 3 episodes on 4 start states, and every
+      // check a plateau (patience 0, tolerance 0), so the run grows 2x32 ->
+      // 2x64 at episode 3 and asks whether that helped at episode 6.
+      c.agent = AgentKind::kGrow;
+      ArchLadder ladder{};
+      ladder.rungs[0] = small;
+      ladder.rungs[1] = ArchConfig{small.layers, static_cast<std::uint16_t>(2u * small.units), small.activation};
+      ladder.rungs[2] = ArchConfig{static_cast<std::uint16_t>(small.layers + 1u),
+                                   static_cast<std::uint16_t>(2u * small.units), small.activation};
+      ladder.size = 3;
+      c.grow.ladder = ladder;
+      c.grow.interval_episodes = 3;
+      c.grow.eval_episodes = 4;
+      c.grow.patience = 0;
+      c.grow.plateau_tolerance = 0.0f;
+      break;
+    }
     default: c.agent = AgentKind::kFixed; c.fixed_arch = large; break;
   }
 }
@@ -115,7 +134,7 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
                         GoldenAgentResult* out) {
   if (agent_index >= kGoldenAgentCount) {
-    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..5");
+    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..6");
   }
   return golden_run_config(golden_config(agent_index), storage, storage_bytes, out);
 }

@@ -91,6 +91,18 @@ void hash_decision(Hasher& h, const DecisionRecord& r) {
     hash_f32(h, r.greedy_agreement_after);
     hash_u8(h, r.refused ? 1u : 0u);
   }
+  if (r.grow_check) {
+    hash_f32(h, r.eval_mean);
+    hash_f32(h, r.eval_std);
+    hash_f32(h, r.rung_best);
+    hash_f32(h, r.improvement);
+    hash_f32(h, r.tolerance_return);
+    hash_f32(h, r.headroom);
+    const std::uint8_t flags = static_cast<std::uint8_t>((r.plateau ? 1u : 0u) | (r.at_ceiling ? 2u : 0u) |
+                                                         (r.helped ? 4u : 0u) | (r.grew ? 8u : 0u) |
+                                                         (r.frozen ? 16u : 0u));
+    hash_u8(h, flags);
+  }
 }
 
 // Bit by bit, no table: 1 KiB less flash on a microcontroller, and a

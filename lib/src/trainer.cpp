@@ -7,6 +7,7 @@
 #include "checks.h"
 #include "dassert.h"
 #include "epsilon.h"
+#include "grow_update.h"
 #include "params_copy.h"
 #include "sink_notify.h"
 
@@ -14,6 +15,12 @@ namespace nasdqn {
 namespace {
 
 SearchSpace effective_space(const TrainerConfig& cfg) {
+  if (cfg.agent == AgentKind::kGrow) {
+    SearchSpace s{};
+    for (std::uint16_t k = 0; k < cfg.grow.ladder.size; ++k) s.configs[k] = cfg.grow.ladder.rungs[k];
+    s.size = cfg.grow.ladder.size;
+    return s;
+  }
   if (cfg.agent != AgentKind::kFixed) return cfg.space;
   SearchSpace s{};
   s.configs[0] = cfg.fixed_arch;
@@ -26,6 +33,7 @@ ControllerKind controller_kind(AgentKind agent) {
     case AgentKind::kNasDqn: return ControllerKind::kLearned;
     case AgentKind::kRandomNas: return ControllerKind::kRandom;
     case AgentKind::kFixed: return ControllerKind::kFixed;
+    case AgentKind::kGrow: return ControllerKind::kFixed;  // grows by its own tests, rung 0 first
   }
   return ControllerKind::kFixed;
 }
@@ -45,6 +53,7 @@ struct CarvedPointers {
   float* probe_scratch_b = nullptr;
   float* distill_m = nullptr;
   float* distill_v = nullptr;
+  GrowState grow;
 };
 
 // Carves the block (or measures it when arena.base is null) into `t`, a
@@ -100,11 +109,20 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   fp.probes = arena.used - mark;
 
   mark = arena.used;
-  if (transfer_distills(cfg.transfer.mode) && space.size > 1u) {
+  if (transfer_distills(cfg.transfer.mode) && space.size > 1u && cfg.agent != AgentKind::kGrow) {
     t.distill_m = arena_take<float>(arena, max_params);
     t.distill_v = arena_take<float>(arena, max_params);
   }
   fp.distillation = arena.used - mark;
+
+  mark = arena.used;
+  if (cfg.agent == AgentKind::kGrow) {
+    for (std::uint16_t k = 0; k < space.size; ++k) {
+      t.grow.snapshots[k] = arena_take<float>(arena, param_count(space.configs[k]));
+    }
+    t.grow.eval_starts = arena_take<float>(arena, 2u * static_cast<std::size_t>(cfg.grow.eval_episodes));
+  }
+  fp.kept = arena.used - mark;
 
   fp.total = arena.used;
 }
@@ -171,7 +189,12 @@ void end_episode(Trainer& t, const TrainerSink* sink) {
 
 // Line 18: ep_interval = M. After the final episode with
 // final_architecture_update = false the interval closes without an update.
+// grow checks every grow.interval_episodes and always after the final
+// episode, so that the network a run ends with is evaluated and kept.
 bool interval_complete(Trainer& t) {
+  if (t.config.agent == AgentKind::kGrow) {
+    return t.interval_episodes >= t.config.grow.interval_episodes || trainer_finished(t);
+  }
   if (t.interval_episodes < t.config.interval_episodes) return false;
   if (!t.config.final_architecture_update && trainer_finished(t)) {
     t.interval_return_sum = 0.0f;
@@ -183,12 +206,18 @@ bool interval_complete(Trainer& t) {
 
 }  // namespace
 
+std::uint32_t trainer_interval_episodes(const TrainerConfig& c) {
+  return c.agent == AgentKind::kGrow ? c.grow.interval_episodes : c.interval_episodes;
+}
+
 Status trainer_config_validate(const TrainerConfig& c) {
   if (static_cast<int>(c.agent) >= kAgentKindCount) {
-    return make_error(StatusCode::kInvalidArgument, "agent must be nas, random or fixed");
+    return make_error(StatusCode::kInvalidArgument, "agent must be nas, random, fixed or grow");
   }
   if (c.agent == AgentKind::kFixed) {
     NASDQN_RETURN_IF_ERROR(arch_validate(c.fixed_arch));
+  } else if (c.agent == AgentKind::kGrow) {
+    NASDQN_RETURN_IF_ERROR(grow_config_validate(c.grow));
   } else {
     NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
   }
@@ -209,6 +238,10 @@ Status trainer_config_validate(const TrainerConfig& c) {
   NASDQN_RETURN_IF_ERROR(dqn_validate(c.dqn));
   NASDQN_RETURN_IF_ERROR(controller_config_validate(c.controller));
   NASDQN_RETURN_IF_ERROR(transfer_config_validate(c.transfer));
+  // Validated for every agent, so that a bad value is refused wherever it is
+  // given, though only grow reads them.
+  NASDQN_RETURN_IF_ERROR(grow_config_validate(c.grow));
+  NASDQN_RETURN_IF_ERROR(deploy_config_validate(c.deploy));
   return ok_status();
 }
 
@@ -283,6 +316,7 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   mlp_init(t->online, t->init_rng);
   copy_params(t->online.params, t->target.params, param_count(t->online.arch));
   t->epsilon = config.dqn.epsilon_start;
+  if (config.agent == AgentKind::kGrow) grow_start(*t);
   return ok_status();
 }
 
@@ -313,6 +347,11 @@ void trainer_run(Trainer& t, const TrainerSink* sink) {
 }
 
 MlpView trainer_trained_network(const Trainer& t) {
+  if (t.config.agent == AgentKind::kGrow) {
+    const int rung = grow_deployed_rung(t);
+    if (rung < 0) return t.online;
+    return MlpView{t.space.configs[rung], t.grow.snapshots[rung]};
+  }
   if (!t.deploy_previous) return t.online;
   return MlpView{t.space.configs[t.previous_index], t.slot_params[1u - t.active_slot][0]};
 }

@@ -10,7 +10,7 @@ namespace {
 using nasdqn::Activation;
 using nasdqn::TrainerConfig;
 
-enum class Kind { kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations };
+enum class Kind { kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations, kLadder };
 
 struct Entry {
   const char* name;
@@ -86,6 +86,19 @@ const Entry kEntries[] = {
     SPECIAL("space.layers", Kind::kSpaceLayers, "hidden layer counts (default 2,3,4)"),
     SPECIAL("space.units", Kind::kSpaceUnits, "units per layer (default 32,64,128)"),
     SPECIAL("space.activations", Kind::kSpaceActivations, "relu,tanh,leaky_relu (default all three)"),
+    SPECIAL("grow.ladder", Kind::kLadder,
+            "grow's shapes, smallest first, each step exact (default 2x32-relu,2x64-relu,3x64-relu,3x128-relu,4x128-relu)"),
+    U32("grow.interval", grow.interval_episodes, "episodes between grow's checks (default 50)"),
+    U32("grow.eval_episodes", grow.eval_episodes, "greedy episodes per check, 1..256 (default 30)"),
+    U32("grow.patience", grow.patience, "checks without improvement that make a plateau, 0..16 (default 2)"),
+    F32("grow.plateau_tolerance", grow.plateau_tolerance,
+        "plateau/ceiling/helped tolerance, share of bound - random, [0, 1] (default 0.02)"),
+    F32("grow.epsilon_on_growth", grow.epsilon_on_growth, "epsilon-greedy raised to at least this on a growth (default 0.3)"),
+    FLAG("grow.stop_when_unhelped", grow.stop_when_unhelped,
+         "stop growing once a growth did not help (default true)"),
+    F32("deploy.smallest_within", deploy.smallest_within,
+        "grow: deploy the smallest kept network within X% of the best's gain over random, 0 = off (default 0)"),
+    FLAG("deploy.best_evaluated", deploy.best_evaluated, "grow: deploy the best-evaluated kept network (default false)"),
 };
 
 #undef F32
@@ -148,6 +161,29 @@ bool parse_u16_list(const std::string& value, std::vector<std::uint16_t>* out) {
     out->push_back(static_cast<std::uint16_t>(v));
   }
   return true;
+}
+
+// "2x32-relu,2x64-relu": shapes as arch_name writes them.
+bool parse_ladder(const std::string& value, nasdqn::ArchLadder* out) {
+  std::vector<std::string> items;
+  if (!split_list(value, &items) || items.empty() || items.size() > nasdqn::kMaxLadderRungs) return false;
+  nasdqn::ArchLadder ladder{};
+  for (const std::string& item : items) {
+    if (!parse_arch_name(item, &ladder.rungs[ladder.size])) return false;
+    ladder.size += 1u;
+  }
+  *out = ladder;
+  return true;
+}
+
+std::string ladder_text(const nasdqn::ArchLadder& ladder) {
+  std::string s;
+  for (std::uint16_t k = 0; k < ladder.size; ++k) {
+    char name[32];
+    nasdqn::arch_name(ladder.rungs[k], name, sizeof name);
+    s += (k ? "," : "") + std::string(name);
+  }
+  return s;
 }
 
 template <typename T>
@@ -232,6 +268,20 @@ bool set_param(TrainerConfig& c, const std::string& name, const std::string& val
       }
       return rebuild_space(c, f, error);
     }
+    case Kind::kLadder: {
+      nasdqn::ArchLadder ladder;
+      if (!parse_ladder(value, &ladder)) {
+        *error = bad + " (1..8 shapes such as 2x32-relu,2x64-relu)";
+        return false;
+      }
+      const nasdqn::Status s = nasdqn::arch_ladder_validate(ladder);
+      if (!s.ok()) {
+        *error = "grow.ladder=" + value + ": " + s.message;
+        return false;
+      }
+      c.grow.ladder = ladder;
+      return true;
+    }
   }
   *error = bad;
   return false;
@@ -264,6 +314,7 @@ std::string get_param(const TrainerConfig& config, const std::string& name) {
       for (Activation a : factors_of(c.space).acts) s += (s.empty() ? "" : ",") + std::string(nasdqn::activation_name(a));
       return s;
     }
+    case Kind::kLadder: return ladder_text(c.grow.ladder);
   }
   return "";
 }
@@ -274,11 +325,27 @@ std::string params_json_members(const TrainerConfig& config, const std::string& 
     if (e.kind == Kind::kU64) continue;  // the seed is per run
     const std::string v = get_param(config, e.name);
     const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kTransferMode || e.kind == Kind::kSpaceLayers ||
-                        e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations;
+                        e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations ||
+                        e.kind == Kind::kLadder;
     if (!out.empty()) out += ",\n";
     out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);
   }
   return out;
+}
+
+bool parse_arch_name(const std::string& s, nasdqn::ArchConfig* out) {
+  const std::size_t x = s.find('x');
+  const std::size_t dash = s.find('-');
+  if (x == std::string::npos || dash == std::string::npos || dash < x) return false;
+  std::uint32_t layers = 0, units = 0;
+  Activation a;
+  if (!parse_u32(s.substr(0, x), &layers) || !parse_u32(s.substr(x + 1, dash - x - 1), &units) ||
+      !parse_activation(s.substr(dash + 1), &a) || layers < 1 || layers > nasdqn::kMaxHiddenLayers || units < 1 ||
+      units > nasdqn::kMaxUnits) {
+    return false;
+  }
+  *out = nasdqn::ArchConfig{static_cast<std::uint16_t>(layers), static_cast<std::uint16_t>(units), a};
+  return true;
 }
 
 bool parse_activation(const std::string& s, Activation* out) {

@@ -33,6 +33,9 @@ std::string get_param(const nasdqn::TrainerConfig& config, const std::string& na
 // leaky_relu (or lrelu).
 bool parse_activation(const std::string& s, nasdqn::Activation* out);
 
+// A shape by the name nasdqn::arch_name writes: "3x64-relu", "2x16-tanh".
+bool parse_arch_name(const std::string& s, nasdqn::ArchConfig* out);
+
 // All parameters as "name": value JSON members (no braces), one per line.
 std::string params_json_members(const nasdqn::TrainerConfig& config, const std::string& indent);
 

@@ -11,6 +11,9 @@ bool apply_agent(const std::string& name, nasdqn::TrainerConfig* c) {
     // The same agents with switches that keep what was learned.
     c->agent = name == "nas-fp" ? nasdqn::AgentKind::kNasDqn : nasdqn::AgentKind::kRandomNas;
     c->transfer.mode = nasdqn::TransferMode::kPreserveDistill;
+  } else if (name == "grow") {
+    // Grows along grow.ladder when learning stalls (nasdqn/grow.h).
+    c->agent = nasdqn::AgentKind::kGrow;
   } else if (name == "small" || name == "medium" || name == "large") {
     c->agent = nasdqn::AgentKind::kFixed;
     c->fixed_arch = name == "small"    ? nasdqn::fixed_small()
@@ -31,6 +34,12 @@ double agent_cost(const nasdqn::TrainerConfig& c) {
   double per_step = 0;
   if (c.agent == nasdqn::AgentKind::kFixed) {
     per_step = static_cast<double>(nasdqn::param_count(c.fixed_arch));
+  } else if (c.agent == nasdqn::AgentKind::kGrow) {
+    // It may climb to the top: rank it as its largest rung.
+    for (std::uint16_t k = 0; k < c.grow.ladder.size; ++k) {
+      const double n = static_cast<double>(nasdqn::param_count(c.grow.ladder.rungs[k]));
+      per_step = n > per_step ? n : per_step;
+    }
   } else {
     for (std::uint16_t k = 0; k < c.space.size; ++k) per_step += static_cast<double>(nasdqn::param_count(c.space.configs[k]));
     per_step /= c.space.size > 0 ? c.space.size : 1;

@@ -2,7 +2,9 @@
 // (Random-NAS), small/medium/large (fixed 2x32, 3x64, 4x128 ReLU); and
 // nas-fp / random-fp, NAS-DQN and Random-NAS whose switches use the
 // preserve+distill transfer (nasdqn/transfer.h) instead of the paper's
-// overlap copy. The other agents take transfer.mode from --set.
+// overlap copy; grow, a network that grows along grow.ladder when its
+// learning stalls (nasdqn/grow.h). The other agents take transfer.mode
+// from --set (grow always grows exactly).
 #pragma once
 
 #include <string>

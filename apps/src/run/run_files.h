@@ -23,7 +23,14 @@
 //   action) right after the transfer and, with _after, after distillation;
 //   transfer_mode is overlap|preserve|distill|preserve+distill; refused is 1
 //   when the guard kept the old network (switched is then 0). Rows without
-//   a switch carry 0 in the transfer columns.
+//   a switch carry 0 in the transfer columns. The last twelve columns are
+//   the grow agent's check (nasdqn/grow.h; grow_check 1, all 0 for the other
+//   agents): eval_mean and eval_std of the greedy evaluation on its own
+//   start states, rung_best (best_r), improvement over the last `patience`
+//   checks, tolerance (tol x scale, in return units), headroom (bound -
+//   best_r), and the tests' outcomes plateau, at_ceiling, helped, grew,
+//   frozen (0/1). A grow row's previous/chosen are the rungs before and
+//   after the check; switched = grew.
 //
 // DIR/runs/<agent>-seed<K>-run.json — one flat JSON object per run:
 //   {"agent": "nas", "seed": 1, "episodes_planned": 2000,
@@ -48,6 +55,17 @@
 //   network is a freshly transferred one that never trained: it is written
 //   beside as <agent>-seed<K>-post-update.policy (export --post-update),
 //   and run.json adds "final_switch": true and its greedy_mean_post_update.
+//   Every run.json of a finished run names the deployed network:
+//   "deployed_arch": "3x64-relu", "deployed_macs": 8576 (nasdqn::arch_macs).
+//
+// DIR/policies/<agent>-seed<K>-kept<R>.policy — grow only: the network kept
+//   for rung R (0-based; its best-evaluated one). run.json then adds, as
+//   ';'-separated lists in rung order, "kept_archs", "kept_macs",
+//   "kept_train_evals" (the trainer's own evaluation that chose it) and
+//   "kept_greedy_means" (the report's evaluation, as greedy_mean), plus
+//   "grow_random_return" (the random policy from the trainer's start states,
+//   the reference of deploy.smallest_within), and "final_arch" with
+//   "greedy_mean_final": the network the run ended with.
 //
 // DIR/config.json — flat JSON object of every parameter used
 //   ("dqn.gamma": 0.99, ..., "agents": "nas,random,small,medium,large",
@@ -64,7 +82,8 @@ constexpr const char* kDecisionCsvHeader =
     "choice_draw,best_configs,best_scores,best_z,best_probs,chosen,switched,epsilon_after,"
     "q_drift_max,q_drift_mean,replay_before,replay_after,transfer_mode,transfer_exact,"
     "q_drift_rel_rmse,greedy_agreement,distill_steps,q_drift_max_after,q_drift_mean_after,"
-    "q_drift_rel_rmse_after,greedy_agreement_after,refused";
+    "q_drift_rel_rmse_after,greedy_agreement_after,refused,grow_check,eval_mean,eval_std,rung_best,"
+    "improvement,tolerance,headroom,plateau,at_ceiling,helped,grew,frozen";
 
 // The agents of the paper's protocol, in report order.
 constexpr const char* kPaperAgents[] = {"nas", "random", "small", "medium", "large"};
@@ -87,6 +106,9 @@ inline std::string policy_path(const std::string& dir, const std::string& stem) 
 }
 inline std::string post_update_policy_path(const std::string& dir, const std::string& stem) {
   return dir + "/policies/" + stem + "-post-update.policy";
+}
+inline std::string kept_policy_path(const std::string& dir, const std::string& stem, unsigned rung) {
+  return dir + "/policies/" + stem + "-kept" + std::to_string(rung) + ".policy";
 }
 
 }  // namespace nasdqn_app

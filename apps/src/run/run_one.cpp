@@ -67,11 +67,16 @@ void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
                list_join(t.best_prob, t.best_count).c_str(), arch_label(space.configs[t.chosen]).c_str(),
                r.switched ? 1 : 0, format_float(r.epsilon_after).c_str(), format_float(r.q_drift_max).c_str(),
                format_float(r.q_drift_mean).c_str(), r.replay_before, r.replay_after);
-  s.decisions->print(nullptr, "%s,%d,%s,%s,%u,%s,%s,%s,%s,%d\n", nasdqn::transfer_mode_name(r.transfer_mode),
+  s.decisions->print(nullptr, "%s,%d,%s,%s,%u,%s,%s,%s,%s,%d,", nasdqn::transfer_mode_name(r.transfer_mode),
                r.transfer_exact ? 1 : 0, format_float(r.q_drift_rel_rmse).c_str(),
                format_float(r.greedy_agreement).c_str(), r.distill_steps, format_float(r.q_drift_max_after).c_str(),
                format_float(r.q_drift_mean_after).c_str(), format_float(r.q_drift_rel_rmse_after).c_str(),
                format_float(r.greedy_agreement_after).c_str(), r.refused ? 1 : 0);
+  s.decisions->print(nullptr, "%d,%s,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d\n", r.grow_check ? 1 : 0,
+               format_float(r.eval_mean).c_str(), format_float(r.eval_std).c_str(), format_float(r.rung_best).c_str(),
+               format_float(r.improvement).c_str(), format_float(r.tolerance_return).c_str(),
+               format_float(r.headroom).c_str(), r.plateau ? 1 : 0, r.at_ceiling ? 1 : 0, r.helped ? 1 : 0,
+               r.grew ? 1 : 0, r.frozen ? 1 : 0);
   if (!s.decisions->flush(s.error.empty() ? &s.error : nullptr)) return;
   if (s.progress != nullptr) s.progress->arch_index.store(t.chosen);
 }
@@ -92,12 +97,43 @@ bool open_for_write(nasdqn_host::OutputFile* f, const std::string& path, const c
          f->flush(error);
 }
 
+// A network grow kept for one rung, with both its evaluations.
+struct KeptPolicy {
+  nasdqn::ArchConfig arch;
+  float train_eval = 0.0f;      // the trainer's own (chose it)
+  nasdqn::ReturnStats greedy;   // the report's
+};
+
 // The greedy evaluations of a finished run's policies.
 struct FinalPolicies {
   nasdqn::ReturnStats trained;      // DIR/policies/<stem>.policy
+  nasdqn::ArchConfig deployed;      // its shape
   bool final_switch = false;        // the update after the final episode switched
   nasdqn::ReturnStats post_update;  // its online network (final_switch only)
+  std::vector<KeptPolicy> kept;     // grow only, in rung order
+  nasdqn::ArchConfig final_arch;    // grow: the network the run ended with
+  nasdqn::ReturnStats final_greedy;
+  float random_return = 0.0f;       // grow: the trainer's random-policy return
 };
+
+std::string kept_list(const std::vector<KeptPolicy>& kept, std::string (*field)(const KeptPolicy&)) {
+  std::string out;
+  for (std::size_t k = 0; k < kept.size(); ++k) out += (k ? ";" : "") + field(kept[k]);
+  return out;
+}
+
+// The grow members of run.json (see run_files.h).
+std::string kept_json(const FinalPolicies& p) {
+  if (p.kept.empty()) return "";
+  return ", \"kept_archs\": \"" + kept_list(p.kept, [](const KeptPolicy& k) { return arch_label(k.arch); }) +
+         "\", \"kept_macs\": \"" +
+         kept_list(p.kept, [](const KeptPolicy& k) { return std::to_string(nasdqn::arch_macs(k.arch)); }) +
+         "\", \"kept_train_evals\": \"" + kept_list(p.kept, [](const KeptPolicy& k) { return format_float(k.train_eval); }) +
+         "\", \"kept_greedy_means\": \"" +
+         kept_list(p.kept, [](const KeptPolicy& k) { return format_float(k.greedy.mean); }) +
+         "\", \"grow_random_return\": " + format_float(p.random_return) + ", \"final_arch\": \"" +
+         arch_label(p.final_arch) + "\", \"greedy_mean_final\": " + format_float(p.final_greedy.mean);
+}
 
 // `policies` (finished runs only, else null) adds greedy_mean and
 // greedy_std, and final_switch with greedy_mean_post_update.
@@ -110,18 +146,22 @@ std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunRes
                 "\"switches\": %u, \"total_steps\": %llu, \"total_updates\": %llu, "
                 "\"private_rss_early_episode\": %u, \"private_rss_mib_early\": %.3f, \"private_rss_mib_end\": %.3f",
                 spec.agent.c_str(), static_cast<unsigned long long>(spec.seed), spec.config.total_episodes,
-                t.episodes_done, spec.config.interval_episodes, nasdqn::trainer_finished(t) ? "true" : "false",
+                t.episodes_done, nasdqn::trainer_interval_episodes(spec.config),
+                nasdqn::trainer_finished(t) ? "true" : "false",
                 r.train_seconds, r.switch_seconds, r.switches, static_cast<unsigned long long>(t.total_steps),
                 static_cast<unsigned long long>(t.total_updates), kRssEarlyEpisode, r.rss_mib_early, r.rss_mib_end);
   std::string json = buf;
   if (policies != nullptr) {
     json += ", \"greedy_mean\": " + format_float(policies->trained.mean) +
             ", \"greedy_std\": " + format_float(nasdqn::return_stats_std(policies->trained)) +
-            ", \"final_switch\": " + (policies->final_switch ? "true" : "false");
+            ", \"final_switch\": " + (policies->final_switch ? "true" : "false") + ", \"deployed_arch\": \"" +
+            arch_label(policies->deployed) + "\", \"deployed_macs\": " +
+            std::to_string(nasdqn::arch_macs(policies->deployed));
     if (policies->final_switch) {
       json += ", \"greedy_mean_post_update\": " + format_float(policies->post_update.mean) +
               ", \"greedy_std_post_update\": " + format_float(nasdqn::return_stats_std(policies->post_update));
     }
+    json += kept_json(*policies);
   }
   return json + "}\n";
 }
@@ -156,10 +196,29 @@ bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const 
 bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
                        FinalPolicies* out, std::string* error) {
   std::string blob;
-  if (!policy_blob_and_greedy(spec, stem, nasdqn::trainer_trained_network(t), &blob, &out->trained, error) ||
+  const nasdqn::MlpView deployed = nasdqn::trainer_trained_network(t);
+  out->deployed = deployed.arch;
+  if (!policy_blob_and_greedy(spec, stem, deployed, &blob, &out->trained, error) ||
       !nasdqn_host::make_dirs(spec.out_dir + "/policies", error) ||
       !nasdqn_host::write_file_atomic(policy_path(spec.out_dir, stem), blob, error)) {
     return false;
+  }
+  if (t.config.agent == nasdqn::AgentKind::kGrow) {
+    out->random_return = t.grow.random_return;
+    out->final_arch = t.online.arch;
+    if (!policy_blob_and_greedy(spec, stem, t.online, &blob, &out->final_greedy, error)) return false;
+    for (std::uint16_t r = 0; r < t.space.size; ++r) {
+      if (!t.grow.snapshot_kept[r]) continue;
+      KeptPolicy k;
+      k.arch = t.space.configs[r];
+      k.train_eval = t.grow.snapshot_eval[r];
+      const nasdqn::MlpView net{k.arch, t.grow.snapshots[r]};
+      if (!policy_blob_and_greedy(spec, stem, net, &blob, &k.greedy, error) ||
+          !nasdqn_host::write_file_atomic(kept_policy_path(spec.out_dir, stem, r), blob, error)) {
+        return false;
+      }
+      out->kept.push_back(k);
+    }
   }
   out->final_switch = t.deploy_previous;
   if (!t.deploy_previous) return true;

@@ -28,8 +28,10 @@
 namespace nasdqn {
 
 // Version 2 added the transfer configuration, the distillation PRNG stream
-// and the network a finished run deploys; version 1 is refused by name.
-constexpr std::uint32_t kCheckpointVersion = 2;
+// and the network a finished run deploys; version 3 the grow and deploy
+// configuration, grow's state and its kept networks. Versions 1 and 2 are
+// refused by name.
+constexpr std::uint32_t kCheckpointVersion = 3;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.

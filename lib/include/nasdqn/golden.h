@@ -14,13 +14,14 @@
 
 namespace nasdqn {
 
-// nas, random, small, medium, large, nas-fp. nas-fp came last so the first
-// five lines of tests/golden/golden_scenario.txt stayed as they were.
-constexpr std::uint32_t kGoldenAgentCount = 6;
+// nas, random, small, medium, large, nas-fp, grow. Each new agent comes
+// last so the lines before it in tests/golden/golden_scenario.txt stay as
+// they were.
+constexpr std::uint32_t kGoldenAgentCount = 7;
 constexpr std::uint32_t kGoldenEpisodes = 9;
 constexpr std::uint32_t kGoldenMaxDecisions = 9;
 
-// "nas", "random", "small", "medium", "large", "nas-fp".
+// "nas", "random", "small", "medium", "large", "nas-fp", "grow".
 const char* golden_agent_name(std::uint32_t agent_index);
 
 // The scenario's configuration for one agent: the paper's pendulum and
@@ -28,6 +29,8 @@ const char* golden_agent_name(std::uint32_t agent_index);
 // from 50 transitions, M = 3 episodes, 9 episodes, seed 3. nas-fp caps its
 // distillation at 40 steps (checked every 10): the scenario exercises the
 // code path on every target, including the emulated Cortex-M4F, in seconds.
+// grow climbs a three-rung ladder from the small network (2x32 -> 2x64 ->
+// 3x64 on the host), checking every 3 episodes on 4 start states.
 TrainerConfig golden_config(std::uint32_t agent_index);
 
 struct GoldenAgentResult {

@@ -48,6 +48,21 @@ struct DecisionRecord {
   bool refused = false;              // the guard kept the old network
   std::uint32_t replay_before = 0;   // |D| before pruning
   std::uint32_t replay_after = 0;    // |D| after pruning
+  // The grow agent's check (nasdqn/grow.h); zero for every other agent, and
+  // hashed by hash_decision only when grow_check is set, so the other
+  // agents' golden hashes did not move when these were added.
+  bool grow_check = false;
+  float eval_mean = 0.0f;            // e, greedy mean over the check's start states
+  float eval_std = 0.0f;             // population std of those returns
+  float rung_best = 0.0f;            // best_r after this check
+  float improvement = 0.0f;          // best_r now - best_r `patience` checks ago
+  float tolerance_return = 0.0f;     // tol x (bound - random), in return units
+  float headroom = 0.0f;             // bound - best_r
+  bool plateau = false;
+  bool at_ceiling = false;
+  bool helped = false;               // rung 0, or best_r beat the rung below by the tolerance
+  bool grew = false;                 // grew one rung (switched is then set too)
+  bool frozen = false;               // growth has stopped for good (after this check)
 };
 
 // Callbacks are optional (null = not called). `context` is passed through.

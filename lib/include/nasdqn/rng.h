@@ -30,6 +30,7 @@ enum class RngStream : std::uint32_t {
   kProbe = 6,        // the fixed probe states used to measure Q drift
   kEvaluation = 7,   // greedy evaluation rollouts
   kDistill = 8,      // replay states drawn for distillation on a switch
+  kGrowEvaluation = 9,  // grow's own check start states and random-policy return
 };
 
 // splitmix64: one step of the sequence, advancing *state.

@@ -13,7 +13,9 @@
 #include <cstdint>
 
 #include "nasdqn/controller.h"
+#include "nasdqn/deploy.h"
 #include "nasdqn/dqn.h"
+#include "nasdqn/grow.h"
 #include "nasdqn/mlp.h"
 #include "nasdqn/pendulum.h"
 #include "nasdqn/records.h"
@@ -29,8 +31,9 @@ enum class AgentKind : std::uint8_t {
   kNasDqn = 0,     // learned controller over `space`
   kRandomNas = 1,  // uniform controller over `space`
   kFixed = 2,      // `fixed_arch` for the whole run
+  kGrow = 3,       // `grow.ladder`, one exact growth at a time (nasdqn/grow.h)
 };
-constexpr int kAgentKindCount = 3;
+constexpr int kAgentKindCount = 4;
 
 constexpr std::uint32_t kMaxProbeStates = 1024;
 
@@ -58,6 +61,12 @@ struct TrainerConfig {
   // What a new network starts from on a switch (nasdqn/transfer.h). The
   // default, overlap, is Algorithm 1 as written.
   TransferConfig transfer;
+  // The grow agent (kGrow only): its ladder, checks and tests. For kGrow
+  // the trainer's space is the ladder, `interval_episodes` is replaced by
+  // grow.interval_episodes, and the controller is not used.
+  GrowConfig grow;
+  // Which kept network a run deploys (agents that keep networks: kGrow).
+  DeployConfig deploy;
 };
 
 Status trainer_config_validate(const TrainerConfig& config);
@@ -71,6 +80,7 @@ struct TrainerFootprint {
   std::size_t replay = 0;       // replay ring
   std::size_t probes = 0;       // probe states and their scratch
   std::size_t distillation = 0; // Adam moments (distilling transfer modes only)
+  std::size_t kept = 0;         // grow: one network per rung, check start states
   std::size_t total = 0;        // sum of the above
   std::size_t max_params = 0;   // floats of the largest network
 };
@@ -107,6 +117,8 @@ struct Trainer {
   float* probe_scratch_b = nullptr;
   float* distill_m = nullptr;   // max_params, distilling modes only
   float* distill_v = nullptr;
+
+  GrowState grow;               // kGrow only
 
   Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng, distill_rng;
 
@@ -164,7 +176,12 @@ void trainer_q_values(Trainer& trainer, const float* observation, float* q_out);
 // after a run whose update after the final episode switched (Algorithm 1,
 // final_architecture_update = true), when the online network is a freshly
 // transferred one that never trained and this returns the one it replaced.
-// This is the network to deploy; trainer.online is Algorithm 1's state.
+// For grow, the online network, or the kept network that config.deploy
+// picks (nasdqn/deploy.h). This is the network to deploy; trainer.online is
+// Algorithm 1's state.
 MlpView trainer_trained_network(const Trainer& trainer);
+
+// Episodes between architecture updates: M, or grow.interval_episodes.
+std::uint32_t trainer_interval_episodes(const TrainerConfig& config);
 
 }  // namespace nasdqn
