@@ -124,3 +124,25 @@ TEST_CASE("the MCU golden run reproduces tests/golden/mcu_golden.txt bit for bit
   for (std::size_t k = 0; k < want.size(); ++k) CHECK(got[k] == want[k]);
   MESSAGE("mcu golden: " << nasdqn_test::hex64(run.combined));
 }
+
+TEST_CASE("the profile's grow agent climbs 1x8 -> 2x32 and fits the 128 KiB budget beside the Trainer") {
+  const TrainerConfig c = mcu_profile_config(kMcuGrowAgentIndex);
+  REQUIRE(c.agent == AgentKind::kGrow);
+  REQUIRE(c.grow.ladder.size == 4u);
+  CHECK(c.grow.ladder.rungs[0] == ArchConfig{1, 8, Activation::kRelu});
+  CHECK(c.grow.ladder.rungs[3] == mcu_fixed_large());
+  CHECK(c.grow.interval_episodes == GrowConfig{}.interval_episodes);  // not the golden scenario's
+  TrainerFootprint fp;
+  REQUIRE(trainer_footprint(c, &fp).ok());
+  CHECK(fp.total == kMcuGrowStorageBytes);
+  CHECK(fp.max_params == 1283u);
+  const std::size_t need = kMcuGrowStorageBytes + sizeof(Trainer) + kMcuStackReserveBytes;
+  MESSAGE("MCU profile, grow: storage " << kMcuGrowStorageBytes << " B + Trainer " << sizeof(Trainer)
+                                        << " B + stack reserve " << kMcuStackReserveBytes << " B = " << need
+                                        << " B of " << kMcuRamBudgetBytes << " B");
+  CHECK(need <= kMcuRamBudgetBytes);
+  CHECK(kMcuRamBudgetBytes - need >= 4096u);
+  nasdqn_test::TrainerBox box(c);
+  trainer_run_episode(*box, nullptr);
+  CHECK(box->episodes_done == 1u);
+}

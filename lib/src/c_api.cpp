@@ -38,7 +38,8 @@ static_assert(NASDQN_RELU == static_cast<int>(nasdqn::Activation::kRelu) &&
               "C activations follow Activation");
 static_assert(NASDQN_AGENT_NAS == static_cast<int>(nasdqn::AgentKind::kNasDqn) &&
                   NASDQN_AGENT_RANDOM == static_cast<int>(nasdqn::AgentKind::kRandomNas) &&
-                  NASDQN_AGENT_FIXED == static_cast<int>(nasdqn::AgentKind::kFixed),
+                  NASDQN_AGENT_FIXED == static_cast<int>(nasdqn::AgentKind::kFixed) &&
+                  NASDQN_AGENT_GROW == static_cast<int>(nasdqn::AgentKind::kGrow),
               "C agents follow AgentKind");
 
 // Every handle starts 64-byte aligned (the trainer's block needs it), so a
@@ -52,6 +53,7 @@ constexpr std::size_t kTrainerHandleBytes = round_up(sizeof(nasdqn_trainer));
 
 int code(const Status& s) { return static_cast<int>(s.code); }
 constexpr int kNull = NASDQN_INVALID_ARGUMENT;
+constexpr std::uint32_t kMcuGrowAgentIndexForC = nasdqn::kMcuGrowAgentIndex;
 
 // The aligned start of `storage` and the bytes left after it, or null when
 // the padding alone does not fit.
@@ -93,8 +95,8 @@ int write_blob(const nasdqn::MlpView& net, std::uint8_t* out, std::size_t capaci
 Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
   using nasdqn::make_error;
   if (c == nullptr) return make_error(StatusCode::kInvalidArgument, "trainer config is NULL");
-  if (c->agent > NASDQN_AGENT_FIXED) {
-    return make_error(StatusCode::kInvalidArgument, "agent must be NASDQN_AGENT_NAS, _RANDOM or _FIXED");
+  if (c->agent > NASDQN_AGENT_GROW) {
+    return make_error(StatusCode::kInvalidArgument, "agent must be NASDQN_AGENT_NAS, _RANDOM, _FIXED or _GROW");
   }
   if (c->layer_count < 1u || c->layer_count > NASDQN_MAX_LIST || c->unit_count < 1u ||
       c->unit_count > NASDQN_MAX_LIST || c->activation_count < 1u || c->activation_count > 3u) {
@@ -124,6 +126,27 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
   t.dqn.batch_size = c->batch_size;
   t.dqn.learning_starts = c->learning_starts;
   t.probe_states = c->probe_states;
+  if (t.agent == nasdqn::AgentKind::kGrow) {
+    if (c->ladder_count < 1u || c->ladder_count > NASDQN_MAX_LADDER) {
+      return make_error(StatusCode::kInvalidArgument, "grow ladder needs 1..8 shapes");
+    }
+    nasdqn::ArchLadder ladder{};
+    for (std::uint32_t k = 0; k < c->ladder_count; ++k) {
+      if (!to_arch(&c->ladder[k], &ladder.rungs[k])) {
+        return make_error(StatusCode::kInvalidArgument, "grow ladder holds an invalid shape");
+      }
+    }
+    ladder.size = static_cast<std::uint16_t>(c->ladder_count);
+    t.grow.ladder = ladder;
+    t.grow.interval_episodes = c->grow_interval_episodes;
+    t.grow.eval_episodes = c->grow_eval_episodes;
+    t.grow.patience = c->grow_patience;
+    t.grow.plateau_tolerance = c->grow_plateau_tolerance;
+    t.grow.epsilon_on_growth = c->grow_epsilon_on_growth;
+    t.grow.stop_when_unhelped = c->grow_stop_when_unhelped != 0u;
+    t.deploy.smallest_within = c->deploy_smallest_within;
+    t.deploy.best_evaluated = c->deploy_best_evaluated != 0u;
+  }
   NASDQN_RETURN_IF_ERROR(nasdqn::trainer_config_validate(t));
   *out = t;
   return nasdqn::ok_status();
@@ -151,6 +174,16 @@ int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
   out.batch_size = t.dqn.batch_size;
   out.learning_starts = t.dqn.learning_starts;
   out.probe_states = t.probe_states;
+  out.ladder_count = t.grow.ladder.size;
+  for (std::uint16_t k = 0; k < t.grow.ladder.size; ++k) out.ladder[k] = from_arch(t.grow.ladder.rungs[k]);
+  out.grow_interval_episodes = t.grow.interval_episodes;
+  out.grow_eval_episodes = t.grow.eval_episodes;
+  out.grow_patience = t.grow.patience;
+  out.grow_plateau_tolerance = t.grow.plateau_tolerance;
+  out.grow_epsilon_on_growth = t.grow.epsilon_on_growth;
+  out.grow_stop_when_unhelped = t.grow.stop_when_unhelped ? 1u : 0u;
+  out.deploy_smallest_within = t.deploy.smallest_within;
+  out.deploy_best_evaluated = t.deploy.best_evaluated ? 1u : 0u;
   nasdqn::SearchSpace space = t.space;
   if (t.agent == nasdqn::AgentKind::kFixed) {
     space = nasdqn::SearchSpace{};
@@ -164,7 +197,13 @@ int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
     out.activation_count = add_unique(out.activations, out.activation_count, static_cast<std::uint8_t>(a.activation));
   }
   nasdqn::TrainerConfig check;
-  if (!to_config(&out, &check).ok() || check.space.size != space.size) return NASDQN_FAILED_PRECONDITION;
+  if (!to_config(&out, &check).ok() || (t.agent != nasdqn::AgentKind::kGrow && check.space.size != space.size)) {
+    return NASDQN_FAILED_PRECONDITION;
+  }
+  if (t.agent == nasdqn::AgentKind::kGrow) {
+    *c = out;
+    return NASDQN_OK;
+  }
   for (std::uint16_t k = 0; k < space.size; ++k) {
     if (check.space.configs[k] != space.configs[k]) return NASDQN_FAILED_PRECONDITION;
   }
@@ -294,16 +333,19 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
 // --- training ---------------------------------------------------------------
 
 int nasdqn_trainer_config_paper(nasdqn_trainer_config* config, uint32_t agent) {
-  if (config == nullptr || agent > NASDQN_AGENT_FIXED) return kNull;
+  if (config == nullptr || agent > NASDQN_AGENT_GROW) return kNull;
   nasdqn::TrainerConfig t;
   t.agent = static_cast<nasdqn::AgentKind>(agent);
   return from_config(t, config);
 }
 
 int nasdqn_trainer_config_mcu(nasdqn_trainer_config* config, uint32_t agent) {
-  if (config == nullptr || agent > NASDQN_AGENT_FIXED) return kNull;
-  // mcu_profile_config's agents: 0 nas, 1 random, 2 small, 3 medium, 4 large.
-  const std::uint32_t profile_agent = agent == NASDQN_AGENT_FIXED ? 3u : agent;
+  if (config == nullptr || agent > NASDQN_AGENT_GROW) return kNull;
+  // mcu_profile_config's agents: 0 nas, 1 random, 2 small, 3 medium, 4 large,
+  // 6 grow.
+  const std::uint32_t profile_agent = agent == NASDQN_AGENT_FIXED  ? 3u
+                                      : agent == NASDQN_AGENT_GROW ? kMcuGrowAgentIndexForC
+                                                                   : agent;
   return from_config(nasdqn::mcu_profile_config(profile_agent), config);
 }
 
@@ -372,13 +414,15 @@ int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_pr
 
 int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out) {
   if (trainer == nullptr || observation == nullptr || q_out == nullptr) return kNull;
-  nasdqn::trainer_q_values(trainer->trainer, observation, q_out);
+  // The deployable network, as the blob below exports it (nasdqn.h).
+  nasdqn::Trainer& t = trainer->trainer;
+  nasdqn::mlp_forward(nasdqn::trainer_trained_network(t), observation, 1, t.work.scratch_a, t.work.scratch_b, q_out);
   return NASDQN_OK;
 }
 
 int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written) {
   if (trainer == nullptr) return kNull;
-  return write_blob(trainer->trainer.online, out, capacity, written);
+  return write_blob(nasdqn::trainer_trained_network(trainer->trainer), out, capacity, written);
 }
 
 }  // extern "C"

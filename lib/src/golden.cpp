@@ -40,6 +40,7 @@ void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchC
       c.grow.eval_episodes = 4;
       c.grow.patience = 0;
       c.grow.plateau_tolerance = 0.0f;
+      c.grow.stop_when_unhelped = false;
       break;
     }
     default: c.agent = AgentKind::kFixed; c.fixed_arch = large; break;

@@ -14,6 +14,12 @@ TrainerConfig mcu_profile_config(std::uint32_t agent_index) {
   c.dqn.batch_size = kMcuBatchSize;
   c.dqn.replay_capacity = kMcuReplayCapacity;
   c.dqn.learning_starts = kMcuLearningStarts;
+  if (agent_index == kMcuGrowAgentIndex) {
+    // The profile's grow is grow's defaults on its own ladder, not the
+    // golden scenario's short checks.
+    c.grow = GrowConfig{};
+    c.grow.ladder = mcu_grow_ladder();
+  }
   return c;
 }
 

@@ -95,7 +95,7 @@ const Entry kEntries[] = {
         "plateau/ceiling/helped tolerance, share of bound - random, [0, 1] (default 0.02)"),
     F32("grow.epsilon_on_growth", grow.epsilon_on_growth, "epsilon-greedy raised to at least this on a growth (default 0.3)"),
     FLAG("grow.stop_when_unhelped", grow.stop_when_unhelped,
-         "stop growing once a growth did not help (default true)"),
+         "stop growing once a growth did not help (default false)"),
     F32("deploy.smallest_within", deploy.smallest_within,
         "grow: deploy the smallest kept network within X% of the best's gain over random, 0 = off (default 0)"),
     FLAG("deploy.best_evaluated", deploy.best_evaluated, "grow: deploy the best-evaluated kept network (default false)"),

@@ -95,7 +95,12 @@ struct GrowConfig {
   float epsilon_on_growth = 0.3f;
   // Stop growing for good once a growth did not help (the helped test);
   // false: grow on every plateau below the ceiling until the ladder ends.
-  bool stop_when_unhelped = true;
+  // Off by default: on swing-up a grown network often needs more than its
+  // first plateau to pass the rung below (a pilot froze at 2x64 with a
+  // greedy return of 12, where the same seed climbing on reached 4x128), so
+  // "not yet better" is no proof that growth cannot help; the ceiling test
+  // is what stops growth where a small network already controls.
+  bool stop_when_unhelped = false;
 };
 
 // Checks the ladder and every value: 1..kMaxLadderRungs rungs, each a valid

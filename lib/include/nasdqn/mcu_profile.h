@@ -64,13 +64,35 @@ constexpr ArchConfig mcu_fixed_small() { return ArchConfig{1, 8, Activation::kRe
 constexpr ArchConfig mcu_fixed_medium() { return ArchConfig{2, 16, Activation::kRelu}; }
 constexpr ArchConfig mcu_fixed_large() { return ArchConfig{2, 32, Activation::kRelu}; }
 
+// grow on the profile: the space tops out at 2x32, so its own ladder of
+// exact ReLU steps, 1x8 -> 1x16 -> 2x16 -> 2x32 (59 to 1,283 parameters).
+constexpr ArchLadder mcu_grow_ladder() {
+  ArchLadder l{};
+  const ArchConfig rungs[] = {{1, 8, Activation::kRelu},
+                              {1, 16, Activation::kRelu},
+                              {2, 16, Activation::kRelu},
+                              {2, 32, Activation::kRelu}};
+  for (const ArchConfig& c : rungs) l.rungs[l.size++] = c;
+  return l;
+}
+
+// mcu_profile_config's index of grow (golden.h's index of the agent).
+constexpr std::uint32_t kMcuGrowAgentIndex = 6;
+
+// Exact storage block of the profile's grow agent: the profile's block,
+// one kept network per rung (1,844 floats) and its 30 start states. It fits
+// the 128 KiB budget beside the Trainer and the stack reserve
+// (tests/test_mcu_profile.cpp).
+constexpr std::size_t kMcuGrowStorageBytes = 109440;
+
 // The MCU profile's golden run keeps the paper's five agents (golden.h's
 // first five): its storage, and so kMcuStorageBytes, does not include the
 // distillation buffers of nas-fp.
 constexpr std::uint32_t kMcuGoldenAgentCount = 5;
 
 // The profile for one of the five agents, in golden.h's order (nas, random,
-// small, medium, large): mcu_search_space(), the knobs above, and the paper's
+// small, medium, large), or grow (kMcuGrowAgentIndex: mcu_grow_ladder() with
+// grow's defaults): mcu_search_space(), the knobs above, and the paper's
 // defaults for everything else (horizon 200, 2000 episodes, M = 200).
 TrainerConfig mcu_profile_config(std::uint32_t agent_index);
 

@@ -125,9 +125,10 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
 
 /* --- on-device training ------------------------------------------------- */
 
-enum nasdqn_agent { NASDQN_AGENT_NAS = 0, NASDQN_AGENT_RANDOM = 1, NASDQN_AGENT_FIXED = 2 };
+enum nasdqn_agent { NASDQN_AGENT_NAS = 0, NASDQN_AGENT_RANDOM = 1, NASDQN_AGENT_FIXED = 2, NASDQN_AGENT_GROW = 3 };
 
 #define NASDQN_MAX_LIST 8
+#define NASDQN_MAX_LADDER 8
 
 /* Every other hyperparameter (gamma, learning rate, epsilon schedules, the
  * controller, the pendulum's physics) keeps the paper's default of the C++
@@ -151,18 +152,33 @@ typedef struct nasdqn_trainer_config {
   uint16_t units[NASDQN_MAX_LIST];
   uint32_t activation_count;  /* 1..3 entries of activations */
   uint8_t activations[3];
+  /* NASDQN_AGENT_GROW only (nasdqn/grow.h, nasdqn/deploy.h); ignored by the
+   * other agents, so a zeroed tail is fine for them. _paper and _mcu fill
+   * grow's defaults. The search-space lists above are then unused. */
+  uint32_t ladder_count;                  /* 1..NASDQN_MAX_LADDER shapes, smallest first */
+  nasdqn_arch ladder[NASDQN_MAX_LADDER];  /* each step exact: see grow.h */
+  uint32_t grow_interval_episodes;        /* episodes between checks, >= 1 */
+  uint32_t grow_eval_episodes;            /* greedy episodes per check, 1..256 */
+  uint32_t grow_patience;                 /* checks without improvement, 0..16 */
+  float grow_plateau_tolerance;           /* share of bound - random, [0, 1] */
+  float grow_epsilon_on_growth;           /* epsilon-greedy floor after a growth, [0, 1] */
+  uint32_t grow_stop_when_unhelped;       /* 0/1 */
+  float deploy_smallest_within;           /* percent, [0, 100]; 0 = off */
+  uint32_t deploy_best_evaluated;         /* 0/1 */
 } nasdqn_trainer_config;
 
 /* The paper's setup: L {2,3,4} x U {32,64,128} x {relu, tanh, leaky_relu},
  * 2000 episodes, M = 200, horizon 200, replay 50,000, batch 64, learning
  * from 1,000 transitions, 64 probes. For NASDQN_AGENT_FIXED the space is the
- * paper's medium baseline 3x64-relu alone. About 2.9 MB of storage. */
+ * paper's medium baseline 3x64-relu alone; NASDQN_AGENT_GROW climbs
+ * 2x32 -> 2x64 -> 3x64 -> 3x128 -> 4x128 (ReLU). About 2.9 MB of storage. */
 int nasdqn_trainer_config_paper(nasdqn_trainer_config* config, uint32_t agent);
 
 /* The microcontroller profile (nasdqn/mcu_profile.h): L {1,2} x U {8,16,32}
  * x the 3 activations, replay 1,500, batch 32, learning from 256
- * transitions, 16 probes, otherwise as the paper; FIXED trains 2x16-relu.
- * About 98 KB of storage. */
+ * transitions, 16 probes, otherwise as the paper; FIXED trains 2x16-relu,
+ * GROW climbs 1x8 -> 1x16 -> 2x16 -> 2x32 (ReLU). About 98 KB of storage
+ * (GROW: 107 KB, kMcuGrowStorageBytes). */
 int nasdqn_trainer_config_mcu(nasdqn_trainer_config* config, uint32_t agent);
 
 /* Validates a configuration; *message (may be NULL) receives the library's
@@ -199,12 +215,21 @@ typedef struct nasdqn_trainer_progress {
 
 int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out);
 
-/* Q-values (3 floats) of the online network for one observation. */
+/* Q-values (3 floats) for one observation of the network a deployment would
+ * get now: nasdqn::trainer_trained_network, the same network that
+ * nasdqn_trainer_policy_blob exports. */
 int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out);
 
-/* The online network as a policy blob (for nasdqn_policy_init_blob). With
- * out == NULL or a capacity too small, returns NASDQN_BUFFER_TOO_SMALL and
- * sets *written to the size needed. */
+/* The network to deploy as a policy blob (for nasdqn_policy_init_blob):
+ * nasdqn::trainer_trained_network, the network the host app writes as a
+ * run's policy file, byte for byte. That is the online network while
+ * training, except (a) after Algorithm 1's update following the final
+ * episode switched, when the online network is a freshly transferred one
+ * that never trained and this exports the network it replaced, and (b)
+ * for GROW with deploy_smallest_within or deploy_best_evaluated, when it
+ * exports the kept network that rule picks. With out == NULL or a capacity
+ * too small, returns NASDQN_BUFFER_TOO_SMALL and sets *written to the size
+ * needed. */
 int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written);
 
 #ifdef __cplusplus
