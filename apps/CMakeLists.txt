@@ -24,6 +24,7 @@ add_library(nasdqn_app_core STATIC
   # run/: one training run and the files it writes (run_files.h), the
   # worker-thread scheduler, the agents, policy files, the end-of-run lines
   src/run/agents.cpp
+  src/run/kept_policies.cpp
   src/run/owned_trainer.cpp
   src/run/policy_file.cpp
   src/run/run_one.cpp
@@ -32,7 +33,11 @@ add_library(nasdqn_app_core STATIC
   src/run/switch_summary.cpp
   # report/: run files read back, per-run metrics and statistics across
   # seeds, the claims, and the writers of summary.* and report.html
+  src/report/combine.cpp
+  src/report/cost_plane.cpp
+  src/report/deployed_network.cpp
   src/report/json_mini.cpp
+  src/report/kept_summaries.cpp
   src/report/report.cpp
   src/report/report_agents.cpp
   src/report/report_claims.cpp
@@ -61,6 +66,7 @@ add_library(nasdqn_app_core STATIC
   src/svg/svg_axes.cpp
   src/svg/svg_canvas.cpp
   src/svg/svg_plot.cpp
+  src/svg/svg_scatter.cpp
   src/svg/svg_strip.cpp
   # bench/: what `nasdqn bench` times: the shapes, policy_act, peak FLOP/s
   src/bench/bench_act.cpp

@@ -141,21 +141,8 @@ bool grow_check(Trainer& t, DecisionRecord& rec) {
 }
 
 int grow_deployed_rung(const Trainer& t) {
-  const DeployConfig& d = t.config.deploy;
-  if (!(d.smallest_within > 0.0f) && !d.best_evaluated) return -1;
-  const GrowState& g = t.grow;
-  int best = -1;
-  for (std::uint16_t k = 0; k < t.space.size; ++k) {
-    if (g.snapshot_kept[k] && (best < 0 || g.snapshot_eval[k] > g.snapshot_eval[best])) best = k;
-  }
-  if (best < 0 || !(d.smallest_within > 0.0f)) return best;
-  const float gap = g.snapshot_eval[best] - g.random_return;
-  if (!(gap > 0.0f)) return best;
-  const float threshold = g.snapshot_eval[best] - d.smallest_within / 100.0f * gap;
-  for (std::uint16_t k = 0; k < t.space.size; ++k) {
-    if (g.snapshot_kept[k] && g.snapshot_eval[k] >= threshold) return k;
-  }
-  return best;
+  return deploy_pick(t.config.deploy, t.grow.snapshot_eval, t.grow.snapshot_kept, t.space.size,
+                     t.grow.random_return);
 }
 
 }  // namespace nasdqn

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/cli_common.h"
+#include "report/report_format.h"
 #include "cli/commands.h"
 #include "cli/param_table.h"
 #include "run/policy_file.h"
@@ -68,6 +69,10 @@ int cmd_evaluate(int argc, char** argv, int first) {
   std::printf("policy: %s (%s, %zu parameters)\n", file.c_str(), arch, nasdqn::param_count(policy.policy.net.arch));
   std::printf("episodes: %u greedy, seed %llu, horizon %u\n", episodes, static_cast<unsigned long long>(seed),
               config.env.horizon);
+  const std::string theta = shortest_float_text(format_float(config.env.init_theta));
+  const std::string omega = shortest_float_text(format_float(config.env.init_omega));
+  std::printf("start: theta0 ~ U(-%s, %s) rad, omega0 ~ U(-%s, %s) rad/s\n", theta.c_str(), theta.c_str(),
+              omega.c_str(), omega.c_str());
   std::printf("mean_return: %s\n", format_float(stats.mean).c_str());
   std::printf("std_return: %s\n", format_float(nasdqn::return_stats_std(stats)).c_str());
   std::printf("min_return: %s\n", format_float(stats.min).c_str());

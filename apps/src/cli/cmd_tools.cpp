@@ -7,6 +7,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "run/agents.h"
 #include "nasdqn/golden.h"
 #include "nasdqn/pendulum.h"
 #include "run/owned_trainer.h"
@@ -134,8 +135,9 @@ int cmd_footprint(int argc, char** argv, int first) {
   while (!args.done()) {
     if (wants_help(args)) {
       std::fputs(
-          "usage: nasdqn footprint [--set name=value ...]\n"
-          "\nPrints the trainer's memory needs (bytes) for the configuration.\n",
+          "usage: nasdqn footprint [--agent NAME] [--set name=value ...]\n"
+          "\nPrints the trainer's memory needs (bytes) for the configuration of one agent\n"
+          "(default nas; as for `nasdqn run --agents`).\n",
           stdout);
       return kExitOk;
     }
@@ -143,6 +145,10 @@ int cmd_footprint(int argc, char** argv, int first) {
     bool missing = false;
     if (args.option("--set", &v, &missing)) {
       if (missing || !apply_set_arg(config, v, &error)) return usage_error("footprint", missing ? "--set needs name=value" : error);
+    } else if (args.option("--agent", &v, &missing)) {
+      if (missing || !apply_agent(v, &config)) {
+        return usage_error("footprint", missing ? "--agent needs a name" : "unknown agent '" + v + "'");
+      }
     } else {
       return usage_error("footprint", "unknown option '" + args.peek() + "'");
     }
@@ -156,6 +162,8 @@ int cmd_footprint(int argc, char** argv, int first) {
   std::printf("| replay ring | %zu |\n| probes | %zu |\n", fp.replay, fp.probes);
   // Only a distilling transfer mode carves Adam's moments.
   if (fp.distillation > 0) std::printf("| distillation (Adam moments) | %zu |\n", fp.distillation);
+  // Only grow keeps a network per rung (and its check's start states).
+  if (fp.kept > 0) std::printf("| kept networks (one per grow rung) | %zu |\n", fp.kept);
   std::printf("| **storage total** | **%zu** |\n", fp.total);
   std::printf("| Trainer struct | %zu |\n", sizeof(nasdqn::Trainer));
   std::printf("| largest network (floats) | %zu |\n", fp.max_params);

@@ -58,9 +58,10 @@
 //   Every run.json of a finished run names the deployed network:
 //   "deployed_arch": "3x64-relu", "deployed_macs": 8576 (nasdqn::arch_macs).
 //
-// DIR/policies/<agent>-seed<K>-kept<R>.policy — grow only: the network kept
-//   for rung R (0-based; its best-evaluated one). run.json then adds, as
-//   ';'-separated lists in rung order, "kept_archs", "kept_macs",
+// DIR/policies/<agent>-seed<K>-kept<R>.policy — grow only: the R-th network
+//   kept (0-based, one per rung reached, smallest first; each rung's
+//   best-evaluated one). run.json then adds, as ';'-separated lists in that
+//   order, "kept_archs", "kept_macs",
 //   "kept_train_evals" (the trainer's own evaluation that chose it) and
 //   "kept_greedy_means" (the report's evaluation, as greedy_mean), plus
 //   "grow_random_return" (the random policy from the trainer's start states,

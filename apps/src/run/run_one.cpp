@@ -213,8 +213,9 @@ bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdq
       k.arch = t.space.configs[r];
       k.train_eval = t.grow.snapshot_eval[r];
       const nasdqn::MlpView net{k.arch, t.grow.snapshots[r]};
+      const unsigned position = static_cast<unsigned>(out->kept.size());  // its place in run.json's lists
       if (!policy_blob_and_greedy(spec, stem, net, &blob, &k.greedy, error) ||
-          !nasdqn_host::write_file_atomic(kept_policy_path(spec.out_dir, stem, r), blob, error)) {
+          !nasdqn_host::write_file_atomic(kept_policy_path(spec.out_dir, stem, position), blob, error)) {
         return false;
       }
       out->kept.push_back(k);

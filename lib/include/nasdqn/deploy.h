@@ -30,4 +30,11 @@ struct DeployConfig {
 
 Status deploy_config_validate(const DeployConfig& config);
 
+// The rule over `count` candidates in size order (smallest first): evals[k]
+// the training evaluation of candidate k, kept[k] whether it exists. Returns
+// the index the rule picks, or -1 when neither rule is on or nothing is
+// kept. smallest_within as above; otherwise best_evaluated (the best,
+// the smaller on ties).
+int deploy_pick(const DeployConfig& config, const float* evals, const bool* kept, int count, float random_return);
+
 }  // namespace nasdqn
