@@ -33,9 +33,13 @@ Status dqn_validate(const DqnConfig& c) {
 
 void dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target,
                 const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
-  const std::uint32_t n = c.batch_size;
+  dqn_gather(c, replay, replay_rng, ws);
+  dqn_learn(c, online, target, ws);
+}
 
-  // Gather the minibatch; indices are drawn in batch order.
+void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
+  const std::uint32_t n = c.batch_size;
+  // Indices are drawn in batch order.
   for (std::uint32_t k = 0; k < n; ++k) {
     const Transition& t = replay_at(replay, replay_sample_index(replay, replay_rng));
     for (int d = 0; d < kObservationSize; ++d) {
@@ -46,7 +50,10 @@ void dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target
     ws.actions[k] = t.action;
     ws.dones[k] = t.done;
   }
+}
 
+void dqn_learn(const DqnConfig& c, const MlpView& online, const MlpView& target, const DqnWorkspace& ws) {
+  const std::uint32_t n = c.batch_size;
   // Double DQN target: the online network picks a', the target network
   // evaluates it.
   mlp_forward(online, ws.next_states, n, ws.scratch_a, ws.scratch_b, ws.q_next_online);

@@ -57,9 +57,18 @@ struct DqnWorkspace {
   float* transpose = nullptr;     // largest layer's n_in*n_out: transposed weights in backprop
 };
 
-// One minibatch update of `online` (target is read only).
+// One minibatch update of `online` (target is read only): dqn_gather, then
+// dqn_learn.
 void dqn_update(const DqnConfig& config, const MlpView& online, const MlpView& target,
                 const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws);
+
+// Draws a minibatch (batch_size indices in batch order) into ws.states,
+// next_states, rewards, actions and dones.
+void dqn_gather(const DqnConfig& config, const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws);
+
+// One update of `online` on the minibatch already in `ws` (read only there):
+// several learners can train on one gather, as the race agent's do.
+void dqn_learn(const DqnConfig& config, const MlpView& online, const MlpView& target, const DqnWorkspace& ws);
 
 // epsilon-greedy action for one observation: one uniform draw u; u < epsilon
 // explores with a second draw uniform over the 3 actions, otherwise argmax Q.
