@@ -153,6 +153,33 @@ TEST_CASE("run.json: contradictions are kept and warned about") {
   CHECK(slow.warnings.back() == "nas-seed1-run.json: switch_seconds 5 is more than train_seconds 3.833176");
 }
 
+TEST_CASE("run.json: the deployed network, its shape checked and its cost against the shape") {
+  // A finished run names it (3x64: 3*64 + 64*64 + 64*64 + 64*3 = 8576).
+  const RunData named = parse(run_json("\"deployed_arch\": \"3x64-relu\", \"deployed_macs\": 8576, "));
+  CHECK(named.warnings.empty());
+  CHECK(named.summary.deployed_arch == "3x64-relu");
+  CHECK(named.summary.deployed_macs == 8576.0);
+  // Files written before run.json named it: unknown, and no warning.
+  const RunData old = parse(run_json());
+  CHECK(old.summary.deployed_arch.empty());
+  CHECK(std::isnan(old.summary.deployed_macs));
+  // Not a shape: ignored, by name; the cost alone is kept.
+  const RunData bad = parse(run_json("\"deployed_arch\": \"3y64-relu\", \"deployed_macs\": 8576, "));
+  CHECK(bad.summary.deployed_arch.empty());
+  CHECK(bad.summary.deployed_macs == 8576.0);
+  REQUIRE(bad.warnings.size() == 1);
+  CHECK(bad.warnings[0] == std::string(kFile) +
+                               ": deployed_arch is '3y64-relu', not a network shape such as 3x64-relu; ignored");
+  // A cost that is not the shape's: both kept (which is wrong cannot be
+  // told), and said.
+  const RunData odd = parse(run_json("\"deployed_arch\": \"2x32-relu\", \"deployed_macs\": 8576, "));
+  CHECK(odd.summary.deployed_arch == "2x32-relu");
+  CHECK(odd.summary.deployed_macs == 8576.0);
+  REQUIRE(odd.warnings.size() == 1);
+  CHECK(odd.warnings[0] ==
+        std::string(kFile) + ": deployed_macs 8576 is not the 1216 multiply-accumulates of 2x32-relu");
+}
+
 TEST_CASE("run.json: a file naming another run is ignored") {
   const RunData agent = parse(run_json("\"agent\": \"small\", "));
   CHECK_FALSE(agent.has_run_json);

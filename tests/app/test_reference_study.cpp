@@ -1,7 +1,7 @@
 // The committed reference study (apps/reference-run/study) is what this
 // code makes of its committed summaries: `nasdqn report --study` on a copy
-// rewrites study.md, study.csv, study.html and the performance profiles
-// byte for byte. A change to the study report's output fails here until
+// rewrites study.md, study.csv, study.html, the performance profiles and
+// the cost planes byte for byte. A change to the study report's output fails here until
 // the reference is rebuilt (the command below), so the tree never holds a
 // report that its own code would not write. Label "slow": one DP solve per
 // scenario, seconds at -O3, much longer under -O0 and the sanitizers.
@@ -28,13 +28,13 @@ TEST_CASE("reference study: nasdqn report --study rebuilds the committed files b
   int compared = 0;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(reference)) {
     const std::string name = e.path().filename().string();
+    const bool figure = name.rfind("performance_profile_", 0) == 0 || name.rfind("cost_plane_", 0) == 0;
     const bool written = e.path().parent_path() == reference ? name.rfind("study.", 0) == 0
-                                                             : name.rfind("performance_profile_", 0) == 0 &&
-                                                                   e.path().parent_path() == reference / "figures";
+                                                             : figure && e.path().parent_path() == reference / "figures";
     if (!e.is_regular_file() || !written) continue;
     CAPTURE(e.path().string());
     CHECK(slurp(dir + "/study/" + fs::relative(e.path(), reference).string()) == slurp(e.path().string()));
     ++compared;
   }
-  CHECK(compared >= 4);  // study.md, study.csv, study.html and one profile at least
+  CHECK(compared >= 5);  // study.md, study.csv, study.html, one profile and one cost plane at least
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -72,11 +73,17 @@ void write_decision(const fs::path& dir, const std::string& agent, unsigned seed
   write_text(decisions_csv_path(dir.string(), run_stem(agent, seed)), header + "\n" + row + "\n");
 }
 
-// `greedy` > 0 adds the final policy's greedy evaluation (mean, std 2.5).
+// `greedy` > 0 adds the final policy's greedy evaluation (mean, std 2.5),
+// `deployed` the network the run deploys with its multiply-accumulates.
 void write_run_json(const fs::path& dir, const std::string& agent, unsigned seed, double train, double sw,
-                    double greedy = 0.0) {
-  char greedy_text[96] = "";
+                    double greedy = 0.0, const std::string& deployed = "", unsigned macs = 0) {
+  char greedy_text[160] = "";
   if (greedy > 0.0) std::snprintf(greedy_text, sizeof greedy_text, ", \"greedy_mean\": %.9g, \"greedy_std\": 2.5", greedy);
+  if (!deployed.empty()) {
+    const std::size_t at = std::strlen(greedy_text);
+    std::snprintf(greedy_text + at, sizeof greedy_text - at, ", \"deployed_arch\": \"%s\", \"deployed_macs\": %u",
+                  deployed.c_str(), macs);
+  }
   char text[512];
   std::snprintf(text, sizeof text,
                 "{\"agent\": \"%s\", \"seed\": %u, \"episodes_planned\": 120, \"episodes_done\": 120, "
@@ -87,7 +94,8 @@ void write_run_json(const fs::path& dir, const std::string& agent, unsigned seed
 }
 
 // Two agents x two seeds x 120 episodes, every metric computable by hand:
-//   nas 1:   returns 2e (2..240), 2x32-relu then 3x64-tanh from episode 61
+//   nas 1:   returns 2e (2..240), 2x32-relu then 3x64-tanh from episode 61,
+//            which it deploys
 //   nas 2:   200 throughout, 4x128-leaky_relu
 //   small 1: 100 throughout
 //   small 2: 90/110 alternating, no run.json, a torn last line
@@ -106,7 +114,7 @@ fs::path make_fixture(const std::string& name) {
   write_episodes(dir, "small", 2, small2, "121,10");
   write_decision(dir, "nas", 1, 60, "2x32-relu", "3x64-tanh");
   write_decision(dir, "nas", 2, 60, "4x128-lrelu", "4x128-lrelu");
-  write_run_json(dir, "nas", 1, 10.5, 0.25, 187.5);
+  write_run_json(dir, "nas", 1, 10.5, 0.25, 187.5, "3x64-tanh", 8576);
   write_run_json(dir, "nas", 2, 12.0, 0.5);
   write_run_json(dir, "small", 1, 8.0, 0.0);
   write_text(dir / "config.json",
@@ -146,7 +154,7 @@ TEST_CASE("build_report writes every output with the expected numbers") {
   const std::set<std::string> expected_figures = {
       "learning_curves.svg",    "final_performance.svg",      "episodes_to_threshold.svg",
       "stability.svg",          "compute_cost.svg",           "architecture_frequency.svg", "switch_dip.svg",
-      "architecture_over_time_nas-seed1.svg", "architecture_over_time_nas-seed2.svg"};
+      "cost_plane.svg",         "architecture_over_time_nas-seed1.svg", "architecture_over_time_nas-seed2.svg"};
   std::set<std::string> figures;
   for (const auto& entry : fs::directory_iterator(dir / "figures")) figures.insert(entry.path().filename().string());
   CHECK(figures == expected_figures);
@@ -226,6 +234,28 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     }
     CHECK(torn);
     CHECK(no_json);
+  }
+
+  SUBCASE("the deployed networks' cost per action: table and plane") {
+    // nas seed 1 names its network, seed 2's run.json does not; the fixed
+    // 2x32's follows from the agent (3*32 + 32*32 + 32*3 = 1216), but
+    // neither small run has a greedy mean, so only nas is on the plane.
+    const std::string md = read_text(dir / "summary.md");
+    CHECK(contains(md, "| NAS-DQN | 1 of 2 | 8576 | 3x64-tanh (1) |"));
+    CHECK(contains(md, "| Fixed small (2x32) | 2 of 2 | 1216 | 2x32-relu (2) |"));
+    CHECK(contains(md, "Left out, no run with a known deployed network and a greedy mean: Fixed small (2x32)."));
+    const std::string svg = read_text(dir / "figures" / "cost_plane.svg");
+    CHECK(contains(svg, ">greedy mean return of the deployed policy<"));
+    CHECK(contains(svg, "r=\"6\" fill=\"#D55E00\""));  // NAS-DQN's marker
+    CHECK(contains(svg, "left out, deployed network unknown: Fixed small (2x32)"));
+    JsonValue v;
+    std::string why;
+    REQUIRE_MESSAGE(parse_json(read_text(dir / "summary.json"), &v, &why), why);
+    const JsonValue& run0 = json_member(v, "runs")->items[0];
+    CHECK(json_member(run0, "deployed_arch")->text == "3x64-tanh");
+    CHECK(json_member(run0, "deployed_macs")->number == 8576.0);
+    CHECK(json_member(json_member(v, "runs")->items[1], "deployed_arch")->kind == JsonKind::kNull);
+    CHECK(json_member(json_member(v, "runs")->items[2], "deployed_arch")->text == "2x32-relu");
   }
 
   SUBCASE("every SVG is well-formed, readable and inlined in report.html") {

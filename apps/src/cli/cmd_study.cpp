@@ -11,7 +11,10 @@
 #include "cli/run_setup.h"
 #include "cli/text_parse.h"
 #include "host/host.h"
+#include "report/combine.h"
+#include "report/kept_summaries.h"
 #include "report/report.h"
+#include "report/run_reader.h"
 #include "report/study.h"
 #include "run/run_files.h"
 #include "run/scenarios.h"
@@ -41,7 +44,12 @@ const char* const kStudyHelp =
     "  --checkpoint-every N, --force as for `nasdqn run`\n"
     "  --resume          continue an interrupted study (give the same options)\n"
     "  --print-jobs      print one `nasdqn train ...` line per run instead, for GNU\n"
-    "                    parallel or a Slurm array; then `nasdqn report DIR/<scenario>`\n";
+    "                    parallel or a Slurm array; then `nasdqn report DIR/<scenario>`\n"
+    "\n"
+    "New agents join a scenario folder that holds only config.json + summary.json\n"
+    "(the committed reference study, a scenario copied in): their runs go to its\n"
+    "runs/, its config.json becomes theirs, and its report combines both, provided\n"
+    "the parameters differ only in agents, seeds and grow.*, deploy.*, race.*, select.*\n";
 
 struct StudyOptions {
   ExperimentOptions base;            // agents, seeds, episodes, interval, --set, out
@@ -130,20 +138,51 @@ void print_jobs(const StudyOptions& s) {
   }
 }
 
-// config.json of one scenario: written when absent; when present (a study
-// resumed or extended) it must hold the same parameters.
-bool scenario_config(const ExperimentOptions& o, bool force, std::string* error) {
+// A scenario folder that holds summaries and no run files: a committed
+// reference study, or a scenario copied in as config.json + summary.json.
+bool holds_only_summaries(const std::string& dir) {
+  std::vector<std::string> files;
+  std::string ignored;
+  if (nasdqn_host::path_exists(dir + "/runs") && (!nasdqn_host::list_files(dir + "/runs", &files, &ignored) ||
+                                                  !files.empty())) {
+    return false;
+  }
+  return nasdqn_host::path_exists(dir + "/summary.json");
+}
+
+// config.json of one scenario, checked before anything is written: *write
+// when it is absent or is to be replaced. When present (a study resumed or
+// extended) it must hold the same parameters, with one exception: new
+// agents may join a folder that holds only summaries (combine.h). Their
+// parameters must then agree with the configuration summary.json records
+// but for agents, seeds and the new agents' own parameters, and config.json
+// becomes this study's, the configuration of the runs it is about to write;
+// the summaries keep theirs in summary.json, and the scenario's report
+// combines the two.
+bool check_scenario_config(const ExperimentOptions& o, bool force, bool* write, std::string* error) {
   const std::string path = o.out_dir + "/config.json";
   const std::string mine = config_json(o);
   std::string existing;
+  *write = false;
   const nasdqn_host::ReadResult read = nasdqn_host::read_file(path, &existing, error);
   if (read == nasdqn_host::ReadResult::kFailed) return false;
   if (read == nasdqn_host::ReadResult::kRead && existing == mine) return true;
-  if (read == nasdqn_host::ReadResult::kRead && !force) {
+  *write = true;
+  if (read == nasdqn_host::ReadResult::kMissing || force) return true;
+  if (!holds_only_summaries(o.out_dir)) {
     *error = path + " holds other parameters than this study's (give the same options, or --force)";
     return false;
   }
-  return nasdqn_host::write_file_atomic(path, mine, error);
+  ConfigMembers summaries, runs;
+  if (!read_summary_config(o.out_dir, &summaries, error)) return false;
+  if (!parse_config_text(mine, "config.json", &runs, nullptr, error)) return false;
+  if (const std::string conflict = config_conflict(runs, summaries, "this study"); !conflict.empty()) {
+    *error = o.out_dir + ": " + conflict +
+             "; new runs join these summaries only when agents, seeds and grow.*, deploy.*, race.*, select.* "
+             "are all that differ";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -176,15 +215,27 @@ int cmd_study(int argc, char** argv, int first) {
   std::vector<RunSpec> specs;
   std::vector<nasdqn_host::FileLock> locks;
   std::vector<ExperimentOptions> per_scenario;
+  std::vector<bool> write_config;
+  // Every scenario's config.json is checked before any is written.
   for (const std::string& name : s.scenarios) {
     per_scenario.push_back(scenario_options(s, *find_scenario(name)));
-    ExperimentOptions& o = per_scenario.back();
+    bool write = false;
+    std::string error;
+    if (!check_scenario_config(per_scenario.back(), per_scenario.back().force, &write, &error)) {
+      return usage_error("study", error);
+    }
+    write_config.push_back(write);
+  }
+  for (std::size_t k = 0; k < per_scenario.size(); ++k) {
+    ExperimentOptions& o = per_scenario[k];
     std::vector<RunSpec> mine;
     std::vector<nasdqn_host::FileLock> my_locks;
     const int prepared = prepare_runs("study", o, s.run, &mine, &my_locks);
     if (prepared != kExitOk) return prepared;
     std::string error;
-    if (!scenario_config(o, o.force, &error)) return usage_error("study", error);
+    if (write_config[k] && !nasdqn_host::write_file_atomic(o.out_dir + "/config.json", config_json(o), &error)) {
+      return usage_error("study", error);
+    }
     specs.insert(specs.end(), mine.begin(), mine.end());
     for (nasdqn_host::FileLock& l : my_locks) locks.push_back(std::move(l));
   }

@@ -4,6 +4,7 @@
 #include "report/report_figures.h"
 #include "report/report_html.h"
 #include "report/report_json.h"
+#include "report/kept_summaries.h"
 #include "report/report_tables.h"
 #include "report/run_reader.h"
 #include "report/yardstick.h"
@@ -42,7 +43,14 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   // follows from its optimal return (yardstick.h).
   ReportOptions adapted = options;
   if (config_ok && !is_paper_pendulum(params)) adapt_threshold(params, yardstick_of(params), &adapted);
-  ReportContents report = assemble_report(std::move(runs), std::move(params), adapted);
+  // With the runs a summary.json beside them keeps (combine.h), so the
+  // summary.json written below holds every agent.
+  ReportContents report;
+  std::string combine_error;
+  if (!assemble_with_kept_summaries(dir, std::move(runs), std::move(params), adapted, &report, &combine_error)) {
+    if (error != nullptr) *error = combine_error;
+    return false;
+  }
   // config.json's warnings first: they concern every run.
   if (!config_ok) config_warnings.insert(config_warnings.begin(), config_error + "; parameters not shown");
   report.warnings.insert(report.warnings.begin(), config_warnings.begin(), config_warnings.end());

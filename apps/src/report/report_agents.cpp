@@ -16,7 +16,10 @@ struct KnownAgent {
 // Report order. The paper's five keep their Okabe-Ito colours; the
 // preserve+distill variants sit next to the agent they vary and take a
 // colour of the same family (wine beside vermilion, sky blue beside blue)
-// so the pairs read as pairs.
+// so the pairs read as pairs. The agents that pick a network for deployment
+// come after the fixed networks they are compared with, in colours of Paul
+// Tol's colour-blind-safe muted scheme that no other agent uses (olive,
+// indigo, teal), so they stay apart from the seven above in every figure.
 constexpr KnownAgent kKnownAgents[] = {
     {"nas", "NAS-DQN", "#D55E00"},
     {"nas-fp", "NAS-DQN (preserve+distill)", "#882255"},
@@ -25,9 +28,12 @@ constexpr KnownAgent kKnownAgents[] = {
     {"small", "Fixed small (2x32)", "#009E73"},
     {"medium", "Fixed medium (3x64)", "#CC79A7"},
     {"large", "Fixed large (4x128)", "#E69F00"},
+    {"grow", "Grow on plateau", "#999933"},
+    {"race", "Race at the same moment", "#332288"},
+    {"random-race", "Random race", "#44AA99"},
 };
 constexpr std::size_t kKnownCount = std::size(kKnownAgents);
-const char* const kOtherColours[] = {"#7F7F7F", "#8C564B", "#332288", "#117733", "#AA4499", "#44AA99"};
+const char* const kOtherColours[] = {"#7F7F7F", "#8C564B", "#117733", "#AA4499", "#DDCC77", "#661100"};
 
 // Index in kKnownAgents, or kKnownCount for any other name.
 std::size_t known_rank(const std::string& agent) {
@@ -58,7 +64,7 @@ std::string agent_label(const std::string& agent) {
 }
 
 bool agent_changes_architecture(const std::string& agent) {
-  return agent == "nas" || agent == "nas-fp" || agent == "random" || agent == "random-fp";
+  return agent == "nas" || agent == "nas-fp" || agent == "random" || agent == "random-fp" || agent == "grow";
 }
 
 std::string agent_colour(const std::string& agent, const std::vector<std::string>& all_agents) {

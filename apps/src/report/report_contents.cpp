@@ -38,6 +38,12 @@ void note_run_files(const RunData& run, std::vector<std::string>* warnings) {
 ReportContents assemble_report(std::vector<RunData> runs,
                                std::vector<std::pair<std::string, std::string>> params,
                                const ReportOptions& options) {
+  return assemble_report(std::move(runs), {}, std::move(params), options);
+}
+
+ReportContents assemble_report(std::vector<RunData> runs, std::vector<RunMetrics> kept,
+                               std::vector<std::pair<std::string, std::string>> params,
+                               const ReportOptions& options) {
   std::stable_sort(runs.begin(), runs.end(), [](const RunData& a, const RunData& b) {
     if (a.agent != b.agent) return agent_before(a.agent, b.agent);
     return a.seed < b.seed;
@@ -48,6 +54,11 @@ ReportContents assemble_report(std::vector<RunData> runs,
     metrics.push_back(compute_run_metrics(run, options.metrics));
     note_run_files(run, &warnings);
   }
+  for (RunMetrics& m : kept) metrics.push_back(std::move(m));
+  std::stable_sort(metrics.begin(), metrics.end(), [](const RunMetrics& a, const RunMetrics& b) {
+    if (a.agent != b.agent) return agent_before(a.agent, b.agent);
+    return a.seed < b.seed;
+  });
   // The agents and the claims from the metrics alone, as for a summary.json.
   ReportContents r = report_from_metrics(std::move(metrics), std::move(params), options);
   r.runs = std::move(runs);

@@ -25,8 +25,11 @@ struct ReportOptions {
 
 struct ReportContents {
   ReportOptions options;
-  std::vector<RunData> runs;             // agent order, then seed
-  std::vector<RunMetrics> run_metrics;   // parallel to runs
+  std::vector<RunData> runs;             // the runs read from files; agent order, then seed
+  // Every run's metrics, agent order then seed: those of `runs` and, in a
+  // combined report (combine.h), the runs kept from a summary.json, which
+  // have no RunData. Equal to `runs` one for one otherwise.
+  std::vector<RunMetrics> run_metrics;
   std::vector<AgentSummary> agents;      // agent order
   std::vector<ClaimResult> claims;
   std::vector<std::pair<std::string, std::string>> params;   // config.json, file order
@@ -34,6 +37,13 @@ struct ReportContents {
 };
 
 ReportContents assemble_report(std::vector<RunData> runs,
+                               std::vector<std::pair<std::string, std::string>> params,
+                               const ReportOptions& options);
+
+// The same with runs known only by their metrics beside them (the kept
+// runs of an earlier summary.json, combine.h): one report over both, every
+// run in agent order, then seed; `runs` keeps only the runs with files.
+ReportContents assemble_report(std::vector<RunData> runs, std::vector<RunMetrics> kept,
                                std::vector<std::pair<std::string, std::string>> params,
                                const ReportOptions& options);
 

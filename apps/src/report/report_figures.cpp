@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "nasdqn/search_space.h"
+#include "report/cost_plane.h"
 #include "report/report_agents.h"
 #include "report/report_format.h"
 #include "svg/svg_plot.h"
@@ -312,6 +313,11 @@ std::vector<Figure> build_figures(const ReportContents& report) {
   figures.push_back(compute_cost(report));
   figures.push_back(architecture_frequency(report));
   figures.push_back(switch_dip(report));
+  // The run report solves no DP for its pendulum's optimum, so the plane
+  // shows the return itself (the study's shows % of optimal).
+  const CostPlane plane = cost_plane_of(report, Yardstick{});
+  figures.push_back({"cost_plane.svg", cost_plane_caption(plane),
+                     cost_plane_svg(plane, "Return against cost per action of the deployed policy")});
   for (const RunData& run : report.runs) {
     if (agent_changes_architecture(run.agent) && !run.arch.empty()) {
       const AgentSummary* a = find_agent(report.agents, run.agent);

@@ -17,7 +17,8 @@ struct Figure {
 };
 
 // In page order: learning_curves, final_performance, episodes_to_threshold,
-// stability, compute_cost, architecture_frequency, switch_dip, then
+// stability, compute_cost, architecture_frequency, switch_dip, cost_plane
+// (cost_plane.h), then
 // architecture_over_time_<agent>-seed<K> for every run of an agent that
 // changes architecture (agent_changes_architecture).
 std::vector<Figure> build_figures(const ReportContents& report);

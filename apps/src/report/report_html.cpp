@@ -1,5 +1,6 @@
 #include "report/report_html.h"
 
+#include "report/cost_plane.h"
 #include "report/report_format.h"
 #include "report/transfer_table.h"
 #include "report/report_tables.h"
@@ -52,7 +53,7 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   out += "<title>NAS-DQN experiment report</title>\n<style>" + std::string(kStyle) + "</style>\n</head>\n<body>\n";
   out += "<h1>NAS-DQN experiment report</h1>\n";
-  out += "<p>" + html_escape(std::to_string(report.runs.size()) + " runs of " + std::to_string(report.agents.size()) +
+  out += "<p>" + html_escape(std::to_string(report.run_metrics.size()) + " runs of " + std::to_string(report.agents.size()) +
                              " agents:");
   for (const AgentSummary& a : report.agents) {
     out += " " + html_escape(a.label + " (" + std::to_string(a.seeds.size()) +
@@ -104,6 +105,10 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
     out += "<h3 id=\"transfer\">Transfer on a switch</h3>\n<p>" + html_escape(kTransferTableNote) + "</p>\n";
     out += html_table(transfer_table_header(), transfers);
   }
+
+  out += "<h3 id=\"cost-per-action\">Cost per action of the deployed network</h3>\n<p>" +
+         html_escape(kCostTableNote) + " Figure: <a href=\"#cost_plane.svg\">cost_plane.svg</a>.</p>\n";
+  out += html_table(cost_table_header(), cost_table_rows(report));
 
   out += "<h2 id=\"runs\">Runs</h2>\n";
   out += html_table(run_table_header(), run_table_rows(report));

@@ -94,7 +94,13 @@ std::string summary_json(const ReportContents& r) {
     out += ",\n       \"switch_ratio\": " + metric_json(a.switch_ratio);
     out += ",\n       \"switch_recovery\": " + metric_json(a.switch_recovery);
     out += ",\n       \"switch_never_recovered\": " + metric_json(a.switch_never_recovered);
-    out += "},\n     \"switch_dips\": " + number_array(a.switch_dips) + "}";
+    out += ",\n       \"deployed_macs\": " + metric_json(a.deployed_macs);
+    out += "},\n     \"switch_dips\": " + number_array(a.switch_dips) + ",\n     \"deployed_shapes\": {";
+    for (std::size_t k = 0; k < a.deployed_shapes.size(); ++k) {
+      out += std::string(k > 0 ? ", " : "") + q(a.deployed_shapes[k].first) + ": " +
+             std::to_string(a.deployed_shapes[k].second);
+    }
+    out += "}}";
   }
   out += "\n  ],\n";
 
@@ -111,19 +117,20 @@ std::string summary_json(const ReportContents& r) {
   out += "  \"runs\": [";
   for (std::size_t i = 0; i < r.run_metrics.size(); ++i) {
     const RunMetrics& m = r.run_metrics[i];
-    const RunData& run = r.runs[i];
     out += std::string(i > 0 ? "," : "") + "\n    {\"agent\": " + q(m.agent) + ", \"seed\": " +
            std::to_string(m.seed) + ", \"episodes\": " + std::to_string(m.episodes) + ", \"final_mean\": " +
            exact(m.final_mean) + ", \"final_std\": " + exact(m.final_std) + ", \"peak\": " + exact(m.peak) +
            ", \"episodes_to_threshold\": " +
            (m.episodes_to_threshold ? std::to_string(*m.episodes_to_threshold) : std::string("null")) +
            ", \"train_seconds\": " + exact(m.train_seconds) + ", \"switch_seconds\": " + exact(m.switch_seconds) +
-           ", \"updates\": " + (run.has_decisions ? std::to_string(m.updates) : std::string("null")) +
-           ", \"switches\": " + (run.has_decisions ? std::to_string(m.switches) : std::string("null")) +
+           ", \"updates\": " + (m.files.decisions ? std::to_string(m.updates) : std::string("null")) +
+           ", \"switches\": " + (m.files.decisions ? std::to_string(m.switches) : std::string("null")) +
            ", \"greedy_mean\": " + exact(m.greedy_mean) + ", \"greedy_std\": " + exact(m.greedy_std) +
-           ", \"files\": {\"episodes\": " + (run.has_episodes ? "true" : "false") + ", \"decisions\": " +
-           (run.has_decisions ? "true" : "false") + ", \"run_json\": " + (run.has_run_json ? "true" : "false") +
-           "},\n     \"switch_cost\": " + run_switch_cost_json(m) + "}";
+           ", \"deployed_arch\": " + (m.deployed_arch.empty() ? std::string("null") : q(m.deployed_arch)) +
+           ", \"deployed_macs\": " + exact(m.deployed_macs) + ", \"files\": {\"episodes\": " +
+           (m.files.episodes ? "true" : "false") + ", \"decisions\": " + (m.files.decisions ? "true" : "false") +
+           ", \"run_json\": " + (m.files.run_json ? "true" : "false") + "},\n     \"switch_cost\": " +
+           run_switch_cost_json(m) + "}";
   }
   out += "\n  ],\n";
   out += "  \"warnings\": " + string_array(r.warnings, "  ") + "\n";

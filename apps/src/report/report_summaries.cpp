@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "report/deployed_network.h"
 #include "report/report_agents.h"
 
 namespace nasdqn_app {
@@ -51,6 +52,32 @@ void summarise_switch_cost(const std::vector<const RunMetrics*>& runs, const Boo
   }
 }
 
+void summarise_deployed(const std::vector<const RunMetrics*>& runs, const BootstrapConfig& bootstrap,
+                        AgentSummary* a) {
+  a->deployed_macs = summarise_metric(collect(runs, [](const RunMetrics& r) { return r.deployed_macs; }),
+                                      seeded(bootstrap, a->agent, "deployed_macs"));
+  std::vector<std::pair<std::string, std::size_t>> shapes;
+  std::vector<double> macs;  // of each shape, to order equal counts by cost
+  for (const RunMetrics* r : runs) {
+    if (r->deployed_arch.empty()) continue;
+    std::size_t k = 0;
+    while (k < shapes.size() && shapes[k].first != r->deployed_arch) ++k;
+    if (k == shapes.size()) {
+      shapes.emplace_back(r->deployed_arch, 0);
+      macs.push_back(std::isnan(r->deployed_macs) ? std::numeric_limits<double>::infinity() : r->deployed_macs);
+    }
+    ++shapes[k].second;
+  }
+  std::vector<std::size_t> order(shapes.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    if (shapes[x].second != shapes[y].second) return shapes[x].second > shapes[y].second;
+    if (macs[x] != macs[y]) return macs[x] < macs[y];
+    return shapes[x].first < shapes[y].first;
+  });
+  for (const std::size_t k : order) a->deployed_shapes.push_back(shapes[k]);
+}
+
 }  // namespace
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) {
@@ -68,6 +95,10 @@ RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) 
   m.switch_seconds = run.summary.switch_seconds;
   m.greedy_mean = run.summary.greedy_mean;
   m.greedy_std = run.summary.greedy_std;
+  m.files = {run.has_episodes, run.has_decisions, run.has_run_json};
+  m.deployed_arch = run.summary.deployed_arch;
+  m.deployed_macs = run.summary.deployed_macs;
+  complete_deployed_network(m.agent, &m.deployed_arch, &m.deployed_macs);
   // Without episodes a decisions file says nothing about return: "unknown",
   // not "no switch counted".
   m.has_switch_cost = run.has_decisions && run.has_episodes;
@@ -148,6 +179,7 @@ std::vector<AgentSummary> summarise_agents(const std::vector<RunMetrics>& runs,
     a.greedy_mean = summarise_metric(collect(mine, [](const RunMetrics& r) { return r.greedy_mean; }),
                                      seeded(bootstrap, agent, "greedy_mean"));
     summarise_switch_cost(mine, bootstrap, &a);
+    summarise_deployed(mine, bootstrap, &a);
     for (const RunMetrics* r : with_episodes) {
       if (r->episodes_to_threshold) {
         a.ett_censored.push_back(static_cast<double>(*r->episodes_to_threshold));

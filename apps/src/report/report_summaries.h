@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/return_metrics.h"
@@ -13,6 +15,14 @@
 #include "report/stats.h"
 
 namespace nasdqn_app {
+
+// Which of a run's three files were read (run_reader.h); summary.json
+// records them, so a run known only from a summary says the same.
+struct RunFiles {
+  bool episodes = false;
+  bool decisions = false;
+  bool run_json = false;
+};
 
 // One row of summary.csv. NaN where the run has no value (no episodes, no
 // run.json).
@@ -33,6 +43,10 @@ struct RunMetrics {
   double greedy_std = 0.0;
   bool has_switch_cost = false;  // both an episodes and a decisions file were read
   RunSwitchCost switch_cost;     // empty unless has_switch_cost
+  RunFiles files;
+  // The deployed network (deployed_network.h): "" and NaN when unknown.
+  std::string deployed_arch;
+  double deployed_macs = std::numeric_limits<double>::quiet_NaN();
 };
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config);
@@ -84,6 +98,11 @@ struct AgentSummary {
   std::vector<double> ett_censored;
   std::size_t censored = 0;
   double p_nas_beats = 0.0;            // P(nas final_mean > this agent's); NaN for nas or no data
+  // The deployed networks: their multiply-accumulates per action over the
+  // runs whose shape is known, and each shape seen with its number of runs
+  // (most runs first, then the cheaper shape).
+  MetricSummary deployed_macs;
+  std::vector<std::pair<std::string, std::size_t>> deployed_shapes;
 };
 
 // Per-agent summaries in report order (ordered_agents). Each metric's

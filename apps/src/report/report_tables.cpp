@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "report/cost_plane.h"
 #include "report/report_format.h"
 #include "report/transfer_table.h"
 
@@ -94,13 +95,12 @@ std::vector<std::vector<std::string>> run_table_rows(const ReportContents& repor
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < report.run_metrics.size(); ++i) {
     const RunMetrics& m = report.run_metrics[i];
-    const RunData& run = report.runs[i];
     rows.push_back({m.agent, std::to_string(m.seed), std::to_string(m.episodes), fmt_num(m.final_mean),
                     fmt_num(m.final_std), fmt_num(m.peak),
                     m.episodes_to_threshold ? std::to_string(*m.episodes_to_threshold) : std::string("never"),
                     fmt_num(m.train_seconds), fmt_num(m.switch_seconds),
-                    run.has_decisions ? std::to_string(m.updates) : std::string("n/a"),
-                    run.has_decisions ? std::to_string(m.switches) : std::string("n/a"), fmt_num(m.greedy_mean),
+                    m.files.decisions ? std::to_string(m.updates) : std::string("n/a"),
+                    m.files.decisions ? std::to_string(m.switches) : std::string("n/a"), fmt_num(m.greedy_mean),
                     fmt_num(m.greedy_std)});
   }
   return rows;
@@ -139,7 +139,7 @@ std::vector<std::vector<std::string>> p_beat_rows(const ReportContents& report) 
 
 std::string summary_markdown(const ReportContents& report) {
   std::string out = "# NAS-DQN experiment summary\n\n";
-  out += std::to_string(report.runs.size()) + " runs of " + std::to_string(report.agents.size()) + " agents:";
+  out += std::to_string(report.run_metrics.size()) + " runs of " + std::to_string(report.agents.size()) + " agents:";
   for (const AgentSummary& a : report.agents) {
     out += " " + a.label + " (" + std::to_string(a.seeds.size()) + (a.seeds.size() == 1 ? " seed)" : " seeds)");
   }
@@ -170,6 +170,10 @@ std::string summary_markdown(const ReportContents& report) {
     out += "\n### Transfer on a switch\n\n" + std::string(kTransferTableNote) + "\n\n";
     out += md_table(transfer_table_header(), transfers);
   }
+
+  out += "\n### Cost per action of the deployed network\n\n" + std::string(kCostTableNote) + "\n\n";
+  out += md_table(cost_table_header(), cost_table_rows(report));
+  out += "\nFigure: `figures/cost_plane.svg`. " + cost_plane_caption(cost_plane_of(report, Yardstick{})) + "\n";
 
   out += "\n## Runs\n\n";
   out += md_table(run_table_header(), run_table_rows(report));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "report/deployed_network.h"
 #include "report/json_mini.h"
 #include "report/run_reader.h"
 #include "report/text_fields.h"
@@ -108,6 +109,28 @@ bool names_this_run(const MemberReader& r, const RunData& run) {
   return true;
 }
 
+// Written by finished runs only, so absent members are not warned about.
+// A shape that is not one is ignored (a cost beside a wrong shape would be
+// plotted at the wrong place); a cost that is not the shape's is kept and
+// said, since which of the two is wrong cannot be told.
+void read_deployed_network(const MemberReader& r, RunSummaryFile* s) {
+  if (const JsonValue* arch = r.get("deployed_arch", JsonKind::kString, "a string", false); arch != nullptr) {
+    nasdqn::ArchConfig c;
+    if (parse_arch_text(arch->text, &c)) {
+      s->deployed_arch = arch->text;
+    } else {
+      r.warn("deployed_arch is " + quoted_field(arch->text) + ", not a network shape such as 3x64-relu; ignored");
+    }
+  }
+  r.number("deployed_macs", Rule::kCount, false, &s->deployed_macs);
+  nasdqn::ArchConfig c;
+  if (std::isfinite(s->deployed_macs) && parse_arch_text(s->deployed_arch, &c) &&
+      s->deployed_macs != static_cast<double>(nasdqn::arch_macs(c))) {
+    r.warn("deployed_macs " + json_number_literal(s->deployed_macs) + " is not the " +
+           std::to_string(nasdqn::arch_macs(c)) + " multiply-accumulates of " + s->deployed_arch);
+  }
+}
+
 }  // namespace
 
 void parse_run_json_text(const std::string& text, const std::string& file_name, RunData* run) {
@@ -136,6 +159,7 @@ void parse_run_json_text(const std::string& text, const std::string& file_name, 
   r.number("greedy_mean_post_update", Rule::kFinite, false, &s.greedy_mean_post_update);
   r.flag("final_switch", false, &s.final_switch);
   r.flag("finished", true, &s.finished, &s.has_finished);
+  read_deployed_network(r, &s);
 
   // Contradictions are kept (which member is wrong cannot be told) and
   // said; the report's own checks then compare them with the CSVs.

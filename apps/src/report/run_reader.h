@@ -75,6 +75,10 @@ struct RunSummaryFile {
   double greedy_std = kMissing;
   bool final_switch = false;               // the update after the last episode switched
   double greedy_mean_post_update = kMissing;  // that update's network (final_switch only)
+  // The deployed network (deployed_network.h): its shape, "" when run.json
+  // does not name it, and its multiply-accumulates per action.
+  std::string deployed_arch;
+  double deployed_macs = kMissing;
   bool finished = false;
   bool has_finished = false;
 };

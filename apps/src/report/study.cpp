@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "host/host.h"
+#include "report/kept_summaries.h"
 #include "report/report_format.h"
 #include "report/run_reader.h"
 #include "report/study_contents.h"
@@ -49,6 +50,17 @@ bool contents_from_summary(const std::string& scenario_dir, ConfigParams params,
   return true;
 }
 
+// Run files under scenario_dir/runs/ (an empty or absent runs/ has none);
+// false with *error when runs/ exists but cannot be listed.
+bool has_run_files(const std::string& scenario_dir, bool* any, std::string* error) {
+  *any = false;
+  if (!nasdqn_host::path_exists(scenario_dir + "/runs")) return true;
+  std::vector<std::string> files;
+  if (!nasdqn_host::list_files(scenario_dir + "/runs", &files, error)) return false;
+  *any = !files.empty();
+  return true;
+}
+
 bool read_scenario(const std::string& dir, const std::string& name, ScenarioResult* out, std::string* error) {
   const std::string scenario_dir = dir + "/" + name;
   ConfigParams params;
@@ -61,14 +73,19 @@ bool read_scenario(const std::string& dir, const std::string& name, ScenarioResu
   ReportOptions options;
   adapt_threshold(params, yardstick, &options);
   ReportContents report;
-  if (nasdqn_host::path_exists(scenario_dir + "/runs")) {
+  bool runs_here = false;
+  if (!has_run_files(scenario_dir, &runs_here, error)) return false;
+  if (runs_here) {
     std::vector<RunData> runs;
     if (!read_runs(scenario_dir, &runs, error)) return false;
     if (runs.empty()) {
       *error = "no runs in " + scenario_dir + "/runs/";
       return false;
     }
-    report = assemble_report(std::move(runs), std::move(params), options);
+    // New agents' runs join the agents the summary.json beside them keeps.
+    if (!assemble_with_kept_summaries(scenario_dir, std::move(runs), std::move(params), options, &report, error)) {
+      return false;
+    }
   } else if (!contents_from_summary(scenario_dir, std::move(params), options, &report, error)) {
     return false;
   }
@@ -82,13 +99,12 @@ bool read_scenario(const std::string& dir, const std::string& name, ScenarioResu
 bool study_scenario_present(const std::string& dir, const std::string& name) {
   const std::string scenario_dir = dir + "/" + name;
   // An empty runs/ (a scenario begun and stopped before its first episode)
-  // does not count; an unlistable one does, so that its error is reported.
-  std::vector<std::string> files;
+  // counts only with a summary.json beside it; an unlistable one counts, so
+  // that its error is reported.
+  bool runs_here = false;
   std::string ignored;
-  if (nasdqn_host::path_exists(scenario_dir + "/runs")) {
-    return !nasdqn_host::list_files(scenario_dir + "/runs", &files, &ignored) || !files.empty();
-  }
-  return nasdqn_host::path_exists(scenario_dir + "/summary.json");
+  if (!has_run_files(scenario_dir, &runs_here, &ignored)) return true;
+  return runs_here || nasdqn_host::path_exists(scenario_dir + "/summary.json");
 }
 
 bool build_study_report(const std::string& dir, const std::vector<std::string>& scenarios, std::string* error) {
@@ -103,7 +119,8 @@ bool build_study_report(const std::string& dir, const std::vector<std::string>& 
   for (const ScenarioResult& s : study.scenarios) {
     profiles.push_back(performance_profile_svg(s));
     if (!nasdqn_host::write_file_atomic(dir + "/figures/performance_profile_" + s.name + ".svg", profiles.back(),
-                                        error)) {
+                                        error) ||
+        !nasdqn_host::write_file_atomic(dir + "/figures/cost_plane_" + s.name + ".svg", cost_plane_svg(s), error)) {
       return false;
     }
   }

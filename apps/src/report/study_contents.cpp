@@ -11,10 +11,12 @@ namespace {
 std::vector<PairComparison> pairs_of(const std::vector<AgentSummary>& agents, const BootstrapConfig& bootstrap) {
   // The pairs issue #13 names: the search against its control, the
   // transfer against the paper's switch, the transfer against each fixed
-  // network.
-  const char* const kPairs[][2] = {{"nas", "random"},     {"nas-fp", "random-fp"}, {"nas-fp", "nas"},
-                                   {"random-fp", "random"}, {"nas-fp", "small"},     {"nas-fp", "medium"},
-                                   {"nas-fp", "large"},    {"nas", "medium"}};
+  // network; then the growing network against each fixed one it could have
+  // been, and the race against its random control.
+  const char* const kPairs[][2] = {{"nas", "random"},       {"nas-fp", "random-fp"}, {"nas-fp", "nas"},
+                                   {"random-fp", "random"},  {"nas-fp", "small"},     {"nas-fp", "medium"},
+                                   {"nas-fp", "large"},      {"nas", "medium"},       {"grow", "small"},
+                                   {"grow", "medium"},       {"grow", "large"},       {"race", "random-race"}};
   std::vector<PairComparison> out;
   for (const auto& pair : kPairs) {
     const AgentSummary* a = find_agent(agents, pair[0]);

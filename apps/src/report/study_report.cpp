@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "report/cost_plane.h"
 #include "report/report_claims.h"
 #include "report/report_format.h"
 #include "report/report_html.h"
@@ -105,7 +106,8 @@ const char* const kPairsNote =
 
 const char* const kNoPairs =
     "No pair to compare: the pairs are nas vs random, nas-fp vs random-fp, nas-fp vs nas, random-fp vs random, "
-    "nas-fp vs each fixed network and nas vs medium, and no pair has both its agents in this scenario.";
+    "nas-fp vs each fixed network, nas vs medium, grow vs each fixed network and race vs random-race, and no pair "
+    "has both its agents in this scenario.";
 
 const char* const kProfileNote =
     "A performance profile: for each x, the fraction of the agent's runs whose final mean (last 100 "
@@ -118,6 +120,9 @@ std::string study_markdown(const StudyContents& study) {
   for (const ScenarioResult& s : study.scenarios) {
     out += "## Scenario `" + s.name + "`\n\n" + yardstick_line(s) + ".\n\n" + as_markdown(headline(s)) + "\n";
     out += "The same, as interquartile means (IQM) over the seeds:\n\n" + as_markdown(iqm_table(s)) + "\n";
+    out += std::string(kCostTableNote) + "\n\n" + md_table(cost_table_header(), cost_table_rows(s.report)) + "\n";
+    out += "Figure: `figures/cost_plane_" + s.name + ".svg`. " +
+           cost_plane_caption(cost_plane_of(s.report, s.yardstick)) + "\n\n";
     out += std::string(kPairsNote) + "\n\n" +
            (s.pairs.empty() ? std::string(kNoPairs) + "\n" : as_markdown(pairs_table(s))) + "\n";
     out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
@@ -135,7 +140,7 @@ std::string study_csv(const StudyContents& study) {
     const std::string p = m;
     out += "," + p + "_mean," + p + "_ci_lo," + p + "_ci_hi," + p + "_iqm";
   }
-  out += ",final_pct_optimal,greedy_pct_optimal\n";
+  out += ",final_pct_optimal,greedy_pct_optimal,deployed_runs,deployed_macs_mean\n";
   for (const ScenarioResult& s : study.scenarios) {
     for (const AgentSummary& a : s.report.agents) {
       const double opt = s.yardstick.known ? s.yardstick.optimal : std::nan("");
@@ -149,7 +154,9 @@ std::string study_csv(const StudyContents& study) {
                csv_number(have ? m->ci_hi : none) + "," + csv_number(have ? m->iqm : none);
       }
       out += "," + csv_number(percent_of_optimal(s.yardstick, a.final_mean.mean)) + "," +
-             csv_number(percent_of_optimal(s.yardstick, a.greedy_mean.mean)) + "\n";
+             csv_number(percent_of_optimal(s.yardstick, a.greedy_mean.mean)) + "," +
+             std::to_string(a.deployed_macs.n) + "," +
+             csv_number(a.deployed_macs.n > 0 ? a.deployed_macs.mean : std::nan("")) + "\n";
     }
   }
   return out;
@@ -193,6 +200,10 @@ std::string performance_profile_svg(const ScenarioResult& s) {
   return render_line_chart(chart);
 }
 
+std::string cost_plane_svg(const ScenarioResult& s) {
+  return cost_plane_svg(cost_plane_of(s.report, s.yardstick), "Return against cost per action: " + s.name);
+}
+
 std::string study_html(const StudyContents& study, const std::vector<std::string>& profile_svgs) {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>nasdqn study</title>\n"
@@ -205,6 +216,10 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
     out += as_html(headline(s));
     out += "<p>The same, as interquartile means (IQM) over the seeds:</p>\n" + as_html(iqm_table(s));
     if (k < profile_svgs.size()) out += "<figure>" + profile_svgs[k] + "<figcaption>" + html_escape(kProfileNote) + "</figcaption></figure>\n";
+    out += "<h3>Cost per action of the deployed policy</h3>\n<p>" + html_escape(kCostTableNote) + "</p>\n" +
+           as_html(Table{cost_table_header(), cost_table_rows(s.report)});
+    out += "<figure>" + cost_plane_svg(s) + "<figcaption>" +
+           html_escape(cost_plane_caption(cost_plane_of(s.report, s.yardstick))) + "</figcaption></figure>\n";
     out += "<h3>Which agent beats which</h3>\n<p>" + html_escape(kPairsNote) + "</p>\n" +
            (s.pairs.empty() ? "<p>" + html_escape(kNoPairs) + "</p>\n" : as_html(pairs_table(s)));
     out += "<h3>The paper's claims, per transfer mode</h3>\n" + as_html(claims_table(s));

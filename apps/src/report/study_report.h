@@ -4,8 +4,9 @@
 // yardstick (optimal, zero-torque and random-action returns), a headline
 // table per agent (final and greedy means with 95% bootstrap CIs, as % of
 // optimal too, IQM, episodes to threshold, the post-switch dip, train
-// seconds), P(A beats B) for the pairs that matter, a performance profile,
-// and the paper's claims per transfer mode.
+// seconds), the deployed policies' cost per action (cost_plane.h), P(A
+// beats B) for the pairs that matter, a performance profile, and the
+// paper's claims per transfer mode.
 #pragma once
 
 #include <string>
@@ -22,5 +23,8 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
 // Fraction of a scenario's runs per agent whose final mean reaches x, for
 // x in percent of optimal (raw return when the yardstick is unknown).
 std::string performance_profile_svg(const ScenarioResult& scenario);
+// The scenario's return against cost per action (cost_plane.h), y in % of
+// its optimum where the yardstick is known; study.html inlines the same.
+std::string cost_plane_svg(const ScenarioResult& scenario);
 
 }  // namespace nasdqn_app

@@ -4,6 +4,7 @@
 #include <limits>
 #include <utility>
 
+#include "report/deployed_network.h"
 #include "report/json_mini.h"
 
 namespace nasdqn_app {
@@ -92,6 +93,42 @@ bool parse_switch_cost(const JsonValue& v, const std::string& where, RunSwitchCo
   return error->empty();
 }
 
+// Members later versions added, so absent is allowed: the files a run had
+// (all false when not recorded), and its deployed network (unknown when not
+// recorded, then completed for the fixed agents as for a run read from its
+// files: deployed_network.h).
+bool parse_later_members(Fields& f, RunMetrics* m) {
+  if (const JsonValue* files = json_member(f.object, "files"); files != nullptr) {
+    if (files->kind != JsonKind::kObject) return f.fail("files", "is not an object");
+    const auto flag = [&](const char* name, bool* out) {
+      const JsonValue* v = json_member(*files, name);
+      if (v != nullptr && v->kind == JsonKind::kBool) *out = v->boolean;
+      return v == nullptr || v->kind == JsonKind::kBool ||
+             f.fail(std::string("files.") + name, "is not true or false");
+    };
+    if (!flag("episodes", &m->files.episodes) || !flag("decisions", &m->files.decisions) ||
+        !flag("run_json", &m->files.run_json)) {
+      return false;
+    }
+  }
+  if (const JsonValue* arch = json_member(f.object, "deployed_arch");
+      arch != nullptr && arch->kind != JsonKind::kNull) {
+    nasdqn::ArchConfig c;
+    if (arch->kind != JsonKind::kString || !parse_arch_text(arch->text, &c)) {
+      return f.fail("deployed_arch", "is not a network shape such as 3x64-relu");
+    }
+    m->deployed_arch = arch->text;
+  }
+  if (json_member(f.object, "deployed_macs") != nullptr) {
+    std::size_t macs = 0;
+    bool known = false;
+    if (!f.count("deployed_macs", &macs, true, &known)) return false;
+    if (known) m->deployed_macs = static_cast<double>(macs);
+  }
+  complete_deployed_network(m->agent, &m->deployed_arch, &m->deployed_macs);
+  return true;
+}
+
 bool parse_run(const JsonValue& v, std::size_t index, RunMetrics* m, std::string* error) {
   const std::string where = "runs[" + std::to_string(index) + "]";
   if (v.kind != JsonKind::kObject) {
@@ -117,7 +154,7 @@ bool parse_run(const JsonValue& v, std::size_t index, RunMetrics* m, std::string
   f.count("switches", &m->switches, true);
   m->greedy_mean = f.number("greedy_mean");
   m->greedy_std = f.number("greedy_std");
-  if (!error->empty()) return false;
+  if (!error->empty() || !parse_later_members(f, m)) return false;
   const JsonValue* cost = f.member("switch_cost", JsonKind::kObject, true);
   if (!error->empty()) return false;
   m->has_switch_cost = cost != nullptr;
@@ -163,6 +200,15 @@ bool parse_summary_runs(const std::string& text, SummaryRuns* result, std::strin
   if (!std::isfinite(out->metrics.threshold) || !(out->bootstrap.confidence > 0.0 && out->bootstrap.confidence < 1.0)) {
     *error = "parameters: threshold or confidence out of range";
     return false;
+  }
+  // The configuration the runs were made with, as config.json's members
+  // (the writer quotes every value; summaries without it have none).
+  if (const JsonValue* config = json_member(root, "config"); config != nullptr) {
+    if (config->kind != JsonKind::kObject) {
+      *error = "\"config\" is not an object";
+      return false;
+    }
+    for (const auto& member : config->members) out->config.emplace_back(member.first, json_display_text(member.second));
   }
   for (std::size_t k = 0; k < runs->items.size(); ++k) {
     RunMetrics m;

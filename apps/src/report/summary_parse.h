@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/report_summaries.h"
@@ -19,6 +20,10 @@ struct SummaryRuns {
   MetricsConfig metrics;        // from "parameters"
   BootstrapConfig bootstrap;    // resamples and confidence from "parameters"; the seed is the report's
   std::vector<RunMetrics> runs; // in file order
+  // "config": the configuration the runs were made with, (name, text) in
+  // file order as read_config_params gives config.json's; empty when the
+  // file has none.
+  std::vector<std::pair<std::string, std::string>> config;
 };
 
 // false with *error (the JSON position, or the run and member) and an

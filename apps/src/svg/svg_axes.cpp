@@ -80,6 +80,31 @@ Ticks nice_ticks(double lo, double hi, int target) {
   return t;
 }
 
+LogTicks log_ticks(double lo, double hi) {
+  if (!(lo > 0.0) || !(hi > 0.0) || !std::isfinite(lo) || !std::isfinite(hi)) {
+    return LogTicks{1.0, 10.0, {1.0, 2.0, 5.0, 10.0}};
+  }
+  LogTicks t;
+  if (hi < lo) std::swap(lo, hi);
+  // A tiny tolerance keeps an exact power of ten (1000) from opening a
+  // decade of its own below or above.
+  int first = static_cast<int>(std::floor(std::log10(lo) + 1e-9));
+  int last = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
+  if (last <= first) last = first + 1;
+  first = std::max(first, -300);
+  last = std::min(last, 300);
+  t.lo = std::pow(10.0, first);
+  t.hi = std::pow(10.0, last);
+  for (int d = first; d <= last; ++d) {
+    const double decade = std::pow(10.0, d);
+    for (const double m : {1.0, 2.0, 5.0}) {
+      if (d == last && m > 1.0) break;
+      t.values.push_back(m * decade);
+    }
+  }
+  return t;
+}
+
 std::string tick_label(double v, double step) {
   int decimals = 0;
   if (step < 1.0) decimals = static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
@@ -179,6 +204,34 @@ void draw_legend(SvgDoc& doc, const PlotArea& area, const std::vector<LegendEntr
       case LegendMark::kDot: svg_circle(doc, {x + 9.0, y}, 4.5, e.colour, StrokeStyle{"#ffffff", 0.0, "", 1.0}); break;
     }
     svg_text(doc, {x + 26.0, y + 4.5}, e.label, text);
+  }
+}
+
+double log_scale_px(const PlotArea& area, const LogTicks& ticks, double v) {
+  const double a = std::log10(ticks.lo), b = std::log10(ticks.hi);
+  if (!(v > 0.0) || b == a) return (area.left + area.right) / 2.0;
+  return area.left + (std::log10(v) - a) / (b - a) * (area.right - area.left);
+}
+
+void draw_log_x_axis(SvgDoc& doc, const PlotArea& area, const LogTicks& ticks) {
+  StrokeStyle grid;
+  grid.colour = kGridColour;
+  StrokeStyle decade_grid;
+  decade_grid.colour = "#c8c8c8";
+  StrokeStyle tick;
+  tick.colour = kAxisColour;
+  TextStyle text;
+  text.size = kTickFont;
+  text.anchor = TextAnchor::kMiddle;
+  // Labels at the decades and, when few decades leave room, at 2 and 5.
+  const int decades = static_cast<int>(std::lround(std::log10(ticks.hi / ticks.lo)));
+  for (const double v : ticks.values) {
+    const double px = log_scale_px(area, ticks, v);
+    const double mantissa = v / std::pow(10.0, std::floor(std::log10(v) + 1e-9));
+    const bool decade = std::fabs(mantissa - 1.0) < 1e-6;
+    svg_line(doc, {px, area.top}, {px, area.bottom}, decade ? decade_grid : grid);
+    svg_line(doc, {px, area.bottom}, {px, area.bottom + 5.0}, tick);
+    if (decade || decades <= 3) svg_text(doc, {px, area.bottom + 19.0}, tick_label(v, v >= 1.0 ? 1.0 : v), text);
   }
 }
 

@@ -56,6 +56,15 @@ struct Ticks {
 // widened so there is always something to draw.
 Ticks nice_ticks(double lo, double hi, int target);
 
+// Ticks for a logarithmic axis over [lo, hi] (both > 0): the range widened
+// to whole decades, ticks at 1, 2 and 5 times each power of ten inside it.
+// A range that is not positive and finite gives 1..10.
+struct LogTicks {
+  double lo = 1.0, hi = 10.0;   // powers of ten
+  std::vector<double> values;
+};
+LogTicks log_ticks(double lo, double hi);
+
 // A tick value with as many decimals as the step needs ("0.25", "1500").
 std::string tick_label(double v, double step);
 
@@ -72,6 +81,11 @@ void draw_x_categories(SvgDoc& doc, const PlotArea& area, const std::vector<std:
                        const std::vector<double>& centres, bool rotate);
 
 void draw_legend(SvgDoc& doc, const PlotArea& area, const std::vector<LegendEntry>& entries);
+
+// Ticks, labels ("1000", "2000", "5000", ...) and light grid lines of a
+// logarithmic x axis; decades get a darker grid line.
+void draw_log_x_axis(SvgDoc& doc, const PlotArea& area, const LogTicks& ticks);
+double log_scale_px(const PlotArea& area, const LogTicks& ticks, double v);
 
 // "no data" in the middle of an empty plot.
 void draw_no_data(SvgDoc& doc, const PlotArea& area, const std::string& why);

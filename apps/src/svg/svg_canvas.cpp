@@ -107,9 +107,11 @@ void svg_polygon(SvgDoc& doc, const std::vector<SvgPoint>& points, const std::st
               "\" fill-opacity=\"" + svg_num(fill_opacity) + "\" stroke=\"none\"/>\n";
 }
 
-void svg_circle(SvgDoc& doc, SvgPoint c, double r, const std::string& fill, const StrokeStyle& stroke) {
+void svg_circle(SvgDoc& doc, SvgPoint c, double r, const std::string& fill, const StrokeStyle& stroke,
+                double fill_opacity) {
   doc.body += "<circle cx=\"" + svg_num(c.x) + "\" cy=\"" + svg_num(c.y) + "\" r=\"" + svg_num(r) +
               "\" fill=\"" + svg_escape(fill) + "\"";
+  if (fill_opacity < 1.0) doc.body += " fill-opacity=\"" + svg_num(fill_opacity) + "\"";
   if (stroke.width > 0.0) doc.body += stroke_attrs(stroke);
   doc.body += "/>\n";
 }

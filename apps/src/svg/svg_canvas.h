@@ -49,7 +49,9 @@ void svg_rect(SvgDoc& doc, double x, double y, double w, double h, const std::st
               double fill_opacity, const StrokeStyle& stroke);
 void svg_polygon(SvgDoc& doc, const std::vector<SvgPoint>& points, const std::string& fill,
                  double fill_opacity);
-void svg_circle(SvgDoc& doc, SvgPoint c, double r, const std::string& fill, const StrokeStyle& stroke);
+// fill_opacity below 1 lets many overlapping points show how many they are.
+void svg_circle(SvgDoc& doc, SvgPoint c, double r, const std::string& fill, const StrokeStyle& stroke,
+                double fill_opacity = 1.0);
 
 enum class TextAnchor { kStart, kMiddle, kEnd };
 

@@ -1,0 +1,90 @@
+#include "report/kept_summaries.h"
+
+#include <utility>
+
+#include "host/host.h"
+#include "report/json_mini.h"
+
+namespace nasdqn_app {
+namespace {
+
+std::string joined_path(const std::string& dir, const char* file) {
+  return dir.empty() || dir.back() == '/' ? dir + file : dir + "/" + file;
+}
+
+// Whether any run of the file would be kept, from its agents alone: a
+// summary.json that keeps nothing (a run directory's own previous report,
+// perhaps of an older format) is not parsed further, so it can never stop
+// the report that rewrites it.
+bool keeps_any(const JsonValue& root, const std::vector<RunData>& runs, const ConfigMembers& config) {
+  SummaryRuns names;
+  const JsonValue* list = json_member(root, "runs");
+  if (list == nullptr || list->kind != JsonKind::kArray) return false;
+  for (const JsonValue& run : list->items) {
+    const JsonValue* agent = run.kind == JsonKind::kObject ? json_member(run, "agent") : nullptr;
+    RunMetrics m;
+    if (agent != nullptr && agent->kind == JsonKind::kString) m.agent = agent->text;
+    names.runs.push_back(m);
+  }
+  return !kept_summary_runs(names, runs, config).empty();
+}
+
+}  // namespace
+
+bool assemble_with_kept_summaries(const std::string& dir, std::vector<RunData> runs, ConfigMembers config,
+                                  const ReportOptions& options, ReportContents* out, std::string* error) {
+  const std::string path = joined_path(dir, "summary.json");
+  std::string text, why;
+  const nasdqn_host::ReadResult read = nasdqn_host::read_file(path, &text, &why);
+  if (read == nasdqn_host::ReadResult::kFailed) {
+    *error = why;
+    return false;
+  }
+  JsonValue root;
+  if (read == nasdqn_host::ReadResult::kMissing || (parse_json(text, &root, &why) && !keeps_any(root, runs, config))) {
+    *out = assemble_report(std::move(runs), std::move(config), options);
+    return true;
+  }
+  // Written atomically, so a file that does not parse was damaged after
+  // the fact; it may hold the only copy of runs made elsewhere, so it is
+  // not overwritten unasked.
+  const std::string keep_hint = "; move it away to report " + joined_path(dir, "runs/") + " alone";
+  SummaryRuns summary;
+  if (!parse_summary_runs(text, &summary, &why)) {
+    *error = path + ": " + why + keep_hint;
+    return false;
+  }
+  if (const std::string conflict = config_conflict(config, summary.config); !conflict.empty()) {
+    *error = dir + ": " + conflict + "; only agents, seeds and grow.*, deploy.*, race.*, select.* may differ";
+    return false;
+  }
+  if (const std::string conflict = judging_conflict(summary, options); !conflict.empty()) {
+    *error = path + ": " + conflict + keep_hint;
+    return false;
+  }
+  std::vector<RunMetrics> kept = kept_summary_runs(summary, runs, config);
+  const std::string note = kept_runs_note(kept);
+  ReportContents r = assemble_report(std::move(runs), std::move(kept), config, options);
+  r.params = combined_config(config, summary.config, r.run_metrics);
+  r.warnings.push_back(note);
+  *out = std::move(r);
+  return true;
+}
+
+bool read_summary_config(const std::string& dir, ConfigMembers* config, std::string* error) {
+  const std::string path = joined_path(dir, "summary.json");
+  std::string text, why;
+  if (nasdqn_host::read_file(path, &text, &why) != nasdqn_host::ReadResult::kRead) {
+    *error = "cannot read " + path + (why.empty() ? "" : ": " + why);
+    return false;
+  }
+  SummaryRuns summary;
+  if (!parse_summary_runs(text, &summary, &why)) {
+    *error = path + ": " + why;
+    return false;
+  }
+  *config = std::move(summary.config);
+  return true;
+}
+
+}  // namespace nasdqn_app

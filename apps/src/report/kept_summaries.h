@@ -1,0 +1,31 @@
+// The disk side of combining (combine.h): a directory's runs, its
+// config.json and the runs its summary.json keeps, assembled into one
+// report. Used by `nasdqn report DIR` (so the summary.json it writes holds
+// every agent, and a study can later be rebuilt from summaries alone) and
+// by the study report for each scenario folder that has runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/combine.h"
+#include "report/report_contents.h"
+
+namespace nasdqn_app {
+
+// assemble_report over `runs` (read from dir/runs/, with `config` from
+// dir/config.json) and the runs dir/summary.json keeps. Without a
+// summary.json, or one that keeps no run, it is assemble_report as it
+// was. A summary.json that keeps runs but is not a summary, was made with
+// another configuration or judged with other windows, threshold or
+// bootstrap: false with *error, one line naming the file and the
+// difference, and *out untouched.
+bool assemble_with_kept_summaries(const std::string& dir, std::vector<RunData> runs, ConfigMembers config,
+                                  const ReportOptions& options, ReportContents* out, std::string* error);
+
+// The configuration recorded in dir/summary.json ("config"), for a check
+// before new runs join a folder that holds only summaries (`nasdqn
+// study`). false with *error when the file cannot be read or parsed.
+bool read_summary_config(const std::string& dir, ConfigMembers* config, std::string* error);
+
+}  // namespace nasdqn_app
