@@ -185,11 +185,15 @@ int cmd_report(int argc, char** argv, int first) {
         "usage: nasdqn report DIR\n"
         "       nasdqn report --study DIR\n"
         "\n(Re)builds DIR/summary.{csv,md,json}, DIR/figures/*.svg and DIR/report.html from\n"
-        "whatever run files are in DIR/runs.\n"
+        "whatever run files are in DIR/runs, with the runs of other agents that a\n"
+        "summary.json already in DIR keeps (agents with no run file there and not named in\n"
+        "DIR/config.json; the configurations must agree but for agents, seeds and\n"
+        "grow.*, deploy.*, race.*, select.*).\n"
         "\nWith --study, DIR is a `nasdqn study` directory: (re)builds DIR/study.{md,csv,html}\n"
-        "and DIR/figures/performance_profile_*.svg from every scenario directory in it\n"
-        "(balance, recover, swingup), each from its runs/ or, where those are gone, its\n"
-        "summary.json (scenarios run elsewhere can be copied in as config.json + summary.json).\n",
+        "and DIR/figures/{performance_profile,cost_plane}_*.svg from every scenario directory\n"
+        "in it (balance, recover, swingup), each from its runs/ (with the runs its summary.json\n"
+        "keeps, as above) or, where there are none, its summary.json (scenarios run elsewhere\n"
+        "can be copied in as config.json + summary.json).\n",
         stdout);
     return kExitOk;
   }
