@@ -3,6 +3,7 @@ add_library(nasdqn STATIC
   src/arch.cpp
   src/architecture_update.cpp
   src/c_api.cpp
+  src/check_rollouts.cpp
   src/checkpoint.cpp
   src/controller.cpp
   src/dmath.cpp
@@ -21,6 +22,8 @@ add_library(nasdqn STATIC
   src/mlp.cpp
   src/pendulum.cpp
   src/policy.cpp
+  src/race.cpp
+  src/race_update.cpp
   src/replay.cpp
   src/rng.cpp
   src/search_space.cpp

@@ -65,6 +65,8 @@ TrainerConfig tiny(AgentKind agent) {
   c.interval_episodes = 2;
   c.total_episodes = 8;
   c.probe_states = 2;
+  c.race.interval_episodes = 2;  // a race evaluates (and nominates) within the first 37 steps
+  c.race.eval_episodes = 3;
   return c;
 }
 }  // namespace
@@ -123,7 +125,7 @@ TEST_CASE("the reported capacity bounds every checkpoint of a run") {
 }
 
 TEST_CASE("every strict prefix and every single-bit flip is refused, and the trainer is left as it was") {
-  for (AgentKind kind : {AgentKind::kNasDqn, AgentKind::kFixed}) {
+  for (AgentKind kind : {AgentKind::kNasDqn, AgentKind::kFixed, AgentKind::kRace}) {
     const TrainerConfig c = tiny(kind);
     TrainerBox source(c);
     for (int s = 0; s < 37; ++s) trainer_step(*source, nullptr);  // mid-episode, after updates began
@@ -166,16 +168,23 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   bad[0] = 'X';
   CHECK(checkpoint_load(*t, bad.data(), bad.size()).code == StatusCode::kCorruptData);
 
-  // Another version with a valid CRC: refused as another version; version 1
-  // (before the transfer modes) by name.
-  for (const std::uint8_t version : {std::uint8_t{1}, std::uint8_t{3}}) {
+  // Another version with a valid CRC: refused as another version; the
+  // earlier versions (before the transfer modes, grow, race) by name.
+  REQUIRE(kCheckpointVersion == 4u);
+  struct Refused {
+    std::uint8_t version;
+    const char* needle;
+  };
+  for (const Refused r : {Refused{1, "version 1 predates"}, Refused{2, "version 2 predates"},
+                          Refused{3, "version 3 predates the race"}, Refused{5, "reads version 4"}}) {
+    CAPTURE(r.version);
     bad = good;
-    bad[8] = version;
+    bad[8] = r.version;
     const std::uint32_t crc = crc32(bad.data(), bad.size() - 4);
     for (int k = 0; k < 4; ++k) bad[bad.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
     const Status s = checkpoint_load(*t, bad.data(), bad.size());
     CHECK(s.code == StatusCode::kVersionMismatch);
-    CHECK(std::string(s.message).find(version == 1 ? "version 1" : "reads version 2") != std::string::npos);
+    CHECK(std::string(s.message).find(r.needle) != std::string::npos);
   }
 
   // Another seed, or another replay capacity: refused by the configuration check.

@@ -58,13 +58,15 @@ TEST_CASE("the counters work: an armed allocation is counted") {
   CHECK(g_calls == 4);
 }
 
-TEST_CASE("no allocation after init, for all five agent kinds, across switches") {
+TEST_CASE("no allocation after init, for every golden agent, across switches, growths and races") {
   alignas(64) static unsigned char storage[1u << 22];  // 4 MiB, static: not the heap
   static Trainer trainer;
   for (std::uint32_t agent = 0; agent < kGoldenAgentCount; ++agent) {
     TrainerConfig c = golden_config(agent);
     c.total_episodes = 12;
-    c.interval_episodes = 2;  // six architecture updates
+    c.interval_episodes = 2;  // six architecture updates, grow checks or race evaluations
+    c.grow.interval_episodes = 2;
+    c.race.interval_episodes = 2;
     std::size_t bytes = 0;
     REQUIRE(trainer_storage_bytes(c, &bytes).ok());
     REQUIRE(bytes <= sizeof storage);

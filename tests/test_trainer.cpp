@@ -52,6 +52,10 @@ TEST_CASE("every invalid field is rejected at init with a message naming it") {
       {"pendulum dt", [](TrainerConfig& c) { c.env.dt = -1.0f; }, "dt"},
       {"fixed arch", [](TrainerConfig& c) { c.agent = AgentKind::kFixed; c.fixed_arch.units = 5000; }, "units"},
       {"agent kind", [](TrainerConfig& c) { c.agent = static_cast<AgentKind>(9); }, "agent"},
+      {"race K over max", [](TrainerConfig& c) { c.agent = AgentKind::kRace; c.race.challengers = 5; }, "race.challengers"},
+      {"race eval", [](TrainerConfig& c) { c.agent = AgentKind::kRace; c.race.eval_episodes = 0; }, "race.eval_episodes"},
+      {"cost weight < 0", [](TrainerConfig& c) { c.select.cost_weight = -1.0f; }, "select.cost_weight"},
+      {"cost weight NaN", [](TrainerConfig& c) { c.select.cost_weight = NAN; }, "select.cost_weight"},
   };
   for (const Case& k : cases) {
     CAPTURE(k.what);

@@ -3,6 +3,7 @@
 #include "distill.h"
 #include "grow_update.h"
 #include "params_copy.h"
+#include "race_update.h"
 #include "sink_notify.h"
 
 namespace nasdqn {
@@ -111,6 +112,12 @@ bool update_architecture(Trainer& t, const TrainerSink* sink) {
     rec.sample.chosen = t.current;
     rec.switched = grow_check(t, rec);
     rec.sample.chosen = t.current;
+  } else if (t.config.agent == AgentKind::kRace) {
+    // The race replaces lines 21-30 with its evaluation (nasdqn/race.h):
+    // a promotion transfers nothing and prunes nothing.
+    rec.replay_before = t.replay.size;
+    rec.replay_after = t.replay.size;
+    rec.switched = race_check(t, rec);
   } else {
   // Line 21: UpdateScore, skipped for Random-NAS.
   if (t.config.agent != AgentKind::kRandomNas) {

@@ -92,6 +92,16 @@ void io_config(IO& io, TrainerConfig& c) {
   io.u32(g.interval_episodes); io.u32(g.eval_episodes); io.u32(g.patience);
   io.f32(g.plateau_tolerance); io.f32(g.epsilon_on_growth); io.boolean(g.stop_when_unhelped);
   io.f32(c.deploy.smallest_within); io.boolean(c.deploy.best_evaluated);
+  RaceConfig& race = c.race;
+  io.u32(race.challengers); io.u32(race.interval_episodes); io.u32(race.eval_episodes);
+  io_enum(io, race.nomination); io_enum(io, race.restart);
+  io.f32(c.select.cost_weight);
+}
+
+// Candidates of a race configuration (0 for the other agents). Bounded by
+// the validated configuration, never by the data.
+std::uint32_t race_slots(const TrainerConfig& c) {
+  return c.agent == AgentKind::kRace ? c.race.challengers + 1u : 0u;
 }
 
 template <typename IO>
@@ -160,6 +170,30 @@ void io_state(IO& io, Trainer& t) {
     io.u32(g.growths);
     io.boolean(g.frozen);
   }
+  // The race's state (its candidates' weights follow). Its start states and
+  // random-policy return follow from the configuration at init.
+  if (t.config.agent == AgentKind::kRace) {
+    RaceState& r = t.race;
+    for (std::uint32_t s = 0; s < race_slots(t.config); ++s) {
+      io.u16(r.config[s]);
+      io.boolean(r.evaluated[s]);
+      io.f32(r.eval_mean[s]);
+      io.f32(r.eval_std[s]);
+      io.f32(r.score[s]);
+    }
+    io.u8(r.incumbent);
+    io.u32(r.checks);
+    io.u32(r.promotions);
+    io.u32(r.nominations);
+  }
+}
+
+// Floats of the race's candidates in a state, online and target each (0
+// for the other agents).
+std::size_t race_param_count(const Trainer& t) {
+  std::size_t n = 0;
+  for (std::uint32_t s = 0; s < race_slots(t.config); ++s) n += 2u * param_count(t.space.configs[t.race.config[s]]);
+  return n;
 }
 
 // Floats of grow's kept networks in a state (0 for the other agents).
@@ -220,7 +254,14 @@ void write_payload(const Trainer& t, ByteWriter& w) {
   io_dims(io, dims);
   Trainer& mut = const_cast<Trainer&>(t);  // WriteIO only reads through the references
   io_state(io, mut);
-  const std::size_t n = param_count(t.online.arch);
+  // A race stores every candidate, the incumbent among them, in slot order;
+  // the other agents their online and target network.
+  for (std::uint32_t s = 0; s < race_slots(t.config); ++s) {
+    const std::size_t m = param_count(t.space.configs[t.race.config[s]]);
+    for (std::size_t k = 0; k < m; ++k) io.w.f32(t.race.online[s][k]);
+    for (std::size_t k = 0; k < m; ++k) io.w.f32(t.race.target[s][k]);
+  }
+  const std::size_t n = t.config.agent == AgentKind::kRace ? 0u : param_count(t.online.arch);
   for (std::size_t k = 0; k < n; ++k) io.w.f32(t.online.params[k]);
   for (std::size_t k = 0; k < n; ++k) io.w.f32(t.target.params[k]);
   if (t.deploy_previous) {
@@ -266,13 +307,16 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
   if (version != kCheckpointVersion) {
     // Version 1 (before the transfer modes) lacks the transfer configuration
     // and the distillation stream, version 2 the grow and deploy
-    // configuration: resuming either would guess them.
+    // configuration, version 3 the race and select configuration: resuming
+    // any of them would guess them.
     return make_error(StatusCode::kVersionMismatch,
-                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 3; "
+                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 4; "
                                         "version 1 predates the transfer modes: rerun from the start)"
-                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 3; "
+                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 4; "
                                         "version 2 predates the grow agent: rerun from the start)"
-                                      : "checkpoint format version is not supported (this build reads version 3)");
+                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 4; "
+                                        "version 3 predates the race agent: rerun from the start)"
+                                      : "checkpoint format version is not supported (this build reads version 4)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {
@@ -326,6 +370,20 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
         bad = "checkpoint keeps a network for a rung the run has not reached";
     }
   }
+  if (bad == nullptr && c.agent == AgentKind::kRace) {
+    const RaceState& r = s.race;
+    const std::uint32_t slots = race_slots(c);
+    bool racing[kMaxSearchSpace] = {};
+    for (std::uint32_t k = 0; bad == nullptr && k < slots; ++k) {
+      if (r.config[k] >= s.space.size || racing[r.config[k]]) bad = "checkpoint race candidates are not distinct configurations of the space";
+      else racing[r.config[k]] = true;
+    }
+    if (bad == nullptr && (r.incumbent >= slots || s.current != r.config[r.incumbent]))
+      bad = "checkpoint race incumbent is not one of its candidates";
+    else if (bad == nullptr && (r.checks > s.arch_updates || r.promotions > r.checks || s.switches != r.promotions ||
+                                s.deploy_previous))
+      bad = "checkpoint race counters are inconsistent";
+  }
   for (float o : s.observation) {
     if (bad == nullptr && !is_finite(o)) bad = "checkpoint observation is not finite";
   }
@@ -368,6 +426,8 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   if (config.agent == AgentKind::kGrow) {
     for (std::uint16_t k = 0; k < config.grow.ladder.size; ++k) kept += param_count(config.grow.ladder.rungs[k]);
   }
+  // A race stores every candidate's online and target network.
+  kept += 2u * race_slots(config) * fp.max_params;
   *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u + kept * 4u +
            static_cast<std::size_t>(config.dqn.replay_capacity) * kTransitionBytes + 4u;
   return ok_status();
@@ -470,7 +530,9 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   const std::size_t previous_count =
       staged.deploy_previous ? param_count(staged.space.configs[staged.previous_index]) : 0u;
   const std::size_t kept_count = kept_param_count(staged);
-  if (!io.r.skip((2u * param_count(arch) + previous_count + kept_count) * 4u)) {
+  const bool race = staged.config.agent == AgentKind::kRace;
+  const std::size_t own_count = race ? race_param_count(staged) : 2u * param_count(arch);
+  if (!io.r.skip((own_count + previous_count + kept_count) * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
   }
   const std::size_t replay_at_pos = io.r.pos;
@@ -484,12 +546,23 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   }
   if (io.r.pos != io.r.size) return make_error(StatusCode::kCorruptData, "checkpoint has trailing bytes");
 
-  // 5. Everything checked: apply. The online network goes to pool slot 0.
+  // 5. Everything checked: apply. The online network goes to pool slot 0;
+  // a race's candidates to their slots, the incumbent acting.
   ByteReader w{payload.data, payload.size, weights_at, false};
+  for (std::uint32_t s = 0; s < race_slots(staged.config); ++s) {
+    const std::size_t m = param_count(staged.space.configs[staged.race.config[s]]);
+    for (std::size_t k = 0; k < m; ++k) staged.race.online[s][k] = w.f32();
+    for (std::size_t k = 0; k < m; ++k) staged.race.target[s][k] = w.f32();
+  }
   staged.active_slot = 0;
-  staged.online = MlpView{arch, staged.slot_params[0][0]};
-  staged.target = MlpView{arch, staged.slot_params[0][1]};
-  const std::size_t n = param_count(arch);
+  if (race) {
+    staged.online = MlpView{arch, staged.race.online[staged.race.incumbent]};
+    staged.target = MlpView{arch, staged.race.target[staged.race.incumbent]};
+  } else {
+    staged.online = MlpView{arch, staged.slot_params[0][0]};
+    staged.target = MlpView{arch, staged.slot_params[0][1]};
+  }
+  const std::size_t n = race ? 0u : param_count(arch);
   for (std::size_t k = 0; k < n; ++k) staged.online.params[k] = w.f32();
   for (std::size_t k = 0; k < n; ++k) staged.target.params[k] = w.f32();
   // The network a finished run deploys (trainer_trained_network) goes to

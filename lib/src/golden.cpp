@@ -6,8 +6,8 @@
 namespace nasdqn {
 
 const char* golden_agent_name(std::uint32_t agent_index) {
-  static const char* const kNames[kGoldenAgentCount] = {"nas", "random", "small", "medium", "large", "nas-fp",
-                                                                "grow"};
+  static const char* const kNames[kGoldenAgentCount] = {"nas",    "random", "small", "medium",     "large",
+                                                        "nas-fp", "grow",   "race",  "random-race"};
   return agent_index < kGoldenAgentCount ? kNames[agent_index] : "unknown";
 }
 
@@ -43,6 +43,21 @@ void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchC
       c.grow.stop_when_unhelped = false;
       break;
     }
+    case 7:
+    case 8:
+      // Two challengers beside the incumbent, an evaluation every 3
+      // episodes on 4 start states, nominees distilled from the incumbent
+      // (capped at 40 steps as nas-fp's): two rounds of nominations and a
+      // final evaluation within the 9 episodes.
+      c.agent = AgentKind::kRace;
+      c.race.challengers = 2;
+      c.race.interval_episodes = 3;
+      c.race.eval_episodes = 4;
+      c.race.nomination = agent_index == 7 ? RaceNomination::kLearned : RaceNomination::kUniform;
+      c.race.restart = RaceRestart::kDistill;
+      c.transfer.distill_max_steps = 40;
+      c.transfer.distill_check_every = 10;
+      break;
     default: c.agent = AgentKind::kFixed; c.fixed_arch = large; break;
   }
 }
@@ -135,7 +150,7 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
                         GoldenAgentResult* out) {
   if (agent_index >= kGoldenAgentCount) {
-    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..6");
+    return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..8");
   }
   return golden_run_config(golden_config(agent_index), storage, storage_bytes, out);
 }

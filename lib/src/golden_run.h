@@ -19,8 +19,9 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
                          GoldenAgentResult* out);
 
 // The agents in golden.h's order: nas, random, the fixed small/medium/large
-// architectures given, then nas-fp, then grow climbing from `small` (index
-// 4 and above 6: large).
+// architectures given, then nas-fp, then grow climbing from `small`, then
+// race and random-race over the configuration's space (index 4 and above
+// 8: large).
 void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchConfig& small,
                         const ArchConfig& medium, const ArchConfig& large);
 

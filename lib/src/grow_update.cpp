@@ -1,9 +1,9 @@
 #include "grow_update.h"
 
 #include "architecture_update.h"
+#include "check_rollouts.h"
 #include "checks.h"
 #include "distill.h"
-#include "nasdqn/policy.h"
 #include "params_copy.h"
 
 namespace nasdqn {
@@ -12,25 +12,9 @@ namespace {
 // The pendulum's reward cos(theta) - lambda tau^2 is at most 1 per step.
 constexpr float kMaxRewardPerStep = 1.0f;
 
-PendulumState start_state(const Trainer& t, std::uint32_t e) {
-  PendulumState s;
-  s.theta = t.grow.eval_starts[2u * e];
-  s.omega = t.grow.eval_starts[2u * e + 1u];
-  s.t = 0;
-  return s;
-}
-
 // Greedy rollouts of `net` from the check's start states, in order.
 ReturnStats evaluate(Trainer& t, const MlpView& net) {
-  Policy policy;
-  policy.net = net;
-  policy.scratch_a = t.work.scratch_a;  // batch x width floats: room for one row
-  policy.scratch_b = t.work.scratch_b;
-  ReturnStats stats;
-  for (std::uint32_t e = 0; e < t.config.grow.eval_episodes; ++e) {
-    return_stats_add(stats, policy_rollout(policy, t.config.env, start_state(t, e)));
-  }
-  return stats;
+  return evaluate_from_starts(t, net, t.grow.eval_starts, t.config.grow.eval_episodes);
 }
 
 float scale_of(const GrowState& g) { return g.bound - g.random_return; }
@@ -75,25 +59,7 @@ void grow_one_rung(Trainer& t, DecisionRecord& rec) {
 
 void grow_start(Trainer& t) {
   GrowState& g = t.grow;
-  Rng rng = rng_for_stream(t.config.seed, RngStream::kGrowEvaluation);
-  const std::uint32_t n = t.config.grow.eval_episodes;
-  for (std::uint32_t e = 0; e < n; ++e) {
-    const PendulumState s = pendulum_reset(t.config.env, rng);
-    g.eval_starts[2u * e] = s.theta;
-    g.eval_starts[2u * e + 1u] = s.omega;
-  }
-  // The random policy from the same start states, after them in the stream.
-  ReturnStats random;
-  for (std::uint32_t e = 0; e < n; ++e) {
-    PendulumState s = start_state(t, e);
-    float episode_return = 0.0f;
-    for (std::uint32_t step = 0; step < t.config.env.horizon; ++step) {
-      const PendulumStep out = pendulum_step_unchecked(t.config.env, &s, rng_below(rng, kActionCount));
-      episode_return = episode_return + out.reward;
-    }
-    return_stats_add(random, episode_return);
-  }
-  g.random_return = random.mean;
+  g.random_return = draw_check_starts(t.config, t.config.grow.eval_episodes, g.eval_starts);
   g.bound = static_cast<float>(t.config.env.horizon) * kMaxRewardPerStep;
 }
 

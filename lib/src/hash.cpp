@@ -103,6 +103,19 @@ void hash_decision(Hasher& h, const DecisionRecord& r) {
                                                          (r.frozen ? 16u : 0u));
     hash_u8(h, flags);
   }
+  if (r.race_check) {
+    hash_u8(h, r.race_candidates);
+    for (std::uint32_t k = 0; k < r.race_candidates && k < kMaxRaceCandidates; ++k) {
+      hash_u32(h, r.race_config[k]);
+      hash_f32(h, r.race_eval_mean[k]);
+      hash_f32(h, r.race_eval_std[k]);
+      hash_u32(h, r.race_macs[k]);
+      hash_f32(h, r.race_score[k]);
+    }
+    hash_u8(h, r.race_chosen);
+    hash_u8(h, r.promoted ? 1u : 0u);
+    hash_u8(h, r.race_nominated);
+  }
 }
 
 // Bit by bit, no table: 1 KiB less flash on a microcontroller, and a

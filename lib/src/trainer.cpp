@@ -9,6 +9,7 @@
 #include "epsilon.h"
 #include "grow_update.h"
 #include "params_copy.h"
+#include "race_update.h"
 #include "sink_notify.h"
 
 namespace nasdqn {
@@ -28,14 +29,24 @@ SearchSpace effective_space(const TrainerConfig& cfg) {
   return s;
 }
 
-ControllerKind controller_kind(AgentKind agent) {
-  switch (agent) {
+ControllerKind controller_kind(const TrainerConfig& cfg) {
+  switch (cfg.agent) {
     case AgentKind::kNasDqn: return ControllerKind::kLearned;
     case AgentKind::kRandomNas: return ControllerKind::kRandom;
     case AgentKind::kFixed: return ControllerKind::kFixed;
     case AgentKind::kGrow: return ControllerKind::kFixed;  // grows by its own tests, rung 0 first
+    case AgentKind::kRace:  // nominates; random-race draws uniformly itself and feeds nothing back
+      return cfg.race.nomination == RaceNomination::kLearned ? ControllerKind::kLearned : ControllerKind::kRandom;
   }
   return ControllerKind::kFixed;
+}
+
+// Adam's moments: for a switch that distils, or a race that restarts its
+// nominees by distillation (and has challengers to restart).
+bool carves_distill_moments(const TrainerConfig& cfg, const SearchSpace& space) {
+  if (cfg.agent == AgentKind::kGrow) return false;
+  if (cfg.agent == AgentKind::kRace) return cfg.race.restart == RaceRestart::kDistill && cfg.race.challengers > 0u;
+  return transfer_distills(cfg.transfer.mode) && space.size > 1u;
 }
 
 // The Trainer members that point into the storage block, under the same
@@ -54,6 +65,7 @@ struct CarvedPointers {
   float* distill_m = nullptr;
   float* distill_v = nullptr;
   GrowState grow;
+  RaceState race;
 };
 
 // Carves the block (or measures it when arena.base is null) into `t`, a
@@ -69,8 +81,10 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   const std::size_t probes = cfg.probe_states;
   fp.max_params = max_params;
 
+  // The race keeps its candidates in its own slots instead of the pool.
+  const bool race = cfg.agent == AgentKind::kRace;
   std::size_t mark = arena.used;
-  for (int slot = 0; slot < 2; ++slot) {
+  for (int slot = 0; slot < 2 && !race; ++slot) {
     for (int role = 0; role < 2; ++role) t.slot_params[slot][role] = arena_take<float>(arena, max_params);
   }
   fp.networks = arena.used - mark;
@@ -109,7 +123,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   fp.probes = arena.used - mark;
 
   mark = arena.used;
-  if (transfer_distills(cfg.transfer.mode) && space.size > 1u && cfg.agent != AgentKind::kGrow) {
+  if (carves_distill_moments(cfg, space)) {
     t.distill_m = arena_take<float>(arena, max_params);
     t.distill_v = arena_take<float>(arena, max_params);
   }
@@ -123,6 +137,16 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
     t.grow.eval_starts = arena_take<float>(arena, 2u * static_cast<std::size_t>(cfg.grow.eval_episodes));
   }
   fp.kept = arena.used - mark;
+
+  mark = arena.used;
+  if (race) {
+    for (std::uint32_t k = 0; k <= cfg.race.challengers; ++k) {
+      t.race.online[k] = arena_take<float>(arena, max_params);
+      t.race.target[k] = arena_take<float>(arena, max_params);
+    }
+    t.race.eval_starts = arena_take<float>(arena, 2u * static_cast<std::size_t>(cfg.race.eval_episodes));
+  }
+  fp.race = arena.used - mark;
 
   fp.total = arena.used;
 }
@@ -157,13 +181,22 @@ bool act_and_learn(Trainer& t) {
   t.episode_return = t.episode_return + out.reward;
   t.episode_step += 1u;
   t.total_steps += 1u;
+  const bool race = cfg.agent == AgentKind::kRace;
   if (t.replay.size >= cfg.dqn.learning_starts) {
-    dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
+    if (race) {
+      race_learn(t);  // one minibatch, every candidate learns on it
+    } else {
+      dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
+    }
     t.total_updates += 1u;
     t.episode_updates += 1u;
   }
   if (t.total_steps % cfg.dqn.target_sync_steps == 0u) {
-    copy_params(t.online.params, t.target.params, param_count(t.online.arch));
+    if (race) {
+      race_sync_targets(t);
+    } else {
+      copy_params(t.online.params, t.target.params, param_count(t.online.arch));
+    }
   }
   return out.done;
 }
@@ -190,10 +223,11 @@ void end_episode(Trainer& t, const TrainerSink* sink) {
 // Line 18: ep_interval = M. After the final episode with
 // final_architecture_update = false the interval closes without an update.
 // grow checks every grow.interval_episodes and always after the final
-// episode, so that the network a run ends with is evaluated and kept.
+// episode, so that the network a run ends with is evaluated and kept; the
+// race likewise, so that its deployed incumbent won the final evaluation.
 bool interval_complete(Trainer& t) {
-  if (t.config.agent == AgentKind::kGrow) {
-    return t.interval_episodes >= t.config.grow.interval_episodes || trainer_finished(t);
+  if (t.config.agent == AgentKind::kGrow || t.config.agent == AgentKind::kRace) {
+    return t.interval_episodes >= trainer_interval_episodes(t.config) || trainer_finished(t);
   }
   if (t.interval_episodes < t.config.interval_episodes) return false;
   if (!t.config.final_architecture_update && trainer_finished(t)) {
@@ -207,12 +241,14 @@ bool interval_complete(Trainer& t) {
 }  // namespace
 
 std::uint32_t trainer_interval_episodes(const TrainerConfig& c) {
-  return c.agent == AgentKind::kGrow ? c.grow.interval_episodes : c.interval_episodes;
+  if (c.agent == AgentKind::kGrow) return c.grow.interval_episodes;
+  if (c.agent == AgentKind::kRace) return c.race.interval_episodes;
+  return c.interval_episodes;
 }
 
 Status trainer_config_validate(const TrainerConfig& c) {
   if (static_cast<int>(c.agent) >= kAgentKindCount) {
-    return make_error(StatusCode::kInvalidArgument, "agent must be nas, random, fixed or grow");
+    return make_error(StatusCode::kInvalidArgument, "agent must be nas, random, fixed, grow or race");
   }
   if (c.agent == AgentKind::kFixed) {
     NASDQN_RETURN_IF_ERROR(arch_validate(c.fixed_arch));
@@ -220,6 +256,14 @@ Status trainer_config_validate(const TrainerConfig& c) {
     NASDQN_RETURN_IF_ERROR(grow_config_validate(c.grow));
   } else {
     NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
+  }
+  if (c.agent == AgentKind::kRace) {
+    NASDQN_RETURN_IF_ERROR(race_config_validate(c.race));
+    if (c.race.challengers >= c.space.size) {
+      return make_error(StatusCode::kInvalidArgument,
+                        "race.challengers must be below the search space's size (each candidate races its own "
+                        "configuration)");
+    }
   }
   if (c.total_episodes < 1u) {
     return make_error(StatusCode::kInvalidArgument, "total_episodes must be >= 1");
@@ -242,6 +286,8 @@ Status trainer_config_validate(const TrainerConfig& c) {
   // given, though only grow reads them.
   NASDQN_RETURN_IF_ERROR(grow_config_validate(c.grow));
   NASDQN_RETURN_IF_ERROR(deploy_config_validate(c.deploy));
+  NASDQN_RETURN_IF_ERROR(race_config_validate(c.race));
+  NASDQN_RETURN_IF_ERROR(select_config_validate(c.select));
   return ok_status();
 }
 
@@ -304,9 +350,14 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
     pendulum_observe(s, t->probe_x + p * kObservationSize);
   }
 
-  NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, controller_kind(config.agent),
+  NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, controller_kind(config),
                                          config.controller, t->space.size, 0));
 
+  t->epsilon = config.dqn.epsilon_start;
+  if (config.agent == AgentKind::kRace) {
+    race_start(*t);  // the smallest configuration acts; K challengers beside it
+    return ok_status();
+  }
   // Algorithm 1, lines 1-4: sample c_current, build Q_w and Q_w- (the target
   // starts as a copy of the online network), empty interval.
   t->current = controller_sample(t->controller, t->controller_rng, nullptr);
@@ -315,7 +366,6 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   t->target = MlpView{t->space.configs[t->current], t->slot_params[0][1]};
   mlp_init(t->online, t->init_rng);
   copy_params(t->online.params, t->target.params, param_count(t->online.arch));
-  t->epsilon = config.dqn.epsilon_start;
   if (config.agent == AgentKind::kGrow) grow_start(*t);
   return ok_status();
 }
@@ -347,6 +397,11 @@ void trainer_run(Trainer& t, const TrainerSink* sink) {
 }
 
 MlpView trainer_trained_network(const Trainer& t) {
+  if (t.config.agent == AgentKind::kRace) {
+    const int slot = race_deployed_slot(t);
+    if (slot < 0) return t.online;
+    return MlpView{t.space.configs[t.race.config[slot]], t.race.online[slot]};
+  }
   if (t.config.agent == AgentKind::kGrow) {
     const int rung = grow_deployed_rung(t);
     if (rung < 0) return t.online;

@@ -1,9 +1,10 @@
 // Whole-state checkpoints of a trainer, into and out of caller-owned bytes.
 //
 // A checkpoint holds everything that decides the future of a run: the
-// configuration it was made with, the online and target weights, the
-// controller (eps_k, scores, C_best), every PRNG stream, the replay ring's
-// contents in age order, the counters and the environment mid-episode.
+// configuration it was made with, the online and target weights (a race's:
+// every candidate's), the controller (eps_k, scores, C_best), every PRNG
+// stream, the replay ring's contents in age order, the counters and the
+// environment mid-episode.
 // Restoring it into a trainer initialised with the same configuration and
 // stepping on gives bit-identical results to never having stopped. It can be
 // taken at any step, not only at episode ends.
@@ -29,9 +30,10 @@ namespace nasdqn {
 
 // Version 2 added the transfer configuration, the distillation PRNG stream
 // and the network a finished run deploys; version 3 the grow and deploy
-// configuration, grow's state and its kept networks. Versions 1 and 2 are
-// refused by name.
-constexpr std::uint32_t kCheckpointVersion = 3;
+// configuration, grow's state and its kept networks; version 4 the race and
+// select configuration, the race's state and every candidate's online and
+// target network. Versions 1, 2 and 3 are refused by name.
+constexpr std::uint32_t kCheckpointVersion = 4;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.

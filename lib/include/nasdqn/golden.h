@@ -1,5 +1,6 @@
-// The fixed golden scenario: a short training run of each of six agents
-// (the paper's five, and NAS-DQN with the preserve+distill transfer) whose
+// The fixed golden scenario: a short training run of each of nine agents
+// (the paper's five, NAS-DQN with the preserve+distill transfer, grow, race
+// and random-race) whose
 // every output is hashed from float bit patterns. The tests, the
 // host app's `selftest` and the cross-target checks all run this same code,
 // so one 64-bit value says whether a build computes exactly what the
@@ -14,14 +15,15 @@
 
 namespace nasdqn {
 
-// nas, random, small, medium, large, nas-fp, grow. Each new agent comes
-// last so the lines before it in tests/golden/golden_scenario.txt stay as
-// they were.
-constexpr std::uint32_t kGoldenAgentCount = 7;
+// nas, random, small, medium, large, nas-fp, grow, race, random-race. Each
+// new agent comes last so the lines before it in
+// tests/golden/golden_scenario.txt stay as they were.
+constexpr std::uint32_t kGoldenAgentCount = 9;
 constexpr std::uint32_t kGoldenEpisodes = 9;
 constexpr std::uint32_t kGoldenMaxDecisions = 9;
 
-// "nas", "random", "small", "medium", "large", "nas-fp", "grow".
+// "nas", "random", "small", "medium", "large", "nas-fp", "grow", "race",
+// "random-race".
 const char* golden_agent_name(std::uint32_t agent_index);
 
 // The scenario's configuration for one agent: the paper's pendulum and
@@ -30,7 +32,10 @@ const char* golden_agent_name(std::uint32_t agent_index);
 // distillation at 40 steps (checked every 10): the scenario exercises the
 // code path on every target, including the emulated Cortex-M4F, in seconds.
 // grow climbs a three-rung ladder from the small network (2x32 -> 2x64 ->
-// 3x64 on the host), checking every 3 episodes on 4 start states.
+// 3x64 on the host), checking every 3 episodes on 4 start states. race and
+// random-race race two challengers beside the incumbent over the paper's
+// space, evaluating every 3 episodes on 4 start states and distilling each
+// nominee for at most 40 steps.
 TrainerConfig golden_config(std::uint32_t agent_index);
 
 struct GoldenAgentResult {

@@ -6,6 +6,7 @@
 
 #include "nasdqn/arch.h"
 #include "nasdqn/controller.h"
+#include "nasdqn/race.h"
 #include "nasdqn/transfer.h"
 
 namespace nasdqn {
@@ -63,6 +64,24 @@ struct DecisionRecord {
   bool helped = false;               // rung 0, or best_r beat the rung below by the tolerance
   bool grew = false;                 // grew one rung (switched is then set too)
   bool frozen = false;               // growth has stopped for good (after this check)
+  // The race's evaluation (nasdqn/race.h); zero for every other agent, and
+  // hashed only when race_check is set. Per candidate slot, in slot order.
+  // For a race, previous_index is the incumbent before the evaluation,
+  // sample.chosen the incumbent after it, switched = promoted, and sample
+  // the first nomination draw's trace (C_best and its softmax after this
+  // evaluation's scores; none after the final evaluation). distill_steps
+  // sums the nominees' distillation steps, and the transfer fields are the
+  // restart with the largest relative RMSE after distillation.
+  bool race_check = false;
+  std::uint8_t race_candidates = 0;                       // K + 1
+  std::uint16_t race_config[kMaxRaceCandidates] = {};     // index into the space
+  float race_eval_mean[kMaxRaceCandidates] = {};          // greedy mean, common start states
+  float race_eval_std[kMaxRaceCandidates] = {};           // population std of those returns
+  std::uint32_t race_macs[kMaxRaceCandidates] = {};       // arch_macs
+  float race_score[kMaxRaceCandidates] = {};              // mean - cost_weight x MACs / 1000
+  std::uint8_t race_chosen = 0;                           // the winning slot, the incumbent now
+  bool promoted = false;                                  // the incumbent changed
+  std::uint8_t race_nominated = 0;                        // slots given a new nominee
 };
 
 // Callbacks are optional (null = not called). `context` is passed through.

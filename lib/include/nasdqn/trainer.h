@@ -18,6 +18,7 @@
 #include "nasdqn/grow.h"
 #include "nasdqn/mlp.h"
 #include "nasdqn/pendulum.h"
+#include "nasdqn/race.h"
 #include "nasdqn/records.h"
 #include "nasdqn/replay.h"
 #include "nasdqn/rng.h"
@@ -32,15 +33,16 @@ enum class AgentKind : std::uint8_t {
   kRandomNas = 1,  // uniform controller over `space`
   kFixed = 2,      // `fixed_arch` for the whole run
   kGrow = 3,       // `grow.ladder`, one exact growth at a time (nasdqn/grow.h)
+  kRace = 4,       // race.challengers + 1 candidates over `space` (nasdqn/race.h)
 };
-constexpr int kAgentKindCount = 4;
+constexpr int kAgentKindCount = 5;
 
 constexpr std::uint32_t kMaxProbeStates = 1024;
 
 struct TrainerConfig {
   AgentKind agent = AgentKind::kNasDqn;
   ArchConfig fixed_arch = fixed_medium();  // used by kFixed only
-  SearchSpace space = paper_search_space();  // used by kNasDqn / kRandomNas
+  SearchSpace space = paper_search_space();  // used by kNasDqn / kRandomNas / kRace
   std::uint64_t seed = 1;                  // master seed of every stream
   std::uint32_t total_episodes = 2000;     // N_total
   std::uint32_t interval_episodes = 200;   // M, episodes between updates
@@ -65,8 +67,16 @@ struct TrainerConfig {
   // the trainer's space is the ladder, `interval_episodes` is replaced by
   // grow.interval_episodes, and the controller is not used.
   GrowConfig grow;
-  // Which kept network a run deploys (agents that keep networks: kGrow).
+  // Which kept network a run deploys (agents that keep networks: kGrow,
+  // and kRace among its final candidates).
   DeployConfig deploy;
+  // The race agent (kRace only): its candidates, evaluations, nomination
+  // and restart. For kRace `interval_episodes` is replaced by
+  // race.interval_episodes; `transfer` gives only the distillation settings
+  // of race.restart = distill.
+  RaceConfig race;
+  // How the race scores a candidate (cost per action beside the return).
+  SelectConfig select;
 };
 
 Status trainer_config_validate(const TrainerConfig& config);
@@ -74,13 +84,14 @@ Status trainer_config_validate(const TrainerConfig& config);
 // What the trainer's memory holds, for a configuration (bytes, each rounded
 // up to the arena's 64-byte alignment). `total` is what trainer_init needs.
 struct TrainerFootprint {
-  std::size_t networks = 0;     // 2 slots x (online + target) at max size
+  std::size_t networks = 0;     // 2 slots x (online + target) at max size (0 for race)
   std::size_t gradients = 0;    // gradient + transposed-weight buffers at max size
   std::size_t activations = 0;  // batch activations, deltas, minibatch
   std::size_t replay = 0;       // replay ring
   std::size_t probes = 0;       // probe states and their scratch
   std::size_t distillation = 0; // Adam moments (distilling transfer modes only)
   std::size_t kept = 0;         // grow: one network per rung, check start states
+  std::size_t race = 0;         // race: K + 1 (online + target) at max size, start states
   std::size_t total = 0;        // sum of the above
   std::size_t max_params = 0;   // floats of the largest network
 };
@@ -102,6 +113,8 @@ struct Trainer {
 
   // The pool: two slots, each an (online, target) pair at max size. The
   // active slot trains; the other receives the next architecture on a switch.
+  // Not carved for kRace: online/target are then the incumbent's slot of
+  // race.online/race.target.
   float* slot_params[2][2] = {};
   std::uint8_t active_slot = 0;
   std::uint16_t current = 0;    // c_current, index into `space`
@@ -119,6 +132,8 @@ struct Trainer {
   float* distill_v = nullptr;
 
   GrowState grow;               // kGrow only
+
+  RaceState race;               // kRace only
 
   Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng, distill_rng;
 
@@ -177,11 +192,13 @@ void trainer_q_values(Trainer& trainer, const float* observation, float* q_out);
 // final_architecture_update = true), when the online network is a freshly
 // transferred one that never trained and this returns the one it replaced.
 // For grow, the online network, or the kept network that config.deploy
-// picks (nasdqn/deploy.h). This is the network to deploy; trainer.online is
-// Algorithm 1's state.
+// picks (nasdqn/deploy.h); for race, the incumbent, or the candidate of the
+// latest evaluation that config.deploy picks. This is the network to
+// deploy; trainer.online is Algorithm 1's state.
 MlpView trainer_trained_network(const Trainer& trainer);
 
-// Episodes between architecture updates: M, or grow.interval_episodes.
+// Episodes between architecture updates: M, grow.interval_episodes or
+// race.interval_episodes.
 std::uint32_t trainer_interval_episodes(const TrainerConfig& config);
 
 }  // namespace nasdqn

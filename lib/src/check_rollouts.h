@@ -1,0 +1,25 @@
+// The greedy rollouts that grow's check and the race's evaluation judge a
+// network by: fixed start states drawn once from the grow-evaluation
+// stream, so every network a run compares meets the same states (common
+// random numbers), and none of them are the report's. Internal to the
+// trainer.
+#pragma once
+
+#include <cstdint>
+
+#include "nasdqn/policy.h"
+#include "nasdqn/trainer.h"
+
+namespace nasdqn {
+
+// Draws `count` start states (theta, omega pairs into `starts`) from the
+// grow-evaluation stream of config.seed, and returns the mean return of
+// uniformly random actions from them, drawn after them in the same stream.
+float draw_check_starts(const TrainerConfig& config, std::uint32_t count, float* starts);
+
+// Greedy rollouts of `net` from the `count` start states, in order, with
+// the trainer's workspace as the policy's scratch.
+ReturnStats evaluate_from_starts(const Trainer& trainer, const MlpView& net, const float* starts,
+                                 std::uint32_t count);
+
+}  // namespace nasdqn
