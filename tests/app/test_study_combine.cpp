@@ -28,12 +28,23 @@ Outcome study(const std::string& agents, const std::string& out, const std::stri
   return run_cli("study " + std::string(kTiny) + " --agents " + agents + " --out " + out + more, dir, frozen_env());
 }
 
+// A finished study of nas and small, made once per process (each study
+// solves its pendulum's DP once) and copied by the test cases.
+const std::string& made_study() {
+  static const std::string made = [] {
+    const std::string dir = scratch_dir("study_combine_made");
+    REQUIRE(study("nas,small", "made", dir).exit_code == 0);
+    return dir + "/made";
+  }();
+  return made;
+}
+
 // A scenario as the committed reference keeps it: config.json and
-// summary.json, no runs; copied from a study of nas and small.
-void keep_as_summaries(const std::string& dir, const std::string& from, const std::string& to) {
+// summary.json, no runs; copied from the study of nas and small.
+void keep_as_summaries(const std::string& dir, const std::string& to) {
   fs::create_directories(dir + "/" + to + "/balance");
   for (const char* file : {"config.json", "summary.json"}) {
-    fs::copy_file(dir + "/" + from + "/balance/" + file, dir + "/" + to + "/balance/" + file);
+    fs::copy_file(made_study() + "/balance/" + file, dir + "/" + to + "/balance/" + file);
   }
 }
 
@@ -55,8 +66,7 @@ std::string config_value(const nasdqn_app::SummaryRuns& s, const std::string& ke
 
 TEST_CASE("study: new agents join a scenario kept as summaries; its summary.json then rebuilds the study alone") {
   const std::string dir = scratch_dir("study_combine");
-  REQUIRE(study("nas,small", "made", dir).exit_code == 0);
-  keep_as_summaries(dir, "made", "ref");
+  keep_as_summaries(dir, "ref");
   const Outcome joined = study("medium", "ref", dir);
   CAPTURE(joined.err);
   REQUIRE(joined.exit_code == 0);
@@ -106,17 +116,16 @@ TEST_CASE("study: new agents join a scenario kept as summaries; its summary.json
   CHECK(slurp(dir + "/ref/balance/summary.json") == before);
 
   // The same with --resume on a fresh copy: the same study.
-  keep_as_summaries(dir, "made", "resumed");
+  keep_as_summaries(dir, "resumed");
   REQUIRE(study("medium", "resumed", dir, " --resume").exit_code == 0);
   CHECK(slurp(dir + "/resumed/study.csv") == csv);
 }
 
 TEST_CASE("study: runs and summaries that are not one experiment are refused in one line, nothing written") {
   const std::string dir = scratch_dir("study_combine_refused");
-  REQUIRE(study("nas,small", "made", dir).exit_code == 0);
 
   // Another discount: named with both values, before any file is written.
-  keep_as_summaries(dir, "made", "other");
+  keep_as_summaries(dir, "other");
   const std::string config = slurp(dir + "/other/balance/config.json");
   const Outcome gamma = study("medium", "other", dir, " --set dqn.gamma=0.9");
   CHECK(gamma.exit_code == 2);
@@ -126,7 +135,7 @@ TEST_CASE("study: runs and summaries that are not one experiment are refused in 
   CHECK(slurp(dir + "/other/balance/config.json") == config);
 
   // A parameter only the new agents read may be in one and not the other.
-  keep_as_summaries(dir, "made", "grown");
+  keep_as_summaries(dir, "grown");
   std::string summary = slurp(dir + "/grown/balance/summary.json");
   const std::size_t at = summary.find("\"config\": {");
   REQUIRE(at != std::string::npos);
@@ -165,7 +174,7 @@ TEST_CASE("study: runs and summaries that are not one experiment are refused in 
 
 TEST_CASE("report: a run directory's own earlier summary.json never stops its report") {
   const std::string dir = scratch_dir("study_combine_own");
-  REQUIRE(study("nas,small", "made", dir).exit_code == 0);
+  fs::copy(made_study(), dir + "/made", fs::copy_options::recursive);
   // Of another format, naming only agents whose runs are here: not read.
   write_text(dir + "/made/balance/summary.json", "{\"runs\": [{\"agent\": \"nas\"}, {\"agent\": \"small\"}]}\n");
   CHECK(run_cli("report made/balance", dir).exit_code == 0);
