@@ -83,17 +83,32 @@ TEST_CASE("a grow run records its checks, its kept networks and what it deployed
   std::string header, row;
   std::getline(in, header);
   CHECK(header == nasdqn_app::kDecisionCsvHeader);
+  // The grow columns by name: other agents' columns follow them.
+  auto fields_of = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (!line.empty() && line.back() == ',') f.push_back("");
+    return f;
+  };
+  const std::vector<std::string> names = fields_of(header);
+  auto column = [&](const char* name) {
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == name) return k;
+    }
+    FAIL("no column " << name);
+    return std::size_t{0};
+  };
+  const std::size_t grow_check = column("grow_check"), grew_column = column("grew");
   int rows = 0, grew = 0;
   while (std::getline(in, row)) {
     rows += 1;
-    // grow_check,...,grew,frozen are the last twelve fields.
-    std::vector<std::string> f;
-    std::stringstream ss(row);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
-    REQUIRE(f.size() >= 12u);
-    CHECK(f[f.size() - 12] == "1");
-    grew += f[f.size() - 2] == "1";
+    const std::vector<std::string> f = fields_of(row);
+    REQUIRE(f.size() == names.size());
+    CHECK(f[grow_check] == "1");
+    CHECK(f[column("race_check")] == "0");
+    grew += f[grew_column] == "1";
   }
   CHECK(rows == 4);  // episodes 2, 4, 6, 8
   CHECK(grew == 2);  // 2x32 -> 2x64 -> 3x64, then the ladder ends

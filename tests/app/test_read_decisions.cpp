@@ -163,8 +163,11 @@ TEST_CASE("decisions: reading stops at the first row that breaks a rule") {
     const RunData run = parse(file_with(2) + "3,30,2x32-relu\n");
     CHECK(run.decisions.size() == 2);
     REQUIRE(run.warnings.size() == 1);
-    CHECK(run.warnings[0] ==
-          "nas-seed1-decisions.csv line 4: expected 30 fields, found 3; stopped here: this line ignored");
+    // As many fields as the header this version writes has.
+    std::size_t fields = 1;
+    for (const char* p = kDecisionCsvHeader; *p != '\0'; ++p) fields += *p == ',' ? 1u : 0u;
+    CHECK(run.warnings[0] == "nas-seed1-decisions.csv line 4: expected " + std::to_string(fields) +
+                                 " fields, found 3; stopped here: this line ignored");
   }
   SUBCASE("the first update must be update 1 after an episode >= 1") {
     const RunData run = parse(std::string(kDecisionCsvHeader) + "\n" + good_row(2));

@@ -164,6 +164,8 @@ int cmd_footprint(int argc, char** argv, int first) {
   if (fp.distillation > 0) std::printf("| distillation (Adam moments) | %zu |\n", fp.distillation);
   // Only grow keeps a network per rung (and its check's start states).
   if (fp.kept > 0) std::printf("| kept networks (one per grow rung) | %zu |\n", fp.kept);
+  // Only the race carves its candidates (and their evaluation's start states).
+  if (fp.race > 0) std::printf("| race candidates (K + 1 online + target networks) | %zu |\n", fp.race);
   std::printf("| **storage total** | **%zu** |\n", fp.total);
   std::printf("| Trainer struct | %zu |\n", sizeof(nasdqn::Trainer));
   std::printf("| largest network (floats) | %zu |\n", fp.max_params);

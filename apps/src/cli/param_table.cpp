@@ -10,7 +10,10 @@ namespace {
 using nasdqn::Activation;
 using nasdqn::TrainerConfig;
 
-enum class Kind { kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations, kLadder };
+enum class Kind {
+  kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations, kLadder,
+  kRaceNomination, kRaceRestart
+};
 
 struct Entry {
   const char* name;
@@ -97,8 +100,19 @@ const Entry kEntries[] = {
     FLAG("grow.stop_when_unhelped", grow.stop_when_unhelped,
          "stop growing once a growth did not help (default false)"),
     F32("deploy.smallest_within", deploy.smallest_within,
-        "grow: deploy the smallest kept network within X% of the best's gain over random, 0 = off (default 0)"),
-    FLAG("deploy.best_evaluated", deploy.best_evaluated, "grow: deploy the best-evaluated kept network (default false)"),
+        "grow, race: deploy the smallest kept network (race: final candidate) within X% of the best's gain over "
+        "random, 0 = off (default 0)"),
+    FLAG("deploy.best_evaluated", deploy.best_evaluated,
+         "grow, race: deploy the best-evaluated kept network (race: final candidate) (default false)"),
+    U32("race.challengers", race.challengers, "K, challengers racing beside the incumbent, 0..4 (default 3)"),
+    U32("race.interval", race.interval_episodes, "episodes between the race's evaluations (default 200)"),
+    U32("race.eval_episodes", race.eval_episodes, "greedy episodes per candidate and evaluation, 1..256 (default 30)"),
+    SPECIAL("race.nomination", Kind::kRaceNomination,
+            "learned|uniform, who nominates the challengers (the agent sets it: race learned, random-race uniform)"),
+    SPECIAL("race.restart", Kind::kRaceRestart,
+            "distill|scratch, a nominee starts from the incumbent by preserve+distill or fresh (default distill)"),
+    F32("select.cost_weight", select.cost_weight,
+        "race: return given up per 1,000 multiply-accumulates per action in a candidate's score, >= 0 (default 0)"),
 };
 
 #undef F32
@@ -282,6 +296,16 @@ bool set_param(TrainerConfig& c, const std::string& name, const std::string& val
       c.grow.ladder = ladder;
       return true;
     }
+    case Kind::kRaceNomination:
+      if (value == "learned") c.race.nomination = nasdqn::RaceNomination::kLearned;
+      else if (value == "uniform") c.race.nomination = nasdqn::RaceNomination::kUniform;
+      else { *error = bad + " (learned or uniform)"; return false; }
+      return true;
+    case Kind::kRaceRestart:
+      if (value == "distill") c.race.restart = nasdqn::RaceRestart::kDistill;
+      else if (value == "scratch") c.race.restart = nasdqn::RaceRestart::kScratch;
+      else { *error = bad + " (distill or scratch)"; return false; }
+      return true;
   }
   *error = bad;
   return false;
@@ -315,6 +339,8 @@ std::string get_param(const TrainerConfig& config, const std::string& name) {
       return s;
     }
     case Kind::kLadder: return ladder_text(c.grow.ladder);
+    case Kind::kRaceNomination: return nasdqn::race_nomination_name(c.race.nomination);
+    case Kind::kRaceRestart: return nasdqn::race_restart_name(c.race.restart);
   }
   return "";
 }
@@ -326,7 +352,7 @@ std::string params_json_members(const TrainerConfig& config, const std::string& 
     const std::string v = get_param(config, e.name);
     const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kTransferMode || e.kind == Kind::kSpaceLayers ||
                         e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations ||
-                        e.kind == Kind::kLadder;
+                        e.kind == Kind::kLadder || e.kind == Kind::kRaceNomination || e.kind == Kind::kRaceRestart;
     if (!out.empty()) out += ",\n";
     out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);
   }

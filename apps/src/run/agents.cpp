@@ -14,6 +14,11 @@ bool apply_agent(const std::string& name, nasdqn::TrainerConfig* c) {
   } else if (name == "grow") {
     // Grows along grow.ladder when learning stalls (nasdqn/grow.h).
     c->agent = nasdqn::AgentKind::kGrow;
+  } else if (name == "race" || name == "random-race") {
+    // Candidates trained side by side on one replay memory, compared on
+    // common start states (nasdqn/race.h); random-race nominates uniformly.
+    c->agent = nasdqn::AgentKind::kRace;
+    c->race.nomination = name == "race" ? nasdqn::RaceNomination::kLearned : nasdqn::RaceNomination::kUniform;
   } else if (name == "small" || name == "medium" || name == "large") {
     c->agent = nasdqn::AgentKind::kFixed;
     c->fixed_arch = name == "small"    ? nasdqn::fixed_small()
@@ -43,6 +48,8 @@ double agent_cost(const nasdqn::TrainerConfig& c) {
   } else {
     for (std::uint16_t k = 0; k < c.space.size; ++k) per_step += static_cast<double>(nasdqn::param_count(c.space.configs[k]));
     per_step /= c.space.size > 0 ? c.space.size : 1;
+    // The race trains all its candidates every step.
+    if (c.agent == nasdqn::AgentKind::kRace) per_step *= static_cast<double>(c.race.challengers + 1u);
   }
   // A fixed per-step cost (environment, replay gather, action selection)
   // keeps tiny networks from being ranked as free.

@@ -3,8 +3,11 @@
 // nas-fp / random-fp, NAS-DQN and Random-NAS whose switches use the
 // preserve+distill transfer (nasdqn/transfer.h) instead of the paper's
 // overlap copy; grow, a network that grows along grow.ladder when its
-// learning stalls (nasdqn/grow.h). The other agents take transfer.mode
-// from --set (grow always grows exactly).
+// learning stalls (nasdqn/grow.h); race and random-race, race.challengers
+// + 1 candidates trained side by side and compared at the same moment,
+// nominated by the learned controller or uniformly (nasdqn/race.h). The
+// other agents take transfer.mode from --set (grow always grows exactly;
+// the race uses only the distillation settings, for race.restart=distill).
 #pragma once
 
 #include <string>
@@ -20,7 +23,8 @@ bool apply_agent(const std::string& name, nasdqn::TrainerConfig* config);
 bool is_known_agent(const std::string& name);
 
 // Relative cost of one run (weights touched per step, averaged over the
-// search space for the NAS agents): used to start the longest runs first.
+// search space for the NAS agents, times the candidates for the race):
+// used to start the longest runs first.
 double agent_cost(const nasdqn::TrainerConfig& config);
 
 // "2x32-relu"

@@ -30,7 +30,19 @@
 //   checks, tolerance (tol x scale, in return units), headroom (bound -
 //   best_r), and the tests' outcomes plateau, at_ceiling, helped, grew,
 //   frozen (0/1). A grow row's previous/chosen are the rungs before and
-//   after the check; switched = grew.
+//   after the check; switched = grew. The last seven columns are the race's
+//   evaluation (nasdqn/race.h; race_check 1, empty lists and 0 for the other
+//   agents): candidates, the architecture names of its K + 1 candidate
+//   slots in slot order, and in the same order candidate_evals and
+//   candidate_stds (greedy mean and population std over the common start
+//   states), candidate_macs (nasdqn::arch_macs) and candidate_scores
+//   (eval - select.cost_weight x MACs / 1000), all ';'-separated; promoted
+//   (0/1) whether the best score was not the incumbent. A race row's
+//   previous/chosen are the incumbent before and after, switched =
+//   promoted; C_best, z and P are what the first nomination saw after the
+//   scores (none after the final evaluation); distill_steps sums the
+//   nominees' distillation, and the transfer columns are the least faithful
+//   of their restarts (race.restart=distill; overlap and 0 for scratch).
 //
 // DIR/runs/<agent>-seed<K>-run.json — one flat JSON object per run:
 //   {"agent": "nas", "seed": 1, "episodes_planned": 2000,
@@ -84,7 +96,8 @@ constexpr const char* kDecisionCsvHeader =
     "q_drift_max,q_drift_mean,replay_before,replay_after,transfer_mode,transfer_exact,"
     "q_drift_rel_rmse,greedy_agreement,distill_steps,q_drift_max_after,q_drift_mean_after,"
     "q_drift_rel_rmse_after,greedy_agreement_after,refused,grow_check,eval_mean,eval_std,rung_best,"
-    "improvement,tolerance,headroom,plateau,at_ceiling,helped,grew,frozen";
+    "improvement,tolerance,headroom,plateau,at_ceiling,helped,grew,frozen,race_check,candidates,candidate_evals,"
+    "candidate_stds,candidate_macs,candidate_scores,promoted";
 
 // The agents of the paper's protocol, in report order.
 constexpr const char* kPaperAgents[] = {"nas", "random", "small", "medium", "large"};

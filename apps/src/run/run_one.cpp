@@ -72,11 +72,20 @@ void on_decision(void* ctx, const nasdqn::DecisionRecord& r) {
                format_float(r.greedy_agreement).c_str(), r.distill_steps, format_float(r.q_drift_max_after).c_str(),
                format_float(r.q_drift_mean_after).c_str(), format_float(r.q_drift_rel_rmse_after).c_str(),
                format_float(r.greedy_agreement_after).c_str(), r.refused ? 1 : 0);
-  s.decisions->print(nullptr, "%d,%s,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d\n", r.grow_check ? 1 : 0,
+  s.decisions->print(nullptr, "%d,%s,%s,%s,%s,%s,%s,%d,%d,%d,%d,%d,", r.grow_check ? 1 : 0,
                format_float(r.eval_mean).c_str(), format_float(r.eval_std).c_str(), format_float(r.rung_best).c_str(),
                format_float(r.improvement).c_str(), format_float(r.tolerance_return).c_str(),
                format_float(r.headroom).c_str(), r.plateau ? 1 : 0, r.at_ceiling ? 1 : 0, r.helped ? 1 : 0,
                r.grew ? 1 : 0, r.frozen ? 1 : 0);
+  std::string candidates, macs;
+  for (std::uint32_t k = 0; k < r.race_candidates; ++k) {
+    candidates += (k ? ";" : "") + arch_label(space.configs[r.race_config[k]]);
+    macs += (k ? ";" : "") + std::to_string(r.race_macs[k]);
+  }
+  s.decisions->print(nullptr, "%d,%s,%s,%s,%s,%s,%d\n", r.race_check ? 1 : 0, candidates.c_str(),
+               list_join(r.race_eval_mean, r.race_candidates).c_str(),
+               list_join(r.race_eval_std, r.race_candidates).c_str(), macs.c_str(),
+               list_join(r.race_score, r.race_candidates).c_str(), r.promoted ? 1 : 0);
   if (!s.decisions->flush(s.error.empty() ? &s.error : nullptr)) return;
   if (s.progress != nullptr) s.progress->arch_index.store(t.chosen);
 }

@@ -29,13 +29,20 @@ std::string switch_summary_text(const RunData& run) {
   if (!run.has_decisions) return "";
   const RunSwitchCost costs = run_switch_cost(run.returns, run.decisions);
   std::string out;
+  // A race's switch is a promotion: the promoted network keeps its weights,
+  // and the row's transfer columns describe the nominees' restarts instead.
+  const bool race = run.agent == "race" || run.agent == "random-race";
   for (const DecisionRow& d : run.decisions) {
     if (!d.switched && !d.refused) continue;
-    out += "  episode " + std::to_string(d.episode) + ": " + d.previous + " -> " + d.chosen + " (" +
-           d.transfer_mode + (d.transfer_exact ? ", exact" : ", inexact") + "): relative Q drift " +
-           num(d.q_drift_rel_rmse, "%.4f") + " -> " + num(d.q_drift_rel_rmse_after, "%.4f") + " after " +
-           std::to_string(d.distill_steps) + " distillation steps, greedy agreement " +
-           num(d.greedy_agreement, "%.3f") + " -> " + num(d.greedy_agreement_after, "%.3f");
+    out += "  episode " + std::to_string(d.episode) + ": " + d.previous + " -> " + d.chosen;
+    if (race) {
+      out += " (promoted on the common evaluation, no transfer)";
+    } else {
+      out += " (" + d.transfer_mode + (d.transfer_exact ? ", exact" : ", inexact") + "): relative Q drift " +
+             num(d.q_drift_rel_rmse, "%.4f") + " -> " + num(d.q_drift_rel_rmse_after, "%.4f") + " after " +
+             std::to_string(d.distill_steps) + " distillation steps, greedy agreement " +
+             num(d.greedy_agreement, "%.3f") + " -> " + num(d.greedy_agreement_after, "%.3f");
+    }
     if (d.refused) {
       out += "; refused by the guard\n";
       continue;

@@ -2,7 +2,8 @@
 // each transfer kept (Q drift before and after distillation, greedy
 // agreement on the probes) and what the switch cost in return (the dip of
 // the 20 episodes after it against the 20 before, and the recovery), read
-// back from the run's own files so they say what the files say.
+// back from the run's own files so they say what the files say. A race's
+// switches are promotions, which transfer nothing.
 #pragma once
 
 #include <string>
