@@ -70,6 +70,7 @@ add_library(nasdqn_app_core STATIC
   src/svg/svg_strip.cpp
   # bench/: what `nasdqn bench` times: the shapes, policy_act, peak FLOP/s
   src/bench/bench_act.cpp
+  src/bench/bench_race.cpp
   src/bench/bench_shapes.cpp
   src/bench/peak_flops.cpp
   # optimal/: `nasdqn optimal`, the pendulum's optimal return by DP
