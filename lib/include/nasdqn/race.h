@@ -14,9 +14,10 @@
 //     every transition goes into the one replay memory;
 //   - every learning step draws ONE minibatch (dqn_gather, the replay
 //     stream) and every candidate takes its own Double-DQN step on it
-//     (dqn_learn with its own target network), incumbent first, then the
-//     challengers in slot order; every target_sync_steps environment steps
-//     every candidate's target is synced;
+//     (dqn_learn with its own target network, the same dqn.* settings),
+//     incumbent first, then the challengers in slot order; every
+//     target_sync_steps environment steps every candidate's target is
+//     synced;
 //   - every `interval_episodes` episodes, and after the final one, every
 //     candidate is evaluated greedily from the same `eval_episodes` start
 //     states (common random numbers), drawn once at init from the
@@ -26,7 +27,8 @@
 //     The best score becomes the incumbent (ties: fewer MACs, then the
 //     current incumbent; a non-finite score never wins over a finite one).
 //     A promotion transfers nothing: the promoted network keeps every
-//     weight, its target and the replay memory, so there is no dip.
+//     weight, its target and the replay memory, and epsilon-greedy's
+//     epsilon goes on as it was, so there is no dip.
 //   - then (not after the final evaluation) every challenger that did not
 //     win is replaced by a new nominee; a dethroned incumbent stays on as
 //     a challenger. A nominee names a configuration that is not racing on
@@ -63,7 +65,8 @@
 // Deployment (nasdqn/deploy.h): the incumbent after the final evaluation;
 // deploy.best_evaluated and deploy.smallest_within pick among the final
 // evaluation's candidates ordered by MACs, on their eval means, with the
-// random policy's return from the same start states as the reference.
+// random policy's return from the same start states as the reference (the
+// cost weight enters through the default, the incumbent, only).
 //
 // Memory: K + 1 candidates, each an online and a target network at the
 // space's largest size, and the start states (the footprint's `race`
