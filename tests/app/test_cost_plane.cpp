@@ -6,6 +6,7 @@
 // the new agents.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "report/deployed_network.h"
 #include "report/study_contents.h"
 #include "report/study_report.h"
+#include "run/agents.h"
 #include "svg/svg_scatter.h"
 
 using namespace nasdqn_app;
@@ -67,6 +69,40 @@ const CostPlaneAgent* find(const CostPlane& plane, const std::string& agent) {
 }
 
 }  // namespace
+
+TEST_CASE("deployed network: a fixed agent's shape is the one the run loop trains; names parse back") {
+  for (const char* agent : {"small", "medium", "large", "nas", "grow", "race"}) {
+    CAPTURE(agent);
+    nasdqn::TrainerConfig c;
+    const bool fixed = apply_agent(agent, &c) && c.agent == nasdqn::AgentKind::kFixed;
+    CHECK(fixed_agent_arch(agent) == (fixed ? arch_label(c.fixed_arch) : std::string()));
+  }
+  CHECK(fixed_agent_arch("medium") == "3x64-relu");
+  nasdqn::ArchConfig a;
+  REQUIRE(parse_arch_text("4x128-lrelu", &a));
+  CHECK(a == nasdqn::ArchConfig{4, 128, nasdqn::Activation::kLeakyRelu});
+  REQUIRE(parse_arch_text("1x8-leaky_relu", &a));
+  CHECK(a.units == 8);
+  for (const char* bad : {"", "3x64", "x64-relu", "3x-relu", "9x64-relu", "3x2000-relu", "3x64-swish", "03x64-relu",
+                          "3x64-relu "}) {
+    CAPTURE(bad);
+    CHECK_FALSE(parse_arch_text(bad, &a));
+  }
+  std::string arch;
+  double macs = std::nan("");
+  complete_deployed_network("large", &arch, &macs);
+  CHECK(arch == "4x128-relu");
+  CHECK(macs == 49920.0);  // 3*128 + 3*128*128 + 128*3
+  arch = "2x64-relu";       // named by run.json: kept, its cost from the shape
+  macs = std::nan("");
+  complete_deployed_network("grow", &arch, &macs);
+  CHECK(macs == 3.0 * 64 + 64.0 * 64 + 64.0 * 3);
+  arch.clear();
+  macs = std::nan("");
+  complete_deployed_network("nas", &arch, &macs);
+  CHECK(arch.empty());
+  CHECK(std::isnan(macs));
+}
 
 TEST_CASE("cost table: runs with a known network, mean MACs per action, shapes with their counts") {
   const ReportContents r = contents();

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "nasdqn/search_space.h"
 #include "report/text_fields.h"
-#include "run/agents.h"
 
 namespace nasdqn_app {
 
@@ -35,11 +35,17 @@ bool parse_arch_text(const std::string& text, nasdqn::ArchConfig* out) {
 }
 
 std::string fixed_agent_arch(const std::string& agent) {
-  // The run loop's own table of agents, so the report cannot disagree with
-  // what a fixed agent trains.
-  nasdqn::TrainerConfig c;
-  if (!apply_agent(agent, &c) || c.agent != nasdqn::AgentKind::kFixed) return "";
-  return arch_label(c.fixed_arch);
+  // The library's fixed networks under the names run/agents.cpp gives them
+  // (test_cost_plane checks the two agree). Not apply_agent itself: the
+  // report's text side is also built without the run loop (tools/fuzz).
+  const bool fixed = agent == "small" || agent == "medium" || agent == "large";
+  if (!fixed) return "";
+  const nasdqn::ArchConfig c = agent == "small"    ? nasdqn::fixed_small()
+                               : agent == "medium" ? nasdqn::fixed_medium()
+                                                   : nasdqn::fixed_large();
+  char name[24];
+  nasdqn::arch_name(c, name, sizeof name);
+  return name;
 }
 
 void complete_deployed_network(const std::string& agent, std::string* arch, double* macs) {
