@@ -64,7 +64,12 @@ std::string agent_label(const std::string& agent) {
 }
 
 bool agent_changes_architecture(const std::string& agent) {
-  return agent == "nas" || agent == "nas-fp" || agent == "random" || agent == "random-fp" || agent == "grow";
+  // grow climbs its ladder, race and random-race promote a challenger: both
+  // change the trained network, as the searching agents do.
+  for (const char* name : {"nas", "nas-fp", "random", "random-fp", "grow", "race", "random-race"}) {
+    if (agent == name) return true;
+  }
+  return false;
 }
 
 std::string agent_colour(const std::string& agent, const std::vector<std::string>& all_agents) {

@@ -21,8 +21,8 @@ std::vector<std::string> ordered_agents(const std::vector<std::string>& names);
 // (2x32)", ...; other agents by name.
 std::string agent_label(const std::string& agent);
 
-// nas, nas-fp, random, random-fp and grow: the agents that write
-// architecture updates worth showing (timelines, a warning when the decisions are
+// nas, nas-fp, random, random-fp, grow, race and random-race: the agents
+// that write architecture updates worth showing (timelines, a warning when the decisions are
 // missing).
 bool agent_changes_architecture(const std::string& agent);
 
