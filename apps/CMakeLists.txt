@@ -26,6 +26,7 @@ add_library(nasdqn_app_core STATIC
   src/run/agents.cpp
   src/run/kept_policies.cpp
   src/run/owned_trainer.cpp
+  src/run/rollouts.cpp
   src/run/policy_file.cpp
   src/run/run_one.cpp
   src/run/scenarios.cpp

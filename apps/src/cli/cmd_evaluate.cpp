@@ -1,12 +1,14 @@
 // `nasdqn evaluate`: greedy rollouts of an exported policy on the pendulum.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "cli/cli_common.h"
 #include "report/report_format.h"
 #include "cli/commands.h"
 #include "cli/param_table.h"
 #include "run/policy_file.h"
+#include "run/rollouts.h"
 #include "cli/text_parse.h"
 
 namespace nasdqn_app {
@@ -16,6 +18,8 @@ int cmd_evaluate(int argc, char** argv, int first) {
   std::string file;
   std::uint32_t episodes = nasdqn::kEvaluationEpisodes;
   std::uint64_t seed = nasdqn::kEvaluationSeed;
+  float epsilon = 0.0f;
+  bool per_episode = false;
   nasdqn::TrainerConfig config;  // only its env is used
   while (!args.done()) {
     if (args.peek() == "--help" || args.peek() == "-h") {
@@ -30,7 +34,11 @@ int cmd_evaluate(int argc, char** argv, int first) {
           "  --episodes N      rollouts (default 100)\n"
           "  --seed K          evaluation seed (default 1, the fixed seed of the report's\n"
           "                    greedy_mean column)\n"
-          "  --set env.NAME=V  a pendulum parameter (see nasdqn params), e.g. env.horizon=30\n",
+          "  --set env.NAME=V  a pendulum parameter (see nasdqn params), e.g. env.horizon=30\n"
+          "  --epsilon E       act epsilon-greedily instead (exploration draws from the seed's\n"
+          "                    exploration stream), E in [0, 1]: a network that does much\n"
+          "                    better with a little exploration fails only when greedy\n"
+          "  --per-episode     also print episode,theta0,omega0,return for every episode\n",
           stdout);
       return kExitOk;
     }
@@ -47,6 +55,12 @@ int cmd_evaluate(int argc, char** argv, int first) {
       if (missing || !parse_u64(v, &seed)) {
         return usage_error("evaluate", "--seed takes a whole number, got '" + (missing ? std::string() : v) + "'");
       }
+    } else if (args.option("--epsilon", &v, &missing)) {
+      if (missing || !parse_f32(v, &epsilon) || !(epsilon >= 0.0f && epsilon <= 1.0f)) {
+        return usage_error("evaluate", "--epsilon takes a number in [0, 1], got '" + (missing ? std::string() : v) + "'");
+      }
+    } else if (args.flag("--per-episode")) {
+      per_episode = true;
     } else if (args.option("--set", &v, &missing)) {
       if (missing || v.compare(0, 4, "env.") != 0) {
         return usage_error("evaluate", "--set takes env.NAME=V (only pendulum parameters), got '" + v + "'");
@@ -64,10 +78,17 @@ int cmd_evaluate(int argc, char** argv, int first) {
   nasdqn::ReturnStats stats;
   const nasdqn::Status s = nasdqn::policy_evaluate(policy.policy, config.env, rng, episodes, &stats);
   if (!s.ok()) return usage_error("evaluate", s.message);
+  std::vector<EpisodeOutcome> outcomes;
+  if (epsilon > 0.0f || per_episode) {
+    outcomes = epsilon_rollouts(policy.policy, config.env, seed, episodes, epsilon);
+    stats = nasdqn::ReturnStats{};
+    for (const EpisodeOutcome& o : outcomes) nasdqn::return_stats_add(stats, o.episode_return);
+  }
   char arch[24];
   nasdqn::arch_name(policy.policy.net.arch, arch, sizeof arch);
   std::printf("policy: %s (%s, %zu parameters)\n", file.c_str(), arch, nasdqn::param_count(policy.policy.net.arch));
-  std::printf("episodes: %u greedy, seed %llu, horizon %u\n", episodes, static_cast<unsigned long long>(seed),
+  const std::string how = epsilon > 0.0f ? "epsilon-greedy (epsilon " + format_float(epsilon) + ")" : "greedy";
+  std::printf("episodes: %u %s, seed %llu, horizon %u\n", episodes, how.c_str(), static_cast<unsigned long long>(seed),
               config.env.horizon);
   const std::string theta = shortest_float_text(format_float(config.env.init_theta));
   const std::string omega = shortest_float_text(format_float(config.env.init_omega));
@@ -77,6 +98,13 @@ int cmd_evaluate(int argc, char** argv, int first) {
   std::printf("std_return: %s\n", format_float(nasdqn::return_stats_std(stats)).c_str());
   std::printf("min_return: %s\n", format_float(stats.min).c_str());
   std::printf("max_return: %s\n", format_float(stats.max).c_str());
+  if (per_episode) {
+    std::printf("episode,theta0,omega0,return\n");
+    for (std::size_t e = 0; e < outcomes.size(); ++e) {
+      std::printf("%zu,%s,%s,%s\n", e + 1, format_float(outcomes[e].theta0).c_str(),
+                  format_float(outcomes[e].omega0).c_str(), format_float(outcomes[e].episode_return).c_str());
+    }
+  }
   return kExitOk;
 }
 

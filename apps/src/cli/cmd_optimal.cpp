@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/cli_common.h"
+#include "nasdqn/policy.h"
 #include "cli/commands.h"
 #include "host/host.h"
 #include "optimal/optimal_return.h"
@@ -21,6 +22,12 @@ constexpr double kSelfCheckTolerance = 0.005;
 
 struct Means {
   double v[kDpPolicyCount];
+  // The optimal V_0 averaged over the report's evaluation states: the
+  // kEvaluationEpisodes starts of rng_for_stream(kEvaluationSeed,
+  // kEvaluation) that every run's greedy_mean is measured on. Where the
+  // return depends strongly on the start (swing-up), that fixed sample's
+  // mean can lie well away from the box's.
+  double optimal_on_evaluation_states = 0.0;
 };
 
 Means means_on(const nasdqn::PendulumConfig& env, std::uint32_t n) {
@@ -30,6 +37,13 @@ Means means_on(const nasdqn::PendulumConfig& env, std::uint32_t n) {
   const DpSolution sol = dp_solve(env, grid);
   Means m;
   for (int p = 0; p < kDpPolicyCount; ++p) m.v[p] = dp_mean_return(sol, static_cast<DpPolicy>(p));
+  nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
+  double sum = 0.0;
+  for (std::uint32_t e = 0; e < nasdqn::kEvaluationEpisodes; ++e) {
+    const nasdqn::PendulumState s = nasdqn::pendulum_reset(env, rng);
+    sum += dp_value(sol, DpPolicy::kOptimal, DpState{static_cast<double>(s.theta), static_cast<double>(s.omega)});
+  }
+  m.optimal_on_evaluation_states = sum / static_cast<double>(nasdqn::kEvaluationEpisodes);
   return m;
 }
 
@@ -100,6 +114,8 @@ int cmd_optimal(int argc, char** argv, int first) {
   std::printf("optimal mean return:       %.4f  (DP, %ux%u grid)\n", fine.v[kOpt], n, n);
   std::printf("zero-torque mean return:   %.4f  (exact rollouts)\n", fine.v[kZero]);
   std::printf("random-action mean return: %.4f  (DP policy evaluation, %ux%u grid)\n", fine.v[kRand], n, n);
+  std::printf("optimal mean return on the %u evaluation states of greedy_mean: %.4f\n", nasdqn::kEvaluationEpisodes,
+              fine.optimal_on_evaluation_states);
   std::printf("grid %ux%u: optimal %.4f  random %.4f\n", n, n, fine.v[kOpt], fine.v[kRand]);
   std::printf("grid %ux%u: optimal %.4f  random %.4f\n", n / 2, n / 2, coarse.v[kOpt], coarse.v[kRand]);
   const double scale = std::fabs(fine.v[kOpt]);
