@@ -4,6 +4,7 @@
 #include "cli/text_parse.h"
 #include "host/host.h"
 #include "nasdqn/deploy.h"
+#include "nasdqn/grow.h"
 #include "report/json_mini.h"
 #include "run/run_files.h"
 
@@ -71,10 +72,12 @@ bool read_kept_policies(const std::string& dir, const std::string& stem, KeptPol
 int pick_smallest_within(const KeptPolicies& kept, float x_percent) {
   nasdqn::DeployConfig d;
   d.smallest_within = x_percent;
-  // Every listed network exists: run.json lists only the kept ones.
-  const std::vector<char> present(kept.archs.size(), 1);
-  return nasdqn::deploy_pick(d, kept.train_evals.data(), reinterpret_cast<const bool*>(present.data()),
-                             static_cast<int>(kept.archs.size()), kept.random_return);
+  // Every listed network exists: run.json lists only the kept ones, at
+  // most one per rung.
+  bool present[nasdqn::kMaxLadderRungs] = {};
+  const std::size_t n = kept.archs.size() < nasdqn::kMaxLadderRungs ? kept.archs.size() : nasdqn::kMaxLadderRungs;
+  for (std::size_t k = 0; k < n; ++k) present[k] = true;
+  return nasdqn::deploy_pick(d, kept.train_evals.data(), present, static_cast<int>(n), kept.random_return);
 }
 
 }  // namespace nasdqn_app
