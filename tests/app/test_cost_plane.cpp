@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "cli_harness.h"
 #include "report/cost_plane.h"
+#include "report/m4_act_cost.h"
 #include "report/deployed_network.h"
 #include "report/study_contents.h"
 #include "report/study_report.h"
@@ -18,6 +20,7 @@
 #include "svg/svg_scatter.h"
 
 using namespace nasdqn_app;
+using nasdqn_app_test::slurp;
 
 namespace {
 
@@ -109,12 +112,47 @@ TEST_CASE("cost table: runs with a known network, mean MACs per action, shapes w
   const std::vector<std::vector<std::string>> rows = cost_table_rows(r);
   REQUIRE(rows.size() == 4);
   // Report order: nas, small, medium, grow.
-  CHECK(rows[0] == std::vector<std::string>{"NAS-DQN", "0 of 3", "n/a", "not recorded"});
-  CHECK(rows[1] == std::vector<std::string>{"Fixed small (2x32)", "3 of 3", "1216", "2x32-relu (3)"});
-  CHECK(rows[2] == std::vector<std::string>{"Fixed medium (3x64)", "3 of 3", "8576", "3x64-relu (3)"});
-  // (1216 + 8576 + 8576) / 3 = 6122.67; the shape with more runs first.
-  CHECK(rows[3] == std::vector<std::string>{"Grow on plateau", "3 of 3", "6123", "3x64-relu (2), 2x32-relu (1)"});
+  CHECK(rows[0] == std::vector<std::string>{"NAS-DQN", "0 of 3", "n/a", "n/a", "not recorded"});
+  CHECK(rows[1] == std::vector<std::string>{"Fixed small (2x32)", "3 of 3", "1216", "11993", "2x32-relu (3)"});
+  CHECK(rows[2] == std::vector<std::string>{"Fixed medium (3x64)", "3 of 3", "8576", "69762", "3x64-relu (3)"});
+  // (1216 + 8576 + 8576) / 3 = 6122.67 MACs; (11,993 + 2 x 69,762) / 3 =
+  // 50,505.7 M4F instructions; the shape with more runs first.
+  CHECK(rows[3] ==
+        std::vector<std::string>{"Grow on plateau", "3 of 3", "6123", "50506", "3x64-relu (2), 2x32-relu (1)"});
   CHECK(cost_table_header().size() == rows[0].size());
+}
+
+TEST_CASE("the M4F instruction table is the one the README gives for tools/act-cost") {
+  const std::string all = slurp(std::string(NASDQN_SOURCE_DIR) + "/README.md");
+  const std::size_t table = all.find("| M4F instructions, -Os | M4F instructions, -O3 |");
+  REQUIRE(table != std::string::npos);
+  const std::string readme = all.substr(table);
+  int checked = 0;
+  for (const char* layers : {"2", "3", "4"}) {
+    for (const char* units : {"32", "64", "128"}) {
+      const std::string shape = std::string(layers) + "x" + units;
+      M4ActCost cost;
+      REQUIRE(m4_act_cost_of(shape + "-relu", &cost));
+      const std::size_t row = readme.find("\n| " + shape + " | ");
+      REQUIRE(row != std::string::npos);
+      const std::string line = readme.substr(row + 1, readme.find('\n', row + 1) - row - 1);
+      auto with_commas = [](double v) {
+        std::string digits = std::to_string(static_cast<long long>(v)), out;
+        for (std::size_t k = 0; k < digits.size(); ++k) {
+          if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
+          out += digits[k];
+        }
+        return out;
+      };
+      CAPTURE(line);
+      CHECK(line.find("| " + with_commas(cost.instructions_os) + " | " + with_commas(cost.instructions_o3) + " |") !=
+            std::string::npos);
+      ++checked;
+    }
+  }
+  CHECK(checked == 9);
+  M4ActCost none;
+  CHECK_FALSE(m4_act_cost_of("2x32-tanh", &none));
 }
 
 TEST_CASE("cost plane: a point per run in % of optimal, a marker per agent, unknown shapes left out and named") {
@@ -192,8 +230,8 @@ TEST_CASE("study report: the cost table and figure per scenario, the cost in stu
   CHECK(grow_small.p == doctest::Approx(7.0 / 9.0));
 
   const std::string md = study_markdown(study);
-  CHECK(contains(md, "| Grow on plateau | 3 of 3 | 6123 | 3x64-relu (2), 2x32-relu (1) |"));
-  CHECK(contains(md, "| NAS-DQN | 0 of 3 | n/a | not recorded |"));
+  CHECK(contains(md, "| Grow on plateau | 3 of 3 | 6123 | 50506 | 3x64-relu (2), 2x32-relu (1) |"));
+  CHECK(contains(md, "| NAS-DQN | 0 of 3 | n/a | n/a | not recorded |"));
   CHECK(contains(md, "Figure: `figures/cost_plane_swingup.svg`."));
   CHECK(contains(md, "| grow | small | 0.78 ["));
   const std::string csv = study_csv(study);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "report/m4_act_cost.h"
 #include "report/report_format.h"
 #include "report/stats.h"
 #include "svg/svg_scatter.h"
@@ -36,13 +37,30 @@ std::string shapes_text(const AgentSummary& a) {
   return out.empty() ? std::string("not recorded") : out;
 }
 
+// The mean measured M4F instructions over the runs with a known network,
+// when tools/act-cost measured every shape deployed.
+std::string m4_text(const AgentSummary& a) {
+  double sum = 0.0;
+  double runs = 0.0;
+  for (const auto& shape : a.deployed_shapes) {
+    M4ActCost cost;
+    if (!m4_act_cost_of(shape.first, &cost)) return "n/a";
+    const double count = static_cast<double>(shape.second);
+    sum += cost.instructions_o3 * count;
+    runs += count;
+  }
+  return runs == 0.0 ? std::string("n/a") : fmt_num(sum / runs);
+}
+
 }  // namespace
 
 const char* const kCostTableNote =
     "Cost per action of the deployed policy: the multiply-accumulates of one forward pass of its network "
     "(nasdqn::arch_macs, the same on every compiler and target), from each run's run.json; for the fixed "
     "networks it follows from the agent, and runs whose run.json does not name its network (written before "
-    "it did) have none.";
+    "it did) have none. M4F instructions: executed instructions of one policy_act on the Cortex-M4F at -O3 "
+    "(arm-none-eabi-gcc 12.2.1, qemu-system-arm -icount, tools/act-cost), for the shapes it measures (the "
+    "nine ReLU shapes); n/a when a deployed shape was not measured.";
 
 CostPlane cost_plane_of(const ReportContents& report, const Yardstick& yardstick) {
   CostPlane plane;
@@ -111,14 +129,16 @@ std::string cost_plane_caption(const CostPlane& plane) {
 }
 
 std::vector<std::string> cost_table_header() {
-  return {"agent", "runs with a known network", "MACs per action (mean over seeds)", "deployed shapes (runs)"};
+  return {"agent", "runs with a known network", "MACs per action (mean over seeds)",
+          "M4F instructions per action, -O3 (mean over seeds)", "deployed shapes (runs)"};
 }
 
 std::vector<std::vector<std::string>> cost_table_rows(const ReportContents& report) {
   std::vector<std::vector<std::string>> rows;
   for (const AgentSummary& a : report.agents) {
     rows.push_back({a.label, std::to_string(a.deployed_macs.n) + " of " + std::to_string(a.seeds.size()),
-                    a.deployed_macs.n == 0 ? std::string("n/a") : fmt_num(a.deployed_macs.mean), shapes_text(a)});
+                    a.deployed_macs.n == 0 ? std::string("n/a") : fmt_num(a.deployed_macs.mean), m4_text(a),
+                    shapes_text(a)});
   }
   return rows;
 }
