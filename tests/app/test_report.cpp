@@ -241,8 +241,8 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     // 2x32's follows from the agent (3*32 + 32*32 + 32*3 = 1216), but
     // neither small run has a greedy mean, so only nas is on the plane.
     const std::string md = read_text(dir / "summary.md");
-    CHECK(contains(md, "| NAS-DQN | 1 of 2 | 8576 | 3x64-tanh (1) |"));
-    CHECK(contains(md, "| Fixed small (2x32) | 2 of 2 | 1216 | 2x32-relu (2) |"));
+    CHECK(contains(md, "| NAS-DQN | 1 of 2 | 8576 | n/a | 3x64-tanh (1) |"));
+    CHECK(contains(md, "| Fixed small (2x32) | 2 of 2 | 1216 | 11993 | 2x32-relu (2) |"));
     CHECK(contains(md, "Left out, no run with a known deployed network and a greedy mean: Fixed small (2x32)."));
     const std::string svg = read_text(dir / "figures" / "cost_plane.svg");
     CHECK(contains(svg, ">greedy mean return of the deployed policy<"));

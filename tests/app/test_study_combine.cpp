@@ -91,8 +91,8 @@ TEST_CASE("study: new agents join a scenario kept as summaries; its summary.json
   CHECK_FALSE(fs::exists(dir + "/ref/balance/runs/nas-seed1.csv"));
   // The fixed networks' cost per action, derived or read, in the study.
   const std::string md = slurp(dir + "/ref/study.md");
-  CHECK(contains(md, "| Fixed small (2x32) | 2 of 2 | 1216 | 2x32-relu (2) |"));
-  CHECK(contains(md, "| Fixed medium (3x64) | 2 of 2 | 8576 | 3x64-relu (2) |"));
+  CHECK(contains(md, "| Fixed small (2x32) | 2 of 2 | 1216 | 11993 | 2x32-relu (2) |"));
+  CHECK(contains(md, "| Fixed medium (3x64) | 2 of 2 | 8576 | 69762 | 3x64-relu (2) |"));
   CHECK(fs::exists(dir + "/ref/figures/cost_plane_balance.svg"));
 
   // The combined summary alone, without runs/, rebuilds the same study.
