@@ -92,8 +92,8 @@ TEST_CASE("bad race and select values: one line, exit code 2, nothing written") 
       "train --agent race --seed 1 --set race.restart=warm --out out",
       "train --agent race --seed 1 --set race.nomination=best --out out",
       // Four candidates over a two-configuration space.
-      "train --agent random-race --seed 1 --set space.layers=2 --set space.units=32 "
-      "--set space.activations=relu,tanh --out out",
+      ("train --agent random-race --seed 1 --set space.layers=2 --set space.units=32 "
+       "--set space.activations=relu,tanh --out out"),
       "run --agents race --seeds 1 --set select.cost_weight=-0.5 --out out",
   };
   for (const char* args : cases) {
