@@ -33,6 +33,13 @@ inline std::string scratch_dir(const std::string& name) {
   return dir;
 }
 
+// Newline-terminated lines in s (a one-line error message counts 1).
+inline int line_count(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
 // Runs `nasdqn <args>` through the shell; stderr and stdout to files.
 // `env` ("NAME=value ..."), if given, is set for the command only.
 inline Outcome run_cli(const std::string& args, const std::string& work = NASDQN_TEST_TMP,

@@ -18,11 +18,6 @@ using namespace nasdqn_app_test;
 namespace fs = std::filesystem;
 
 namespace {
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n' ? 1 : 0;
-  return n;
-}
 // A tiny but complete experiment: short horizon, small replay.
 const char* const kTiny =
     "--episodes 6 --interval 2 --set env.horizon=30 --set dqn.learning_starts=40 "
@@ -63,7 +58,7 @@ TEST_CASE("bad input: one line naming the problem, exit code 2, nothing written"
     CAPTURE(args);
     const Outcome o = run_cli(args, dir);
     CHECK(o.exit_code == 2);
-    CHECK(lines(o.err) == 1);
+    CHECK(line_count(o.err) == 1);
     CHECK(o.err.rfind("nasdqn", 0) == 0);
     CHECK(!fs::exists(out));
   }
@@ -73,7 +68,7 @@ TEST_CASE("bad input: one line naming the problem, exit code 2, nothing written"
   if (::geteuid() != 0) {  // root ignores permissions
     const Outcome o = run_cli("run --agents small --seeds 1 --out locked/x", dir);
     CHECK(o.exit_code == 2);
-    CHECK(lines(o.err) == 1);
+    CHECK(line_count(o.err) == 1);
   }
   fs::permissions(dir + "/locked", fs::perms::owner_all);
   const Outcome file_as_dir = run_cli("run --agents small --seeds 1 --out .stdout", dir);
@@ -138,7 +133,7 @@ TEST_CASE("two runs with the same arguments give identical CSVs apart from wall_
   for (const char* stem : {"nas-seed1", "nas-seed2", "small-seed1", "small-seed2"}) {
     CAPTURE(stem);
     const std::string a = slurp(dir + "/a/runs/" + stem + ".csv");
-    REQUIRE(lines(a) == 7);
+    REQUIRE(line_count(a) == 7);
     CHECK(without_last_column(a) == without_last_column(slurp(dir + "/b/runs/" + stem + ".csv")));
     CHECK(slurp(dir + "/a/runs/" + stem + "-decisions.csv") == slurp(dir + "/b/runs/" + stem + "-decisions.csv"));
   }
@@ -167,14 +162,14 @@ TEST_CASE("SIGINT mid-run, then --resume: the runs equal an uninterrupted run") 
   CHECK(cut.err.find("--resume") != std::string::npos);
   const std::string medium_csv = slurp(dir + "/cut/runs/medium-seed1.csv");
   const std::string nas_csv = slurp(dir + "/cut/runs/nas-seed1.csv");
-  CHECK((lines(medium_csv) < 13 || lines(nas_csv) < 13));  // really interrupted
+  CHECK((line_count(medium_csv) < 13 || line_count(nas_csv) < 13));  // really interrupted
 
   const Outcome resumed = run_cli("run --resume --out cut", dir);
   CHECK(resumed.exit_code == 0);
   for (const char* stem : {"nas-seed1", "medium-seed1"}) {
     CAPTURE(stem);
     const std::string a = slurp(dir + "/straight/runs/" + stem + ".csv");
-    CHECK(lines(a) == 13);
+    CHECK(line_count(a) == 13);
     CHECK(without_last_column(a) == without_last_column(slurp(dir + "/cut/runs/" + stem + ".csv")));
     CHECK(slurp(dir + "/straight/runs/" + stem + "-decisions.csv") ==
           slurp(dir + "/cut/runs/" + stem + "-decisions.csv"));
@@ -200,7 +195,7 @@ TEST_CASE("an external SIGINT also stops, checkpoints and resumes exactly") {
     ::_exit(127);
   }
   const std::string csv = dir + "/cut/runs/small-seed1.csv";
-  for (int k = 0; k < 20000 && lines(slurp(csv)) < 3; ++k) std::this_thread::sleep_for(std::chrono::microseconds(200));
+  for (int k = 0; k < 20000 && line_count(slurp(csv)) < 3; ++k) std::this_thread::sleep_for(std::chrono::microseconds(200));
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);

@@ -11,19 +11,13 @@
 #include <string>
 
 #include "cli_harness.h"
-#include "report/json_mini.h"
+#include "json_text.h"
 #include "run/run_files.h"
 
 using namespace nasdqn_app_test;
 namespace fs = std::filesystem;
 
 namespace {
-
-int line_count(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 // 8 episodes of 30 steps, a check every 2 episodes, every check a plateau:
 // it climbs 2x32 -> 2x64 -> 3x64 and is checked once more after the end.
@@ -32,14 +26,6 @@ const char* const kTinyGrow =
     "--set dqn.replay_capacity=300 --set grow.interval=2 --set grow.patience=0 --set grow.plateau_tolerance=0 "
     "--set grow.eval_episodes=3 --set grow.ladder=2x32-relu,2x64-relu,3x64-relu";
 
-std::string json_string(const std::string& path, const std::string& key) {
-  nasdqn_app::JsonValue v;
-  std::string error;
-  REQUIRE(nasdqn_app::parse_json(slurp(path), &v, &error));
-  const nasdqn_app::JsonValue* m = nasdqn_app::json_member(v, key);
-  REQUIRE(m != nullptr);
-  return m->kind == nasdqn_app::JsonKind::kString ? m->text : nasdqn_app::json_display_text(*m);
-}
 
 }  // namespace
 
@@ -113,11 +99,11 @@ TEST_CASE("a grow run records its checks, its kept networks and what it deployed
   CHECK(rows == 4);  // episodes 2, 4, 6, 8
   CHECK(grew == 2);  // 2x32 -> 2x64 -> 3x64, then the ladder ends
   const std::string run_json = nasdqn_app::run_json_path(dir + "/out", stem);
-  CHECK(json_string(run_json, "deployed_arch") == "3x64-relu");
-  CHECK(json_string(run_json, "final_arch") == "3x64-relu");
-  CHECK(json_string(run_json, "kept_archs") == "2x32-relu;2x64-relu;3x64-relu");
-  CHECK(json_string(run_json, "kept_macs") == "1216;4480;8576");
-  CHECK(json_string(run_json, "interval") == "2");
+  CHECK(json_text(run_json, "deployed_arch") == "3x64-relu");
+  CHECK(json_text(run_json, "final_arch") == "3x64-relu");
+  CHECK(json_text(run_json, "kept_archs") == "2x32-relu;2x64-relu;3x64-relu");
+  CHECK(json_text(run_json, "kept_macs") == "1216;4480;8576");
+  CHECK(json_text(run_json, "interval") == "2");
   for (unsigned k = 0; k < 3; ++k) CHECK(fs::exists(nasdqn_app::kept_policy_path(dir + "/out", stem, k)));
 
   // export --smallest-within 100 takes the smallest kept network, which is

@@ -11,19 +11,13 @@
 #include <vector>
 
 #include "cli_harness.h"
-#include "report/json_mini.h"
+#include "json_text.h"
 #include "run/run_files.h"
 
 using namespace nasdqn_app_test;
 namespace fs = std::filesystem;
 
 namespace {
-
-int line_count(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -41,14 +35,6 @@ const char* const kTinyRace =
     "--set dqn.replay_capacity=300 --set race.interval=2 --set race.eval_episodes=3 --set race.challengers=2 "
     "--set transfer.distill_max_steps=20";
 
-std::string json_text(const std::string& path, const std::string& key) {
-  nasdqn_app::JsonValue v;
-  std::string error;
-  REQUIRE(nasdqn_app::parse_json(slurp(path), &v, &error));
-  const nasdqn_app::JsonValue* m = nasdqn_app::json_member(v, key);
-  REQUIRE(m != nullptr);
-  return m->kind == nasdqn_app::JsonKind::kString ? m->text : nasdqn_app::json_display_text(*m);
-}
 
 // The decisions CSV as rows of named cells.
 struct Csv {
