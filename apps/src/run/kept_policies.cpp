@@ -49,7 +49,7 @@ bool read_kept_policies(const std::string& dir, const std::string& stem, KeptPol
   double random = 0;
   if (!string_member(v, "kept_archs", &archs) || !string_member(v, "kept_train_evals", &evals) ||
       !json_member_number(v, "grow_random_return", &random)) {
-    *error = stem + " kept no networks to choose from (only finished grow runs do)";
+    *error = stem + " kept no networks to choose from (only finished grow and race runs do)";
     return false;
   }
   const std::vector<std::string> a = split_semicolons(archs), e = split_semicolons(evals);

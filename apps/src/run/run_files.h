@@ -70,7 +70,7 @@
 //   Every run.json of a finished run names the deployed network:
 //   "deployed_arch": "3x64-relu", "deployed_macs": 8576 (nasdqn::arch_macs).
 //
-// DIR/policies/<agent>-seed<K>-kept<R>.policy — grow only: the R-th network
+// DIR/policies/<agent>-seed<K>-kept<R>.policy — grow and race: the R-th network
 //   kept (0-based, one per rung reached, smallest first; each rung's
 //   best-evaluated one). run.json then adds, as ';'-separated lists in that
 //   order, "kept_archs", "kept_macs",
@@ -79,6 +79,10 @@
 //   "grow_random_return" (the random policy from the trainer's start states,
 //   the reference of deploy.smallest_within), and "final_arch" with
 //   "greedy_mean_final": the network the run ended with.
+//   A finished race run writes the same files and members for its final
+//   candidates (smallest first by MACs): kept_train_evals is the final
+//   evaluation that ranked them, grow_random_return the random policy from
+//   the race's start states, final_arch the incumbent.
 //
 // DIR/config.json — flat JSON object of every parameter used
 //   ("dqn.gamma": 0.99, ..., "agents": "nas,random,small,medium,large",

@@ -1,5 +1,6 @@
 #include "run/run_one.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -119,10 +120,10 @@ struct FinalPolicies {
   nasdqn::ArchConfig deployed;      // its shape
   bool final_switch = false;        // the update after the final episode switched
   nasdqn::ReturnStats post_update;  // its online network (final_switch only)
-  std::vector<KeptPolicy> kept;     // grow only, in rung order
-  nasdqn::ArchConfig final_arch;    // grow: the network the run ended with
+  std::vector<KeptPolicy> kept;     // grow: in rung order; race: final candidates
+  nasdqn::ArchConfig final_arch;    // grow, race: the network the run ended with
   nasdqn::ReturnStats final_greedy;
-  float random_return = 0.0f;       // grow: the trainer's random-policy return
+  float random_return = 0.0f;       // grow, race: the trainer's random-policy return
 };
 
 std::string kept_list(const std::vector<KeptPolicy>& kept, std::string (*field)(const KeptPolicy&)) {
@@ -131,7 +132,7 @@ std::string kept_list(const std::vector<KeptPolicy>& kept, std::string (*field)(
   return out;
 }
 
-// The grow members of run.json (see run_files.h).
+// The grow and race members of run.json (see run_files.h).
 std::string kept_json(const FinalPolicies& p) {
   if (p.kept.empty()) return "";
   return ", \"kept_archs\": \"" + kept_list(p.kept, [](const KeptPolicy& k) { return arch_label(k.arch); }) +
@@ -198,6 +199,39 @@ bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const 
   return true;
 }
 
+// A race's final candidates, smallest first (by arch_macs, then slot), as
+// kept policies: each with the final evaluation that ranked it and the
+// report's evaluation, so that any deployment rule (and the return-cost
+// trade-off of every candidate) can be read off the run afterwards.
+bool save_race_candidates(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
+                          FinalPolicies* out, std::string* error) {
+  std::string blob;
+  out->random_return = t.race.random_return;
+  const int incumbent = t.race.incumbent;
+  out->final_arch = t.space.configs[t.race.config[incumbent]];
+  if (!policy_blob_and_greedy(spec, stem, nasdqn::MlpView{out->final_arch, t.race.online[incumbent]}, &blob,
+                              &out->final_greedy, error)) {
+    return false;
+  }
+  std::vector<int> order;
+  for (int k = 0; k < t.race.candidates; ++k) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(), [&t](int a, int b) {
+    return nasdqn::arch_macs(t.space.configs[t.race.config[a]]) < nasdqn::arch_macs(t.space.configs[t.race.config[b]]);
+  });
+  for (const int slot : order) {
+    KeptPolicy k;
+    k.arch = t.space.configs[t.race.config[slot]];
+    k.train_eval = t.race.eval_mean[slot];
+    const unsigned position = static_cast<unsigned>(out->kept.size());
+    if (!policy_blob_and_greedy(spec, stem, nasdqn::MlpView{k.arch, t.race.online[slot]}, &blob, &k.greedy, error) ||
+        !nasdqn_host::write_file_atomic(kept_policy_path(spec.out_dir, stem, position), blob, error)) {
+      return false;
+    }
+    out->kept.push_back(k);
+  }
+  return true;
+}
+
 // The network trained in the last interval as DIR/policies/<stem>.policy
 // (written atomically) with its greedy evaluation; when the update after
 // the final episode switched, the post-update online network too, as
@@ -230,6 +264,7 @@ bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdq
       out->kept.push_back(k);
     }
   }
+  if (t.config.agent == nasdqn::AgentKind::kRace && !save_race_candidates(spec, stem, t, out, error)) return false;
   out->final_switch = t.deploy_previous;
   if (!t.deploy_previous) return true;
   return policy_blob_and_greedy(spec, stem, t.online, &blob, &out->post_update, error) &&
