@@ -50,6 +50,8 @@ add_library(nasdqn_app_core STATIC
   src/report/report_json.cpp
   src/report/report_summaries.cpp
   src/report/report_tables.cpp
+  src/report/race_record.cpp
+  src/report/race_tables.cpp
   src/report/return_metrics.cpp
   src/report/run_consistency.cpp
   src/report/run_parse_csv.cpp

@@ -103,6 +103,24 @@ TEST_CASE("combine: the summary's runs of agents neither run here nor named in c
   for (const RunMetrics& m : kept) CHECK((m.agent == "nas" || m.agent == "small"));
 }
 
+TEST_CASE("combine: a study adds seeds to an agent the summary holds, and replaces only the seeds it runs") {
+  SummaryRuns summary = committed_summary();
+  summary.runs.push_back(run("grow", 1, 120.0));  // an earlier study's grow seeds 1 and 2
+  summary.runs.push_back(run("grow", 2, 130.0));
+  const std::vector<RunData> runs = {run_files("grow", 2, 180.0), run_files("grow", 3, 181.0)};
+  ConfigMembers config = grow_config();
+  config[1].second = "2,3";
+  const std::vector<RunMetrics> kept = kept_summary_runs(summary, runs, config);
+  REQUIRE(kept.size() == 5);
+  std::size_t grows = 0;
+  for (const RunMetrics& m : kept) {
+    if (m.agent != "grow") continue;
+    ++grows;
+    CHECK(m.seed == 1);  // seed 2 is run again here: its new run counts
+  }
+  CHECK(grows == 1);
+}
+
 TEST_CASE("combine: the combined configuration lists every agent and seed and keeps both sides' new parameters") {
   ConfigMembers summary_config = committed_config();
   summary_config.emplace_back("race.candidates", "4");

@@ -9,10 +9,6 @@
 #include "report/text_fields.h"
 
 namespace nasdqn_app {
-namespace {
-
-// The lists of what was run; combining is adding to them.
-bool is_run_list(const std::string& key) { return key == "agents" || key == "seeds"; }
 
 const std::string* value_of(const ConfigMembers& config, const std::string& key) {
   for (const auto& member : config) {
@@ -29,6 +25,11 @@ std::vector<std::string> comma_items(const std::string* list) {
   }
   return out;
 }
+
+namespace {
+
+// The lists of what was run; combining is adding to them.
+bool is_run_list(const std::string& key) { return key == "agents" || key == "seeds"; }
 
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
@@ -108,12 +109,22 @@ std::string judging_conflict(const SummaryRuns& summary, const ReportOptions& op
 
 std::vector<RunMetrics> kept_summary_runs(const SummaryRuns& summary, const std::vector<RunData>& runs,
                                           const ConfigMembers& runs_config) {
-  std::set<std::string> replaced;
-  for (const RunData& run : runs) replaced.insert(run.agent);
-  for (const std::string& agent : comma_items(value_of(runs_config, "agents"))) replaced.insert(agent);
+  // A run is replaced by a run of the same agent and seed, or by the
+  // configuration's promise of one (its agents x its seeds, run or still
+  // to run): so a study can add seeds to an agent the summary holds.
+  std::set<std::pair<std::string, unsigned long long>> replaced;
+  for (const RunData& run : runs) replaced.insert({run.agent, run.seed});
+  std::set<unsigned long long> seeds;
+  for (const std::string& seed : comma_items(value_of(runs_config, "seeds"))) {
+    unsigned long long s = 0;
+    if (parse_whole_text(seed, 999999999ull, &s)) seeds.insert(s);
+  }
+  std::set<std::string> agents;
+  for (const std::string& agent : comma_items(value_of(runs_config, "agents"))) agents.insert(agent);
   std::vector<RunMetrics> kept;
   for (const RunMetrics& m : summary.runs) {
-    if (replaced.count(m.agent) == 0) kept.push_back(m);
+    const bool promised = agents.count(m.agent) != 0 && seeds.count(m.seed) != 0;
+    if (!promised && replaced.count({m.agent, m.seed}) == 0) kept.push_back(m);
   }
   return kept;
 }

@@ -30,6 +30,11 @@ namespace nasdqn_app {
 
 using ConfigMembers = std::vector<std::pair<std::string, std::string>>;
 
+// The member's value, or null when the configuration has none.
+const std::string* value_of(const ConfigMembers& config, const std::string& key);
+// The non-empty items of a comma list ("race,random-race"); none for null.
+std::vector<std::string> comma_items(const std::string* list);
+
 // A parameter only the new agents (grow, race, random-race) read, which the
 // agents of an earlier study never looked at.
 bool is_new_agent_parameter(const std::string& key);
@@ -45,8 +50,10 @@ std::string config_conflict(const ConfigMembers& runs_config, const ConfigMember
 // bootstrap) that is not the report's, as one line; "" when all agree.
 std::string judging_conflict(const SummaryRuns& summary, const ReportOptions& options);
 
-// The summary's runs that join the report: those of agents with no run in
-// `runs` and not named in config.json's "agents" (comma list).
+// The summary's runs that join the report: each (agent, seed) with no run
+// in `runs` and not promised by config.json (its "agents" x its "seeds",
+// comma lists). So a study may add agents to a summary, or seeds to an
+// agent it holds.
 std::vector<RunMetrics> kept_summary_runs(const SummaryRuns& summary, const std::vector<RunData>& runs,
                                           const ConfigMembers& runs_config);
 

@@ -1,5 +1,6 @@
 #include "report/kept_summaries.h"
 
+#include <set>
 #include <utility>
 
 #include "host/host.h"
@@ -17,13 +18,23 @@ std::string joined_path(const std::string& dir, const char* file) {
 // perhaps of an older format) is not parsed further, so it can never stop
 // the report that rewrites it.
 bool keeps_any(const JsonValue& root, const std::vector<RunData>& runs, const ConfigMembers& config) {
+  // An entry without a seed (not a summary this program wrote) counts as
+  // replaced when its agent has runs here or is named in config.json.
+  std::set<std::string> here;
+  for (const RunData& run : runs) here.insert(run.agent);
+  for (const std::string& agent : comma_items(value_of(config, "agents"))) here.insert(agent);
   SummaryRuns names;
   const JsonValue* list = json_member(root, "runs");
   if (list == nullptr || list->kind != JsonKind::kArray) return false;
   for (const JsonValue& run : list->items) {
     const JsonValue* agent = run.kind == JsonKind::kObject ? json_member(run, "agent") : nullptr;
+    const JsonValue* seed = run.kind == JsonKind::kObject ? json_member(run, "seed") : nullptr;
     RunMetrics m;
     if (agent != nullptr && agent->kind == JsonKind::kString) m.agent = agent->text;
+    const bool has_seed = seed != nullptr && seed->kind == JsonKind::kNumber && seed->number >= 0.0 &&
+                          seed->number <= 4294967295.0 && seed->number == static_cast<double>(static_cast<unsigned>(seed->number));
+    if (!has_seed && here.count(m.agent) != 0) continue;
+    if (has_seed) m.seed = static_cast<unsigned>(seed->number);
     names.runs.push_back(m);
   }
   return !kept_summary_runs(names, runs, config).empty();

@@ -49,6 +49,31 @@ std::string run_switch_cost_json(const RunMetrics& m) {
   return out + "]}";
 }
 
+// The list and its reference.
+std::string kept_json(const KeptNetworks& k) {
+  std::string out = "{\"random_return\": " + exact(k.random_return) + ", \"networks\": [";
+  for (std::size_t i = 0; i < k.networks.size(); ++i) {
+    const KeptNetwork& n = k.networks[i];
+    out += std::string(i > 0 ? ", " : "") + "{\"arch\": " + q(n.arch) + ", \"macs\": " + exact(n.macs) +
+           ", \"train_eval\": " + exact(n.train_eval) + ", \"greedy_mean\": " + exact(n.greedy_mean) + "}";
+  }
+  return out + "]}";
+}
+
+std::string race_json(const RaceRunStats& r) {
+  return "{\"checks\": " + std::to_string(r.checks) + ", \"promotions\": " + std::to_string(r.promotions) +
+         ", \"tandem_gap\": " + exact(r.tandem_gap) + ", \"gap_checks\": " + std::to_string(r.gap_checks) + "}";
+}
+
+// Members only runs of grow and race have; written only when there, so a
+// summary of the other agents reads as it did before they existed.
+std::string later_members_json(const RunMetrics& m) {
+  std::string out;
+  if (!m.kept.networks.empty()) out += ",\n     \"kept\": " + kept_json(m.kept);
+  if (m.race.present) out += ",\n     \"race\": " + race_json(m.race);
+  return out;
+}
+
 }  // namespace
 
 std::string summary_json(const ReportContents& r) {
@@ -130,7 +155,7 @@ std::string summary_json(const ReportContents& r) {
            ", \"deployed_macs\": " + exact(m.deployed_macs) + ", \"files\": {\"episodes\": " +
            (m.files.episodes ? "true" : "false") + ", \"decisions\": " + (m.files.decisions ? "true" : "false") +
            ", \"run_json\": " + (m.files.run_json ? "true" : "false") + "},\n     \"switch_cost\": " +
-           run_switch_cost_json(m) + "}";
+           run_switch_cost_json(m) + later_members_json(m) + "}";
   }
   out += "\n  ],\n";
   out += "  \"warnings\": " + string_array(r.warnings, "  ") + "\n";

@@ -105,6 +105,12 @@ RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) 
   if (m.has_switch_cost) m.switch_cost = run_switch_cost(run.returns, run.decisions, config.switch_cost);
   m.updates = run.decisions.size();
   for (const DecisionRow& d : run.decisions) m.switches += d.switched ? 1u : 0u;
+  m.kept = run.summary.kept;
+  std::vector<RaceCheckRow> checks;
+  for (const DecisionRow& d : run.decisions) {
+    if (d.race_check) checks.push_back({d.episode, d.previous, d.chosen, d.candidates, d.candidate_evals});
+  }
+  m.race = race_run_stats(checks);
   return m;
 }
 

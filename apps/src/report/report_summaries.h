@@ -47,6 +47,10 @@ struct RunMetrics {
   // The deployed network (deployed_network.h): "" and NaN when unknown.
   std::string deployed_arch;
   double deployed_macs = std::numeric_limits<double>::quiet_NaN();
+  // grow and race: the networks the run kept; race: its evaluations
+  // (race_record.h).
+  KeptNetworks kept;
+  RaceRunStats race;
 };
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config);

@@ -146,14 +146,45 @@ namespace {
 struct DecisionColumns {
   int update, episode, previous, chosen, explored, switched, mode, exact, steps, refused;
   int drift_max, rel, agree, rel_after, agree_after;
+  int race_check, candidates, candidate_evals;
   explicit DecisionColumns(const std::vector<std::string>& h)
       : update(column(h, "update")), episode(column(h, "episode")), previous(column(h, "previous")),
         chosen(column(h, "chosen")), explored(column(h, "explored")), switched(column(h, "switched")),
         mode(column(h, "transfer_mode")), exact(column(h, "transfer_exact")), steps(column(h, "distill_steps")),
         refused(column(h, "refused")), drift_max(column(h, "q_drift_max")), rel(column(h, "q_drift_rel_rmse")),
         agree(column(h, "greedy_agreement")), rel_after(column(h, "q_drift_rel_rmse_after")),
-        agree_after(column(h, "greedy_agreement_after")) {}
+        agree_after(column(h, "greedy_agreement_after")), race_check(column(h, "race_check")),
+        candidates(column(h, "candidates")), candidate_evals(column(h, "candidate_evals")) {}
 };
+
+// The race columns of a race_check row: as many candidates as evaluation
+// means, each candidate a network name, each mean a number (NaN passes:
+// a diverged candidate evaluates so), and the winner among them.
+std::string read_race_columns(const std::vector<std::string>& row, const DecisionColumns& c, DecisionRow* d) {
+  if (c.race_check < 0) return "";
+  const std::string& flag = field(row, c.race_check);
+  if (flag != "0" && flag != "1") return "race_check " + quoted_field(flag) + " is not 0 or 1";
+  d->race_check = flag == "1";
+  if (!d->race_check || c.candidates < 0 || c.candidate_evals < 0) return "";
+  d->candidates = split_fields(field(row, c.candidates), ';');
+  const std::vector<std::string> evals = split_fields(field(row, c.candidate_evals), ';');
+  if (evals.size() != d->candidates.size()) {
+    return "candidates and candidate_evals list " + std::to_string(d->candidates.size()) + " and " +
+           std::to_string(evals.size()) + " items";
+  }
+  for (std::size_t k = 0; k < evals.size(); ++k) {
+    if (!is_arch_name(d->candidates[k])) {
+      return "candidate " + quoted_field(d->candidates[k]) + " is not an architecture name (such as 3x64-relu)";
+    }
+    double v = 0.0;
+    if (!parse_number_text(evals[k], &v)) return "candidate_evals " + quoted_field(evals[k]) + " is not a number";
+    d->candidate_evals.push_back(v);
+  }
+  for (const std::string& name : d->candidates) {
+    if (name == d->chosen) return "";
+  }
+  return "chosen " + quoted_field(d->chosen) + " is not among the candidates";
+}
 
 // One decisions row into *d, or what is wrong with it. `before` is the row
 // read just before it (null for the first).
@@ -216,6 +247,7 @@ std::string read_decision(const std::vector<std::string>& row, const DecisionCol
     if (!parse_number_text(v, n.out)) return std::string(n.name) + " " + quoted_field(v) + " is not a number";
     if (*n.out < 0.0 || *n.out > n.hi) return std::string(n.name) + " " + quoted_field(v) + " is out of range";
   }
+  if (std::string p = read_race_columns(row, c, d); !p.empty()) return p;
   if (d->switched && d->refused) return "switched and refused are both 1";
   if (c.previous >= 0 && c.chosen >= 0 && d->switched && d->chosen == d->previous) {
     return "switched is 1 but chosen is previous (" + quoted_field(d->chosen) + ")";

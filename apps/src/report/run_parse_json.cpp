@@ -131,6 +131,40 @@ void read_deployed_network(const MemberReader& r, RunSummaryFile* s) {
   }
 }
 
+// grow and race: the kept_* lists (run_files.h), all four the same length,
+// each shape a network whose MACs kept_macs gives. Anything else is one
+// warning and no list: a candidate beside the wrong evaluation would be
+// worse than none.
+void read_kept_networks(const MemberReader& r, RunSummaryFile* s) {
+  const JsonValue* archs = r.get("kept_archs", JsonKind::kString, "a string", false);
+  if (archs == nullptr) return;
+  const JsonValue* macs = r.get("kept_macs", JsonKind::kString, "a string", true);
+  const JsonValue* evals = r.get("kept_train_evals", JsonKind::kString, "a string", true);
+  const JsonValue* greedy = r.get("kept_greedy_means", JsonKind::kString, "a string", true);
+  if (macs == nullptr || evals == nullptr || greedy == nullptr) return;
+  const std::vector<std::string> a = split_fields(archs->text, ';'), m = split_fields(macs->text, ';'),
+                                 e = split_fields(evals->text, ';'), g = split_fields(greedy->text, ';');
+  if (m.size() != a.size() || e.size() != a.size() || g.size() != a.size()) {
+    r.warn("kept_archs, kept_macs, kept_train_evals and kept_greedy_means differ in length; ignored");
+    return;
+  }
+  KeptNetworks kept;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    nasdqn::ArchConfig c;
+    KeptNetwork n;
+    n.arch = a[k];
+    if (!parse_arch_text(a[k], &c) || !parse_number_text(m[k], &n.macs) ||
+        n.macs != static_cast<double>(nasdqn::arch_macs(c)) || !parse_number_text(e[k], &n.train_eval) ||
+        !parse_number_text(g[k], &n.greedy_mean)) {
+      r.warn("kept network " + std::to_string(k) + " (" + quoted_field(a[k]) + ") is malformed; the kept lists are ignored");
+      return;
+    }
+    kept.networks.push_back(n);
+  }
+  r.number("grow_random_return", Rule::kFinite, false, &kept.random_return);
+  s->kept = kept;
+}
+
 }  // namespace
 
 void parse_run_json_text(const std::string& text, const std::string& file_name, RunData* run) {
@@ -160,6 +194,7 @@ void parse_run_json_text(const std::string& text, const std::string& file_name, 
   r.flag("final_switch", false, &s.final_switch);
   r.flag("finished", true, &s.finished, &s.has_finished);
   read_deployed_network(r, &s);
+  read_kept_networks(r, &s);
 
   // Contradictions are kept (which member is wrong cannot be told) and
   // said; the report's own checks then compare them with the CSVs.

@@ -40,6 +40,8 @@
 #include <utility>
 #include <vector>
 
+#include "report/race_record.h"
+
 namespace nasdqn_app {
 
 // One row of <agent>-seed<K>-decisions.csv, the fields the report uses.
@@ -61,6 +63,10 @@ struct DecisionRow {
   double q_drift_rel_rmse_after = std::numeric_limits<double>::quiet_NaN();
   double greedy_agreement_after = std::numeric_limits<double>::quiet_NaN();
   bool refused = false;
+  // A race's evaluation (race_check 1; files without the race columns: 0).
+  bool race_check = false;
+  std::vector<std::string> candidates;  // slot order
+  std::vector<double> candidate_evals;
 };
 
 // <agent>-seed<K>-run.json; NaN for every number the file does not have.
@@ -81,6 +87,8 @@ struct RunSummaryFile {
   double deployed_macs = kMissing;
   bool finished = false;
   bool has_finished = false;
+  // grow and race: the networks the run kept (empty when it lists none).
+  KeptNetworks kept;
 };
 
 struct RunData {

@@ -9,7 +9,7 @@ namespace nasdqn_app {
 namespace {
 
 std::vector<PairComparison> pairs_of(const std::vector<AgentSummary>& agents, const BootstrapConfig& bootstrap) {
-  // The pairs issue #13 names: the search against its control, the
+  // The pairs that answer the study's questions: the search against its control, the
   // transfer against the paper's switch, the transfer against each fixed
   // network; then the growing network against each fixed one it could have
   // been, and the race against its random control.
@@ -35,6 +35,13 @@ std::vector<PairComparison> pairs_of(const std::vector<AgentSummary>& agents, co
     const Interval ci = bootstrap_probability_greater_ci(a->final_mean.values, b->final_mean.values, config);
     c.ci_lo = ci.lo;
     c.ci_hi = ci.hi;
+    c.greedy_runs_a = a->greedy_mean.values.size();
+    c.greedy_runs_b = b->greedy_mean.values.size();
+    c.p_greedy = probability_greater(a->greedy_mean.values, b->greedy_mean.values);
+    config.seed = bootstrap.seed ^ label_hash(std::string("P_greedy(") + pair[0] + ">" + pair[1] + ")");
+    const Interval greedy_ci = bootstrap_probability_greater_ci(a->greedy_mean.values, b->greedy_mean.values, config);
+    c.greedy_ci_lo = greedy_ci.lo;
+    c.greedy_ci_hi = greedy_ci.hi;
     out.push_back(c);
   }
   return out;

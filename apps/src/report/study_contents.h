@@ -13,12 +13,16 @@
 
 namespace nasdqn_app {
 
-// P(A's final mean > B's) over all (run of A, run of B) pairs.
+// P(A's final mean > B's) over all (run of A, run of B) pairs, and the
+// same for the greedy mean of the deployed policy.
 struct PairComparison {
   std::string a, b;
   double p = 0.0;  // NaN when either has no run
   double ci_lo = 0.0, ci_hi = 0.0;  // stratified bootstrap (stats.h); NaN when either has no run
   std::size_t runs_a = 0, runs_b = 0;
+  double p_greedy = 0.0;  // as p, on the greedy means
+  double greedy_ci_lo = 0.0, greedy_ci_hi = 0.0;
+  std::size_t greedy_runs_a = 0, greedy_runs_b = 0;
 };
 
 // The paper's claims with one agent pair standing for NAS-DQN and

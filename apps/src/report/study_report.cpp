@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "report/cost_plane.h"
+#include "report/race_tables.h"
 #include "report/report_claims.h"
 #include "report/report_format.h"
 #include "report/report_html.h"
@@ -66,10 +67,14 @@ std::string prob_interval(double lo, double hi) {
 
 Table pairs_table(const ScenarioResult& s) {
   Table t;
-  t.header = {"A", "B", "P(A's final mean > B's) [95% CI]", "runs"};
+  t.header = {"A", "B", "P(A's final mean > B's) [95% CI]", "runs", "P(A's greedy mean > B's) [95% CI]", "runs"};
   for (const PairComparison& p : s.pairs) {
+    const bool greedy = p.greedy_runs_a > 0 && p.greedy_runs_b > 0;
     t.rows.push_back({p.a, p.b, fmt_prob(p.p) + " " + prob_interval(p.ci_lo, p.ci_hi),
-                      std::to_string(p.runs_a) + " x " + std::to_string(p.runs_b)});
+                      std::to_string(p.runs_a) + " x " + std::to_string(p.runs_b),
+                      greedy ? fmt_prob(p.p_greedy) + " " + prob_interval(p.greedy_ci_lo, p.greedy_ci_hi)
+                             : std::string("n/a"),
+                      std::to_string(p.greedy_runs_a) + " x " + std::to_string(p.greedy_runs_b)});
   }
   return t;
 }
@@ -101,8 +106,9 @@ std::string as_markdown(const Table& t) { return md_table(t.header, t.rows); }
 std::string as_html(const Table& t) { return html_table(t.header, t.rows); }
 
 const char* const kPairsNote =
-    "P(A beats B): the fraction of (run of A, run of B) pairs in which A's final mean is higher (ties count half); "
-    "its 95% CI is a bootstrap that resamples the runs of A and of B independently.";
+    "P(A beats B): the fraction of (run of A, run of B) pairs in which A's final mean (or the greedy mean of its "
+    "deployed policy) is higher (ties count half); its 95% CI is a bootstrap that resamples the runs of A and of B "
+    "independently.";
 
 const char* const kNoPairs =
     "No pair to compare: the pairs are nas vs random, nas-fp vs random-fp, nas-fp vs nas, random-fp vs random, "
@@ -112,6 +118,21 @@ const char* const kNoPairs =
 const char* const kProfileNote =
     "A performance profile: for each x, the fraction of the agent's runs whose final mean (last 100 "
     "episodes) reaches x; a curve further right and up is better everywhere (Agarwal et al. 2021).";
+
+// The tables of race_tables.h that have rows, each under its note.
+struct CandidateTables {
+  std::vector<std::pair<const char*, TextTable>> tables;
+};
+CandidateTables candidate_tables(const ScenarioResult& s) {
+  CandidateTables c;
+  const std::pair<const char*, TextTable> all[] = {{kRaceCourseNote, race_course_table(s.report)},
+                                                   {kCheaperChoiceNote, cheaper_choice_table(s.report)},
+                                                   {kParetoNote, pareto_table(s.report)}};
+  for (const auto& t : all) {
+    if (!t.second.rows.empty()) c.tables.push_back(t);
+  }
+  return c;
+}
 
 }  // namespace
 
@@ -125,6 +146,9 @@ std::string study_markdown(const StudyContents& study) {
            cost_plane_caption(cost_plane_of(s.report, s.yardstick)) + "\n\n";
     out += std::string(kPairsNote) + "\n\n" +
            (s.pairs.empty() ? std::string(kNoPairs) + "\n" : as_markdown(pairs_table(s))) + "\n";
+    for (const auto& t : candidate_tables(s).tables) {
+      out += std::string(t.first) + "\n\n" + md_table(t.second.header, t.second.rows) + "\n";
+    }
     out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
     out += "Figure: `figures/performance_profile_" + s.name + ".svg`. The scenario's full report: `" + s.name + "/" +
            s.full_report + "`.\n\n";
@@ -222,6 +246,11 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
            html_escape(cost_plane_caption(cost_plane_of(s.report, s.yardstick))) + "</figcaption></figure>\n";
     out += "<h3>Which agent beats which</h3>\n<p>" + html_escape(kPairsNote) + "</p>\n" +
            (s.pairs.empty() ? "<p>" + html_escape(kNoPairs) + "</p>\n" : as_html(pairs_table(s)));
+    const CandidateTables candidates = candidate_tables(s);
+    if (!candidates.tables.empty()) out += "<h3>Choosing among candidates</h3>\n";
+    for (const auto& t : candidates.tables) {
+      out += "<p>" + html_escape(t.first) + "</p>\n" + html_table(t.second.header, t.second.rows);
+    }
     out += "<h3>The paper's claims, per transfer mode</h3>\n" + as_html(claims_table(s));
     out += "<details><summary>The rules behind the verdicts</summary><ul>\n";
     if (!s.claim_sets.empty()) {

@@ -93,6 +93,46 @@ bool parse_switch_cost(const JsonValue& v, const std::string& where, RunSwitchCo
   return error->empty();
 }
 
+// grow and race runs: "kept" (absent: none kept).
+bool parse_kept(Fields& f, RunMetrics* m) {
+  const JsonValue* kept = json_member(f.object, "kept");
+  if (kept == nullptr) return true;
+  if (kept->kind != JsonKind::kObject) return f.fail("kept", "is not an object");
+  Fields k{*kept, f.where + " kept", f.error};
+  m->kept.random_return = k.number("random_return");
+  const JsonValue* list = k.member("networks", JsonKind::kArray, false);
+  if (list == nullptr) return false;
+  for (const JsonValue& item : list->items) {
+    if (item.kind != JsonKind::kObject) return k.fail("networks", "holds a non-object");
+    Fields n{item, k.where + " network", f.error};
+    KeptNetwork net;
+    const JsonValue* arch = n.member("arch", JsonKind::kString, false);
+    nasdqn::ArchConfig c;
+    if (arch == nullptr || !parse_arch_text(arch->text, &c)) return n.fail("arch", "is not a network shape");
+    net.arch = arch->text;
+    net.macs = n.number("macs");
+    net.train_eval = n.number("train_eval");
+    net.greedy_mean = n.number("greedy_mean");
+    if (!f.error->empty()) return false;
+    m->kept.networks.push_back(net);
+  }
+  return true;
+}
+
+// race runs: "race" (absent: not a race).
+bool parse_race(Fields& f, RunMetrics* m) {
+  const JsonValue* race = json_member(f.object, "race");
+  if (race == nullptr) return true;
+  if (race->kind != JsonKind::kObject) return f.fail("race", "is not an object");
+  Fields r{*race, f.where + " race", f.error};
+  m->race.present = true;
+  r.count("checks", &m->race.checks);
+  r.count("promotions", &m->race.promotions);
+  m->race.tandem_gap = r.number("tandem_gap");
+  r.count("gap_checks", &m->race.gap_checks);
+  return f.error->empty();
+}
+
 // Members later versions added, so absent is allowed: the files a run had
 // (all false when not recorded), and its deployed network (unknown when not
 // recorded, then completed for the fixed agents as for a run read from its
@@ -126,7 +166,7 @@ bool parse_later_members(Fields& f, RunMetrics* m) {
     if (known) m->deployed_macs = static_cast<double>(macs);
   }
   complete_deployed_network(m->agent, &m->deployed_arch, &m->deployed_macs);
-  return true;
+  return parse_kept(f, m) && parse_race(f, m);
 }
 
 bool parse_run(const JsonValue& v, std::size_t index, RunMetrics* m, std::string* error) {
