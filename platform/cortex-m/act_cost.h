@@ -60,8 +60,10 @@ inline nasdqn::Status setup(const nasdqn::ArchConfig& arch, float* params, float
 
 // CRC-32 (nasdqn::crc32) of the Q-values of the kRing observations in ring
 // order, each float as its IEEE bits, least significant byte first. Also
-// checks that policy_act picks the greedy action of those Q-values: false
-// in *act_agrees if it does not for some observation.
+// checks that policy_act picks the greedy action of those Q-values and that
+// policy_act_checked accepts every observation with the same action and the
+// same Q-value bits: false in *act_agrees if one of them does not for some
+// observation.
 inline std::uint32_t q_hash(nasdqn::Policy& policy, const float* observations, bool* act_agrees) {
   std::uint8_t bytes[kRing * nasdqn::kActionCount * 4u];
   std::size_t n = 0;
@@ -70,6 +72,12 @@ inline std::uint32_t q_hash(nasdqn::Policy& policy, const float* observations, b
     float q[nasdqn::kActionCount];
     const std::uint32_t greedy = nasdqn::policy_q_values(policy, observations + 3u * k, q);
     if (nasdqn::policy_act(policy, observations + 3u * k) != greedy) agrees = false;
+    float q_checked[nasdqn::kActionCount];
+    std::uint32_t checked = nasdqn::kActionCount;
+    if (!nasdqn::policy_act_checked(policy, observations + 3u * k, &checked, q_checked).ok() || checked != greedy ||
+        std::memcmp(q_checked, q, sizeof q) != 0) {
+      agrees = false;
+    }
     for (int a = 0; a < nasdqn::kActionCount; ++a) {
       std::uint32_t b = 0;
       std::memcpy(&b, &q[a], sizeof b);

@@ -1,7 +1,8 @@
 // Test and measurement image: the executed-instruction cost of one
 // nasdqn::policy_act call for the 9 ReLU shapes of `nasdqn bench --act`
 // (the workload is act_cost.h, shared with the host test), the M4F columns
-// of the README's "Cost of one action".
+// of the README's "Cost of one action", and of one policy_act_checked call
+// (the observation check's cost is the difference).
 //
 // qemu-system-arm models no cycles and its DWT cycle counter reads 0, so
 // the image counts instructions instead: under `-icount shift=0` every
@@ -16,8 +17,12 @@
 // cancel). Quantisation is one tick (40 instructions at the 25 MHz qemu
 // gives the MPS2) over kCalls calls: a fraction of an instruction.
 //
-// Output, one line per shape, then `golden: <8 hex>`:
+// The same loop calling policy_act_checked (observation check, then the
+// same forward pass) gives the cost of the check: a second line per shape.
+//
+// Output, two lines per shape, then `golden: <8 hex>`:
 //   act 2x32 weights 1283 instructions 22346 q 1a2b3c4d
+//   act-checked 2x32 instructions 22391
 // q is act_cost::q_hash, the combined hash act_cost::combined_hash; both
 // must equal tests/golden/m4_act_cost.txt (run_act_cost.sh checks them and
 // the plausibility of the counts; the counts themselves depend on the
@@ -33,8 +38,8 @@
 #include "text.h"
 
 namespace {
-// Calls per shape: 256 x 4x128's ~0.8 M instructions is ~2e8 instructions,
-// a second or two of emulation per image.
+// Calls per loop: 2 x 256 x 4x128's ~0.8 M instructions is ~4e8
+// instructions, a few seconds of emulation per image.
 constexpr std::uint32_t kCalls = 256;
 // Calibration: the difference between kSpinLong and kSpinShort iterations
 // of the 2-instruction loop, 2,000,000 instructions.
@@ -78,19 +83,26 @@ __attribute__((noinline)) std::uint32_t spin_ticks(std::uint32_t iterations) {
   return ticks_since(start, systick_now());
 }
 
-// kCalls iterations over the observation ring, with (kCall) or without the
-// policy_act call; the timer is read after every call, so no interval can
-// wrap however long one call takes, and the per-iteration reads are the
-// same in both variants.
-template <bool kCall>
+enum class Call { kNone, kUnchecked, kChecked };
+
+// kCalls iterations over the observation ring, with the policy_act call,
+// the policy_act_checked call (its status consumed as a firmware would) or
+// neither; the timer is read after every call, so no interval can wrap
+// however long one call takes, and the per-iteration reads are the same in
+// every variant.
+template <Call kCall>
 __attribute__((noinline)) std::uint32_t loop_ticks(nasdqn::Policy& policy, const float* observations) {
   std::uint32_t sink = 0;
   std::uint32_t ticks = 0;
   std::uint32_t previous = systick_now();
   for (std::uint32_t k = 0; k < kCalls; ++k) {
     const float* observation = observations + 3u * (k & (act_cost::kRing - 1u));
-    if constexpr (kCall) {
+    if constexpr (kCall == Call::kUnchecked) {
       sink += nasdqn::policy_act(policy, observation);
+    } else if constexpr (kCall == Call::kChecked) {
+      std::uint32_t action = 0;
+      const nasdqn::Status st = nasdqn::policy_act_checked(policy, observation, &action, nullptr);
+      sink += st.ok() ? action : 1000u;
     } else {
       asm volatile("" : "+r"(sink) : "r"(observation), "r"(&policy) : "memory");
     }
@@ -100,6 +112,15 @@ __attribute__((noinline)) std::uint32_t loop_ticks(nasdqn::Policy& policy, const
   }
   g_sink = sink;
   return ticks;
+}
+
+// Instructions per call from the two loops' ticks and the calibration c1
+// (ticks of kCalibrationInstructions): ticks x (instructions per tick) /
+// calls, rounded to nearest.
+std::uint32_t per_call(std::uint32_t with_call, std::uint32_t without, std::uint32_t c1) {
+  const std::uint64_t ticks = with_call > without ? with_call - without : 0u;
+  const std::uint64_t denominator = static_cast<std::uint64_t>(c1) * kCalls;
+  return static_cast<std::uint32_t>((ticks * kCalibrationInstructions + denominator / 2u) / denominator);
 }
 
 void write_line(const char* a, std::uint32_t v, const char* b) {
@@ -139,16 +160,15 @@ int main() {
       port_write("\n");
       return 1;
     }
-    const std::uint32_t with_call = loop_ticks<true>(g_policy, g_observations);
-    const std::uint32_t without = loop_ticks<false>(g_policy, g_observations);
-    const std::uint64_t ticks = with_call > without ? with_call - without : 0u;
-    // ticks x (instructions per tick) / calls, rounded to nearest.
-    const std::uint64_t denominator = static_cast<std::uint64_t>(c1) * kCalls;
-    const std::uint64_t instructions = (ticks * kCalibrationInstructions + denominator / 2u) / denominator;
+    const std::uint32_t with_call = loop_ticks<Call::kUnchecked>(g_policy, g_observations);
+    const std::uint32_t with_checked = loop_ticks<Call::kChecked>(g_policy, g_observations);
+    const std::uint32_t without = loop_ticks<Call::kNone>(g_policy, g_observations);
+    const std::uint32_t instructions = per_call(with_call, without, c1);
+    const std::uint32_t instructions_checked = per_call(with_checked, without, c1);
     bool agrees = false;
     hashes[s] = act_cost::q_hash(g_policy, g_observations, &agrees);
     if (!agrees) {
-      port_write("FAIL: policy_act differs from the greedy action of policy_q_values\n");
+      port_write("FAIL: policy_act or policy_act_checked differs from policy_q_values\n");
       return 1;
     }
     nasdqn::arch_name(arch, name, sizeof name);
@@ -161,10 +181,13 @@ int main() {
     port_write("act ");
     port_write(name);
     write_line(" weights ", static_cast<std::uint32_t>(nasdqn::param_count(arch)), "");
-    write_line(" instructions ", static_cast<std::uint32_t>(instructions), " q ");
+    write_line(" instructions ", instructions, " q ");
     fw::hex32(hashes[s], hex);
     port_write(hex);
     port_write("\n");
+    port_write("act-checked ");
+    port_write(name);
+    write_line(" instructions ", instructions_checked, "\n");
   }
   fw::hex32(act_cost::combined_hash(hashes), hex);
   port_write("golden: ");

@@ -7,8 +7,10 @@
 #     lines and a last `golden <hex>` line);
 #   - the instruction counts are plausible: more than one instruction per
 #     weight, fewer than 100, and growing with the weights among shapes of
-#     the same depth. The counts themselves depend on the compiler and are
-#     not compared with stored values.
+#     the same depth; every shape has an `act-checked` line (the same call
+#     through policy_act_checked) within 1,000 instructions of the unchecked
+#     count, since the check is a few comparisons. The counts themselves
+#     depend on the compiler and are not compared with stored values.
 #
 #   run_act_cost.sh <qemu-system-arm> <fw_act_cost.elf> <golden-file>
 #
@@ -59,10 +61,19 @@ printf '%s\n' "$out" | awk -v golden="$golden" '
       print "FAIL: " shape ": " ins " instructions, not more than the smaller " lu[1] "-layer shape (" last_i[lu[1]] ")"
       bad = 1
     }
-    last_w[lu[1]] = w; last_i[lu[1]] = ins
+    last_w[lu[1]] = w; last_i[lu[1]] = ins; unchecked[shape] = ins
   }
+  $1 == "act-checked" && $3 == "instructions" { checked[$2] = $4 + 0 }
   END {
     if (seen != shapes) { print "FAIL: the firmware reported " seen + 0 " shapes, " golden " has " shapes + 0; bad = 1 }
+    for (shape in unchecked) {
+      if (!(shape in checked)) { print "FAIL: " shape " has no act-checked line"; bad = 1; continue }
+      d = checked[shape] - unchecked[shape]
+      if (d < -1000 || d > 1000) {
+        print "FAIL: " shape ": checked " checked[shape] " vs unchecked " unchecked[shape] " instructions is implausible"
+        bad = 1
+      }
+    }
     exit bad
   }' || status=1
 if [ "$got" != "$want" ]; then
