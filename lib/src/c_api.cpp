@@ -4,6 +4,7 @@
 // (placement new only constructs).
 #include "nasdqn/nasdqn.h"
 
+#include <cstring>
 #include <new>
 
 #include "nasdqn/mcu_profile.h"
@@ -32,6 +33,8 @@ static_assert(NASDQN_BUFFER_TOO_SMALL == static_cast<int>(StatusCode::kBufferToo
 static_assert(NASDQN_CORRUPT_DATA == static_cast<int>(StatusCode::kCorruptData), "");
 static_assert(NASDQN_VERSION_MISMATCH == static_cast<int>(StatusCode::kVersionMismatch), "");
 static_assert(NASDQN_FAILED_PRECONDITION == static_cast<int>(StatusCode::kFailedPrecondition), "");
+static_assert(NASDQN_INVALID_OBSERVATION == static_cast<int>(StatusCode::kInvalidObservation), "");
+static_assert(NASDQN_SAFE_ACTION == nasdqn::kSafeAction, "the C safe action is the C++ one");
 static_assert(NASDQN_RELU == static_cast<int>(nasdqn::Activation::kRelu) &&
                   NASDQN_TANH == static_cast<int>(nasdqn::Activation::kTanh) &&
                   NASDQN_LEAKY_RELU == static_cast<int>(nasdqn::Activation::kLeakyRelu),
@@ -54,6 +57,14 @@ constexpr std::size_t kTrainerHandleBytes = round_up(sizeof(nasdqn_trainer));
 int code(const Status& s) { return static_cast<int>(s.code); }
 constexpr int kNull = NASDQN_INVALID_ARGUMENT;
 constexpr std::uint32_t kMcuGrowAgentIndexForC = nasdqn::kMcuGrowAgentIndex;
+
+// The Q-values of a refused call (nasdqn.h): those policy_act_checked writes.
+void refused_q(float* q_out) {
+  if (q_out == nullptr) return;
+  float q;
+  std::memcpy(&q, &nasdqn::kRefusedQBits, sizeof q);
+  for (int a = 0; a < nasdqn::kActionCount; ++a) q_out[a] = q;
+}
 
 // The aligned start of `storage` and the bytes left after it, or null when
 // the padding alone does not fit.
@@ -225,6 +236,8 @@ const char* nasdqn_status_message(int status) {
     case NASDQN_CORRUPT_DATA: return "corrupt data: a blob failed validation (magic, length, CRC or a value)";
     case NASDQN_VERSION_MISMATCH: return "version mismatch: a blob of another format version";
     case NASDQN_FAILED_PRECONDITION: return "failed precondition: the object is not in a state that allows the call";
+    case NASDQN_INVALID_OBSERVATION:
+      return "invalid observation: NaN, Inf or a value outside the plant's limits (the safe action was returned)";
     default: return "unknown nasdqn status code";
   }
 }
@@ -253,6 +266,7 @@ int nasdqn_policy_flash_storage_bytes(const nasdqn_arch* arch, size_t* bytes) {
 }
 
 int nasdqn_policy_blob_info(const uint8_t* blob, size_t blob_size, nasdqn_arch* arch, size_t* storage_bytes) {
+  if (blob == nullptr) return kNull;
   nasdqn::ArchConfig a;
   const Status s = nasdqn::policy_blob_arch(blob, blob_size, &a);
   if (!s.ok()) return code(s);
@@ -263,7 +277,10 @@ int nasdqn_policy_blob_info(const uint8_t* blob, size_t blob_size, nasdqn_arch* 
 
 int nasdqn_policy_init_blob(void* storage, size_t storage_bytes, const uint8_t* blob, size_t blob_size,
                             nasdqn_policy** out) {
-  if (storage == nullptr || out == nullptr) return kNull;
+  if (out == nullptr) return kNull;
+  // A failed init leaves no handle behind that a caller could still use.
+  *out = nullptr;
+  if (storage == nullptr || blob == nullptr) return kNull;
   std::size_t left = 0;
   unsigned char* base = aligned_start(storage, storage_bytes, &left);
   if (base == nullptr || left < kPolicyHandleBytes) {
@@ -284,8 +301,10 @@ int nasdqn_policy_init_blob(void* storage, size_t storage_bytes, const uint8_t* 
 
 int nasdqn_policy_init_flash(void* storage, size_t storage_bytes, const nasdqn_arch* arch, const float* params,
                              size_t param_count, nasdqn_policy** out) {
+  if (out == nullptr) return kNull;
+  *out = nullptr;
   nasdqn::ArchConfig a;
-  if (storage == nullptr || out == nullptr || !to_arch(arch, &a)) return kNull;
+  if (storage == nullptr || !to_arch(arch, &a)) return kNull;
   std::size_t left = 0;
   unsigned char* base = aligned_start(storage, storage_bytes, &left);
   if (base == nullptr || left < kPolicyHandleBytes) return NASDQN_BUFFER_TOO_SMALL;
@@ -299,9 +318,24 @@ int nasdqn_policy_init_flash(void* storage, size_t storage_bytes, const nasdqn_a
 }
 
 int nasdqn_policy_act(nasdqn_policy* policy, const float* observation, uint32_t* action, float* q_out) {
-  if (policy == nullptr || observation == nullptr || action == nullptr) return kNull;
-  float q[nasdqn::kActionCount];
-  *action = nasdqn::policy_q_values(policy->policy, observation, q_out != nullptr ? q_out : q);
+  if (policy == nullptr) {
+    // The refusal policy_act_checked gives, for the one argument it cannot see.
+    if (action != nullptr) *action = NASDQN_SAFE_ACTION;
+    refused_q(q_out);
+    return kNull;
+  }
+  return code(nasdqn::policy_act_checked(policy->policy, observation, action, q_out));
+}
+
+int nasdqn_policy_set_observation_limits(nasdqn_policy* policy, float max_speed, float tolerance) {
+  if (policy == nullptr) return kNull;
+  return code(nasdqn::policy_set_observation_limits(policy->policy, nasdqn::ObservationLimits{max_speed, tolerance}));
+}
+
+int nasdqn_policy_observation_limits(const nasdqn_policy* policy, float* max_speed, float* tolerance) {
+  if (policy == nullptr || max_speed == nullptr || tolerance == nullptr) return kNull;
+  *max_speed = policy->policy.limits.max_speed;
+  *tolerance = policy->policy.limits.tolerance;
   return NASDQN_OK;
 }
 
@@ -369,7 +403,9 @@ int nasdqn_trainer_storage_bytes(const nasdqn_trainer_config* config, size_t* by
 
 int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_trainer_config* config,
                         nasdqn_trainer** out) {
-  if (storage == nullptr || out == nullptr) return kNull;
+  if (out == nullptr) return kNull;
+  *out = nullptr;
+  if (storage == nullptr) return kNull;
   nasdqn::TrainerConfig t;
   Status s = to_config(config, &t);
   std::size_t block = 0;
@@ -413,9 +449,18 @@ int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_pr
 }
 
 int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out) {
-  if (trainer == nullptr || observation == nullptr || q_out == nullptr) return kNull;
-  // The deployable network, as the blob below exports it (nasdqn.h).
+  if (trainer == nullptr || observation == nullptr || q_out == nullptr) {
+    refused_q(q_out);
+    return kNull;
+  }
   nasdqn::Trainer& t = trainer->trainer;
+  // The plant the trainer learns on sets what a valid reading is.
+  const Status valid = nasdqn::observation_check(nasdqn::observation_limits_for(t.config.env), observation);
+  if (!valid.ok()) {
+    refused_q(q_out);
+    return code(valid);
+  }
+  // The deployable network, as the blob below exports it (nasdqn.h).
   nasdqn::mlp_forward(nasdqn::trainer_trained_network(t), observation, 1, t.work.scratch_a, t.work.scratch_b, q_out);
   return NASDQN_OK;
 }

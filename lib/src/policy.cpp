@@ -1,5 +1,7 @@
 #include "nasdqn/policy.h"
 
+#include <cstring>
+
 #include "bytes.h"
 #include "checks.h"
 #include "nasdqn/crc32.h"
@@ -81,7 +83,29 @@ Status open_blob(const std::uint8_t* data, std::size_t size, ArchConfig* arch_ou
   return ok_status();
 }
 
-Policy make_policy(const ArchConfig& arch, const float* params, float* scratch) {
+// Built from the bits, so that a refused call's Q-values are the same
+// pattern on every compiler and target.
+void write_refused_q(float* q_out) {
+  if (q_out == nullptr) return;
+  float q;
+  std::memcpy(&q, &kRefusedQBits, sizeof q);
+  for (int a = 0; a < kActionCount; ++a) q_out[a] = q;
+}
+
+// observation_check's test without the reason, for the hot path. A NaN
+// fails every comparison and an Inf lies beyond every (finite) bound, so
+// this one test refuses every invalid class; only a refusal pays for
+// naming the reason.
+inline bool within_limits(const ObservationLimits& limits, const float* observation) {
+  const float c = observation[0];
+  const float s = observation[1];
+  const float w = observation[2];
+  const float unit = 1.0f + limits.tolerance;
+  const float speed = limits.max_speed + limits.tolerance;
+  return c >= -unit && c <= unit && s >= -unit && s <= unit && w >= -speed && w <= speed;
+}
+
+Policy make_policy(const ArchConfig& arch, const float* params, float* scratch, const ObservationLimits& limits) {
   Policy p;
   p.net.arch = arch;
   // mlp_forward reads the parameters through a const view only; the const
@@ -89,13 +113,39 @@ Policy make_policy(const ArchConfig& arch, const float* params, float* scratch) 
   p.net.params = const_cast<float*>(params);
   p.scratch_a = scratch;
   p.scratch_b = scratch + arch.units;
+  p.limits = limits;
   return p;
 }
 
 }  // namespace
 
+Status observation_limits_validate(const ObservationLimits& limits) {
+  NASDQN_RETURN_IF_ERROR(check_positive(limits.max_speed, "observation limits: max_speed must be finite and > 0"));
+  NASDQN_RETURN_IF_ERROR(check_positive(limits.tolerance, "observation limits: tolerance must be finite and > 0"));
+  // A bound that rounds to Inf would accept an Inf reading.
+  if (!is_finite(limits.max_speed + limits.tolerance) || !is_finite(1.0f + limits.tolerance)) {
+    return make_error(StatusCode::kNonFinite, "observation limits: max_speed + tolerance must be finite");
+  }
+  return ok_status();
+}
+
+Status observation_check(const ObservationLimits& limits, const float* observation) {
+  if (within_limits(limits, observation)) return ok_status();
+  const float c = observation[0];
+  const float s = observation[1];
+  const float w = observation[2];
+  const float speed = limits.max_speed + limits.tolerance;
+  if (!is_finite(c) || !is_finite(s) || !is_finite(w)) {
+    return make_error(StatusCode::kInvalidObservation, "observation holds a NaN or an Inf");
+  }
+  if (!(w >= -speed && w <= speed)) {
+    return make_error(StatusCode::kInvalidObservation, "observation |omega| exceeds max_speed + tolerance");
+  }
+  return make_error(StatusCode::kInvalidObservation, "observation cos or sin theta lies outside [-1, 1] +- tolerance");
+}
+
 Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, std::size_t count, void* scratch,
-                   std::size_t scratch_bytes) {
+                   std::size_t scratch_bytes, const ObservationLimits& limits) {
   if (policy == nullptr) return make_error(StatusCode::kInvalidArgument, "policy is null");
   NASDQN_RETURN_IF_ERROR(arch_validate(arch));
   if (params == nullptr) return make_error(StatusCode::kInvalidArgument, "policy parameters are null");
@@ -107,7 +157,14 @@ Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, 
   }
   NASDQN_RETURN_IF_ERROR(check_storage(scratch, scratch_bytes, policy_scratch_bytes(arch)));
   if (!all_finite(params, count)) return make_error(StatusCode::kNonFinite, "policy parameters must be finite");
-  *policy = make_policy(arch, params, static_cast<float*>(scratch));
+  NASDQN_RETURN_IF_ERROR(observation_limits_validate(limits));
+  *policy = make_policy(arch, params, static_cast<float*>(scratch), limits);
+  return ok_status();
+}
+
+Status policy_set_observation_limits(Policy& policy, const ObservationLimits& limits) {
+  NASDQN_RETURN_IF_ERROR(observation_limits_validate(limits));
+  policy.limits = limits;
   return ok_status();
 }
 
@@ -120,6 +177,25 @@ std::uint32_t policy_q_values(Policy& policy, const float* observation, float* q
   // The trainer's forward pass, batch 1 (dqn_select_action, trainer_q_values).
   mlp_forward(policy.net, observation, 1, policy.scratch_a, policy.scratch_b, q_out);
   return argmax_action(q_out);
+}
+
+Status policy_act_checked(Policy& policy, const float* observation, std::uint32_t* action, float* q_out) {
+  Status s = ok_status();
+  if (observation == nullptr || action == nullptr) {
+    s = make_error(StatusCode::kInvalidArgument, "policy_act_checked: observation and action must not be null");
+  } else if (policy.net.params == nullptr || policy.scratch_a == nullptr) {
+    s = make_error(StatusCode::kFailedPrecondition, "policy is not initialised");
+  } else if (!within_limits(policy.limits, observation)) {
+    s = observation_check(policy.limits, observation);
+  }
+  if (!s.ok()) {
+    if (action != nullptr) *action = kSafeAction;
+    write_refused_q(q_out);
+    return s;
+  }
+  float q[kActionCount];
+  *action = policy_q_values(policy, observation, q_out != nullptr ? q_out : q);
+  return ok_status();
 }
 
 Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
@@ -153,16 +229,17 @@ Status policy_blob_arch(const std::uint8_t* bytes, std::size_t size, ArchConfig*
 }
 
 Status policy_init_from_blob(Policy* policy, const std::uint8_t* bytes, std::size_t size, void* storage,
-                             std::size_t storage_bytes) {
+                             std::size_t storage_bytes, const ObservationLimits& limits) {
   if (policy == nullptr) return make_error(StatusCode::kInvalidArgument, "policy is null");
   ArchConfig arch;
   NASDQN_RETURN_IF_ERROR(open_blob(bytes, size, &arch));
   NASDQN_RETURN_IF_ERROR(check_storage(storage, storage_bytes, policy_storage_bytes(arch)));
+  NASDQN_RETURN_IF_ERROR(observation_limits_validate(limits));
   float* params = static_cast<float*>(storage);
   const std::size_t n = param_count(arch);
   ByteReader r{bytes + kPolicyBlobHeaderBytes, n * 4u, 0, false};
   for (std::size_t k = 0; k < n; ++k) params[k] = r.f32();
-  *policy = make_policy(arch, params, params + n);
+  *policy = make_policy(arch, params, params + n, limits);
   return ok_status();
 }
 

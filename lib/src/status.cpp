@@ -12,6 +12,7 @@ const char* status_code_name(StatusCode code) {
     case StatusCode::kCorruptData: return "corrupt_data";
     case StatusCode::kVersionMismatch: return "version_mismatch";
     case StatusCode::kFailedPrecondition: return "failed_precondition";
+    case StatusCode::kInvalidObservation: return "invalid_observation";
   }
   return "unknown";
 }

@@ -2,6 +2,7 @@
  * hand-computed Q-values, its blob, a blob from a trainer trained on the
  * MCU profile (policy Q-values equal the trainer's bit for bit), and the
  * status codes. Exit code 0 when every check passes. */
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
@@ -55,7 +56,7 @@ static const float kParams[17] = {
 
 static void test_status_messages(void) {
   int code;
-  for (code = NASDQN_OK; code <= NASDQN_FAILED_PRECONDITION; ++code) {
+  for (code = NASDQN_OK; code <= NASDQN_INVALID_OBSERVATION; ++code) {
     const char* m = nasdqn_status_message(code);
     CHECK(m != NULL && strlen(m) > 1);
     if (code > NASDQN_OK) CHECK(strcmp(m, nasdqn_status_message(code - 1)) != 0);
@@ -103,6 +104,20 @@ static void test_flash_policy_and_blob(void) {
     CHECK(action == kAction[i]);
   }
   CHECK(nasdqn_policy_act(policy, NULL, &action, q) == NASDQN_INVALID_ARGUMENT);
+  /* A reading the pendulum cannot produce: refused, zero torque. */
+  {
+    const float bad[2][3] = {{NAN, 0.0f, 0.0f}, {1.0f, 0.0f, 9.0f}};
+    for (i = 0; i < 2; ++i) {
+      action = 0;
+      CHECK(nasdqn_policy_act(policy, bad[i], &action, q) == NASDQN_INVALID_OBSERVATION);
+      CHECK(action == NASDQN_SAFE_ACTION);
+      CHECK(q[0] != q[0]); /* NaN */
+    }
+    /* A plant that saturates at 10 rad/s accepts 9. */
+    CHECK_OK(nasdqn_policy_set_observation_limits(policy, 10.0f, 1e-3f));
+    CHECK_OK(nasdqn_policy_act(policy, bad[1], &action, q));
+    CHECK_OK(nasdqn_policy_set_observation_limits(policy, 8.0f, 1e-3f));
+  }
 
   /* Its blob: size query, save, load, same answers. */
   CHECK(nasdqn_policy_to_blob(policy, NULL, 0, &need_blob) == NASDQN_BUFFER_TOO_SMALL);
@@ -120,7 +135,7 @@ static void test_flash_policy_and_blob(void) {
     CHECK(action == kAction[i]);
     for (j = 0; j < 3; ++j) CHECK(bits(q[j]) == bits(kQ[i][j]));
   }
-  /* A damaged or truncated blob is refused and *out stays as it was. */
+  /* A damaged or truncated blob is refused and *out becomes NULL. */
   g_blob[40] ^= 0x04;
   CHECK(nasdqn_policy_init_blob(g_policy2_storage, sizeof g_policy2_storage, g_blob, written, &copy) ==
         NASDQN_CORRUPT_DATA);
@@ -129,7 +144,9 @@ static void test_flash_policy_and_blob(void) {
         NASDQN_CORRUPT_DATA);
   /* need includes up to 63 bytes of alignment padding: 64 less is short. */
   CHECK(nasdqn_policy_init_blob(g_policy2_storage, need - 64, g_blob, written, &copy) == NASDQN_BUFFER_TOO_SMALL);
-  CHECK(copy != NULL);
+  CHECK(copy == NULL);
+  CHECK_OK(nasdqn_policy_init_blob(g_policy2_storage, need, g_blob, written, &copy));
+  if (copy == NULL) return;
   CHECK_OK(nasdqn_policy_act(copy, kObs[1], &action, q));
   CHECK(bits(q[0]) == bits(5.0f));
 }

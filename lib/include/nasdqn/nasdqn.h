@@ -6,6 +6,17 @@
  * padding to align it internally), get a handle back. Nothing here
  * allocates, throws or prints. Every function returns a status code
  * (enum nasdqn_status_code, as int); nasdqn_status_message() names it.
+ * Beside each function, "Status:" lists every code it can return.
+ *
+ * Every pointer argument may be NULL without harm: the call then returns
+ * NASDQN_INVALID_ARGUMENT (unless stated otherwise) and writes only
+ * through the non-NULL output pointers its comment names. A size argument
+ * must be the true size of the buffer beside it; storage sizes and blob
+ * capacities may overstate (a call writes only the bytes it needs), and a
+ * blob size is checked against the blob's 24-byte header before any byte
+ * past the header is read. A failed init sets *out to NULL and leaves the
+ * storage untouched; storage may be reused for another init, which ends
+ * the previous handle.
  *
  *   Inference: a greedy policy over a trained network, from a policy blob
  *   (the parameters are copied into the storage) or from parameters kept in
@@ -46,11 +57,15 @@ enum nasdqn_status_code {
   NASDQN_BUFFER_TOO_SMALL = 4,   /* caller-provided storage is smaller than required */
   NASDQN_CORRUPT_DATA = 5,       /* a blob failed validation */
   NASDQN_VERSION_MISMATCH = 6,   /* a blob of another format version */
-  NASDQN_FAILED_PRECONDITION = 7 /* e.g. stepping a trainer that has finished */
+  NASDQN_FAILED_PRECONDITION = 7, /* e.g. stepping a trainer that has finished */
+  NASDQN_INVALID_OBSERVATION = 8  /* a sensor reading the plant cannot produce (see nasdqn_policy_act) */
 };
 
+/* The action a refused observation gets: a = 1, torque (a - 1) tau_max = 0. */
+#define NASDQN_SAFE_ACTION 1u
+
 /* A static description of a status code ("ok", "invalid argument: ...");
- * never NULL, also for unknown codes. */
+ * never NULL, also for unknown codes ("unknown nasdqn status code"). */
 const char* nasdqn_status_message(int code);
 
 /* --- architectures ------------------------------------------------------ */
@@ -65,7 +80,8 @@ typedef struct nasdqn_arch {
   uint8_t activation; /* enum nasdqn_activation */
 } nasdqn_arch;
 
-/* Floats of a network's parameters (the layout of nasdqn/mlp.h). */
+/* Floats of a network's parameters (the layout of nasdqn/mlp.h).
+ * Status: OK; INVALID_ARGUMENT (NULL, or arch out of range). */
 int nasdqn_param_count(const nasdqn_arch* arch, size_t* count);
 
 /* --- inference ---------------------------------------------------------- */
@@ -83,44 +99,89 @@ typedef struct nasdqn_eval_result {
 } nasdqn_eval_result;
 
 /* Storage for nasdqn_policy_init_blob of a network of this architecture
- * (handle + parameters + 2 x units floats of scratch + alignment padding). */
+ * (handle + parameters + 2 x units floats of scratch + alignment padding).
+ * Status: OK; INVALID_ARGUMENT (NULL, or arch out of range). */
 int nasdqn_policy_storage_bytes(const nasdqn_arch* arch, size_t* bytes);
 
-/* Storage for nasdqn_policy_init_flash (handle + scratch + padding). */
+/* Storage for nasdqn_policy_init_flash (handle + scratch + padding).
+ * Status: OK; INVALID_ARGUMENT (NULL, or arch out of range). */
 int nasdqn_policy_flash_storage_bytes(const nasdqn_arch* arch, size_t* bytes);
 
 /* Validates a policy blob completely (format in nasdqn/policy.h) and
  * reports its architecture and the storage nasdqn_policy_init_blob needs.
- * Either output may be NULL. */
+ * Either output may be NULL; nothing is written on failure.
+ * Status: OK; INVALID_ARGUMENT (blob NULL); CORRUPT_DATA (truncated, bad
+ * magic, architecture or count, trailing bytes, CRC, reserved bytes);
+ * VERSION_MISMATCH (another format version); NON_FINITE (a parameter is
+ * NaN or Inf). */
 int nasdqn_policy_blob_info(const uint8_t* blob, size_t blob_size, nasdqn_arch* arch, size_t* storage_bytes);
 
-/* A policy with its own copy of the blob's parameters. On failure *out is
- * left as it was. */
+/* A policy with its own copy of the blob's parameters, limits of the paper's
+ * pendulum (see nasdqn_policy_act). Storage may have any alignment.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer); BUFFER_TOO_SMALL; and
+ * every error of nasdqn_policy_blob_info, which takes precedence over
+ * BUFFER_TOO_SMALL. */
 int nasdqn_policy_init_blob(void* storage, size_t storage_bytes, const uint8_t* blob, size_t blob_size,
                             nasdqn_policy** out);
 
 /* A policy over `param_count` parameters the caller keeps (flash, a
  * generated header); they must stay valid and unchanged while the policy is
- * used. Only scratch comes from `storage`. */
+ * used, and are only read. Only scratch comes from `storage`.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer, arch out of range, params
+ * not aligned for float, param_count != nasdqn_param_count); BUFFER_TOO_SMALL;
+ * NON_FINITE (a parameter is NaN or Inf). */
 int nasdqn_policy_init_flash(void* storage, size_t storage_bytes, const nasdqn_arch* arch, const float* params,
                              size_t param_count, nasdqn_policy** out);
 
 /* The greedy action (argmax Q, ties to the lowest index) for one observation
- * (cos theta, sin theta, omega); q_out (3 floats) may be NULL. Fails only
- * for NULL arguments. */
+ * (cos theta, sin theta, omega); q_out (3 floats) may be NULL.
+ *
+ * The observation is checked first: it is refused when a value is NaN or
+ * Inf, |omega| > max_speed + tolerance, or cos or sin theta lies outside
+ * [-1 - tolerance, 1 + tolerance] (cos^2 + sin^2 is not checked; the reasons
+ * are in nasdqn/policy.h). The limits default to the paper's pendulum,
+ * max_speed 8 rad/s, tolerance 1e-3 (float rounding of a sensor-fusion
+ * step, one step of a 12-bit converter, with a margin);
+ * nasdqn_policy_set_observation_limits changes them. A valid observation
+ * gets exactly the unchecked forward pass: the trainer's Q-values bit for
+ * bit.
+ *
+ * On every failure *action (when action is not NULL) is NASDQN_SAFE_ACTION,
+ * zero torque, and q_out (when not NULL) holds three quiet NaNs (bits
+ * 0x7FC00000): a loop that ignores the status still commands no torque and
+ * cannot mistake the Q-values for real ones.
+ * Status: OK; INVALID_ARGUMENT (policy, observation or action NULL);
+ * INVALID_OBSERVATION. */
 int nasdqn_policy_act(nasdqn_policy* policy, const float* observation, uint32_t* action, float* q_out);
 
-/* The policy's architecture. */
+/* The plant's limits for nasdqn_policy_act: max_speed (rad/s) and tolerance
+ * (absolute slack on every bound), each finite and > 0, with
+ * max_speed + tolerance finite. On failure the limits stay as they were.
+ * Status: OK; INVALID_ARGUMENT (policy NULL, a value <= 0); NON_FINITE (a
+ * value or a bound is NaN or Inf). */
+int nasdqn_policy_set_observation_limits(nasdqn_policy* policy, float max_speed, float tolerance);
+
+/* The limits nasdqn_policy_act checks against.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer; nothing is written). */
+int nasdqn_policy_observation_limits(const nasdqn_policy* policy, float* max_speed, float* tolerance);
+
+/* The policy's architecture.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer). */
 int nasdqn_policy_arch(const nasdqn_policy* policy, nasdqn_arch* arch);
 
-/* Writes the policy's network as a blob. With out == NULL or a capacity
- * too small, returns NASDQN_BUFFER_TOO_SMALL and sets *written to the size
- * needed. */
+/* Writes the policy's network as a blob, exactly *written bytes. With
+ * out == NULL or a capacity too small, returns NASDQN_BUFFER_TOO_SMALL,
+ * writes nothing to out and sets *written to the size needed.
+ * Status: OK; INVALID_ARGUMENT (policy or written NULL); BUFFER_TOO_SMALL;
+ * NON_FINITE (a flash policy's parameters were changed to NaN or Inf after
+ * init; nothing is written). */
 int nasdqn_policy_to_blob(const nasdqn_policy* policy, uint8_t* out, size_t capacity, size_t* written);
 
 /* `episodes` greedy rollouts on the default pendulum (horizon 200), initial
  * states from the evaluation stream of `seed` (nasdqn::policy_evaluate;
- * `nasdqn evaluate` uses seed 1). */
+ * `nasdqn evaluate` uses seed 1). Its observations come from the simulated
+ * plant, so they are not checked. Nothing is written on failure.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer, episodes == 0). */
 int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episodes, nasdqn_eval_result* out);
 
 /* --- on-device training ------------------------------------------------- */
@@ -171,27 +232,39 @@ typedef struct nasdqn_trainer_config {
  * 2000 episodes, M = 200, horizon 200, replay 50,000, batch 64, learning
  * from 1,000 transitions, 64 probes. For NASDQN_AGENT_FIXED the space is the
  * paper's medium baseline 3x64-relu alone; NASDQN_AGENT_GROW climbs
- * 2x32 -> 2x64 -> 3x64 -> 3x128 -> 4x128 (ReLU). About 2.9 MB of storage. */
+ * 2x32 -> 2x64 -> 3x64 -> 3x128 -> 4x128 (ReLU). About 2.9 MB of storage.
+ * Status: OK; INVALID_ARGUMENT (config NULL, agent unknown; *config is
+ * untouched). */
 int nasdqn_trainer_config_paper(nasdqn_trainer_config* config, uint32_t agent);
 
 /* The microcontroller profile (nasdqn/mcu_profile.h): L {1,2} x U {8,16,32}
  * x the 3 activations, replay 1,500, batch 32, learning from 256
  * transitions, 16 probes, otherwise as the paper; FIXED trains 2x16-relu,
  * GROW climbs 1x8 -> 1x16 -> 2x16 -> 2x32 (ReLU). About 98 KB of storage
- * (GROW: 107 KB, kMcuGrowStorageBytes). */
+ * (GROW: 107 KB, kMcuGrowStorageBytes).
+ * Status: OK; INVALID_ARGUMENT (config NULL, agent unknown; *config is
+ * untouched). */
 int nasdqn_trainer_config_mcu(nasdqn_trainer_config* config, uint32_t agent);
 
 /* Validates a configuration; *message (may be NULL) receives the library's
- * static explanation ("dqn.learning_starts must be <= ...") or "ok". */
+ * static explanation ("dqn.learning_starts must be <= ...") or "ok".
+ * Status: OK; INVALID_ARGUMENT (config NULL, a value out of range);
+ * NON_FINITE (a float field NaN or Inf); CAPACITY_EXCEEDED (more than 64
+ * configurations). */
 int nasdqn_trainer_config_check(const nasdqn_trainer_config* config, const char** message);
 
 typedef struct nasdqn_trainer nasdqn_trainer;
 
 /* Storage for nasdqn_trainer_init: the trainer's state, its memory block
- * (nasdqn::trainer_storage_bytes) and alignment padding. */
+ * (nasdqn::trainer_storage_bytes) and alignment padding.
+ * Status: OK; INVALID_ARGUMENT (bytes NULL); every error of
+ * nasdqn_trainer_config_check. */
 int nasdqn_trainer_storage_bytes(const nasdqn_trainer_config* config, size_t* bytes);
 
-/* Validates the configuration and starts Algorithm 1 in `storage`. */
+/* Validates the configuration and starts Algorithm 1 in `storage` (any
+ * alignment). The configuration is copied; it need not outlive the call.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer); BUFFER_TOO_SMALL; every
+ * error of nasdqn_trainer_config_check, which takes precedence. */
 int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_trainer_config* config,
                         nasdqn_trainer** out);
 
@@ -199,7 +272,9 @@ int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_traine
  * update when one falls due). *episode_ended (may be NULL) is 1 when the
  * step ended an episode. NASDQN_FAILED_PRECONDITION once all episodes are
  * done (nothing happens then), so `while (nasdqn_trainer_step(t, 0) == 0)`
- * trains to the end. */
+ * trains to the end. *episode_ended is 0 after every call that did not end
+ * an episode, failed calls included.
+ * Status: OK; INVALID_ARGUMENT (trainer NULL); FAILED_PRECONDITION. */
 int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended);
 
 typedef struct nasdqn_trainer_progress {
@@ -213,11 +288,16 @@ typedef struct nasdqn_trainer_progress {
   nasdqn_arch arch;         /* configuration being trained */
 } nasdqn_trainer_progress;
 
+/* Status: OK; INVALID_ARGUMENT (a NULL pointer). */
 int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out);
 
 /* Q-values (3 floats) for one observation of the network a deployment would
  * get now: nasdqn::trainer_trained_network, the same network that
- * nasdqn_trainer_policy_blob exports. */
+ * nasdqn_trainer_policy_blob exports. The observation is checked as by
+ * nasdqn_policy_act against the trainer's own pendulum (its max_speed,
+ * tolerance 1e-3); on every failure q_out (when not NULL) holds three quiet
+ * NaNs (bits 0x7FC00000).
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer); INVALID_OBSERVATION. */
 int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out);
 
 /* The network to deploy as a policy blob (for nasdqn_policy_init_blob):
@@ -229,7 +309,10 @@ int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, f
  * for GROW with deploy_smallest_within or deploy_best_evaluated, when it
  * exports the kept network that rule picks. With out == NULL or a capacity
  * too small, returns NASDQN_BUFFER_TOO_SMALL and sets *written to the size
- * needed. */
+ * needed; as nasdqn_policy_to_blob, nothing else is written to out.
+ * Status: OK; INVALID_ARGUMENT (trainer or written NULL); BUFFER_TOO_SMALL;
+ * NON_FINITE (training diverged to a NaN or Inf parameter; nothing is
+ * written). */
 int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written);
 
 #ifdef __cplusplus

@@ -8,7 +8,9 @@
 // dqn_select_action and trainer_q_values do), so its Q-values are the
 // trainer's bit for bit. Two phases again: an init that validates and
 // returns a Status, then policy_act / policy_q_values, which cannot fail,
-// never allocate and do the same work on every call.
+// never allocate and do the same work on every call. Readings from a real
+// sensor go through policy_act_checked, which refuses an observation the
+// plant cannot produce and answers the zero-torque action.
 //
 // Memory is the caller's. From a blob the parameters are copied into the
 // storage block (policy_storage_bytes); from parameters the caller keeps in
@@ -55,12 +57,71 @@ constexpr std::size_t kPolicyStorageAlignment = alignof(float);
 constexpr std::uint64_t kEvaluationSeed = 1;
 constexpr std::uint32_t kEvaluationEpisodes = 100;
 
+// --- what a valid observation is -----------------------------------------
+//
+// The network was trained on observations the plant produced: cos and sin of
+// an angle, and an angular velocity the pendulum saturates at max_speed. A
+// reading outside that box (a NaN from a failed sensor fusion, an Inf from a
+// division by a zero interval, omega in degrees, an unscaled ADC count) is
+// not something the network ever saw: its greedy action is arbitrary (a NaN
+// cos theta gives action 0, full negative torque). policy_act_checked refuses
+// such a reading with kInvalidObservation and answers kSafeAction instead.
+//
+// An observation (c, s, w) is valid when every value is finite and
+//   -1 - tolerance <= c, s <= 1 + tolerance,
+//   -(max_speed + tolerance) <= w <= max_speed + tolerance,
+// the bounds computed in float exactly as written. cos^2 + sin^2 is not
+// checked: inside the box every input is bounded, so the forward pass stays
+// finite whatever the pair's norm, and how far the norm may drift depends on
+// the caller's estimator (separately filtered cos and sin, a normalised
+// accelerometer vector), which the library cannot know; a unit error or a
+// dead sensor already lands outside the box.
+
+// Absolute slack on every bound, in the observation's units. A reading the
+// plant produced but a sensor-fusion step rounded in float (cos and sin from
+// an atan2 or a normalised vector, a rate from a filtered gyro) can exceed
+// the exact bound by a few ulps (1.2e-7 at 1.0, 9.5e-7 at 8.0), and a
+// reading quantised by a 12-bit converter by one step (2.4e-4 of full
+// scale). 1e-3 covers both with a margin of four and is still far below any
+// unit or scaling error (degrees are 57x radians). A noisier sensor sets its
+// own tolerance (policy_set_observation_limits).
+constexpr float kObservationTolerance = 1e-3f;
+
+// The action answered for a refused observation: a = 1 is tau = (a - 1) tau_max
+// = 0, zero torque, the one action that adds no energy to the plant.
+constexpr std::uint32_t kSafeAction = 1;
+
+// The Q-values a refused call writes: a quiet NaN's bits, the same on every
+// target, so that no refused Q-value compares equal to a real one.
+constexpr std::uint32_t kRefusedQBits = 0x7FC00000u;
+
+struct ObservationLimits {
+  float max_speed = PendulumConfig{}.max_speed;  // rad/s, > 0: the plant's omega saturation
+  float tolerance = kObservationTolerance;       // > 0, absolute slack on every bound
+};
+
+// The limits of a plant configuration: its max_speed, the default tolerance.
+constexpr ObservationLimits observation_limits_for(const PendulumConfig& env) {
+  return ObservationLimits{env.max_speed, kObservationTolerance};
+}
+
+// Both values finite and > 0 (kNonFinite, kInvalidArgument), and the bounds
+// max_speed + tolerance and 1 + tolerance finite, so that no bound can let
+// an Inf through.
+Status observation_limits_validate(const ObservationLimits& limits);
+
+// ok, or kInvalidObservation with the reason (non-finite, omega, cos/sin).
+// Reads 3 floats; a handful of comparisons.
+Status observation_check(const ObservationLimits& limits, const float* observation);
+
 struct Policy {
   // arch + parameters. The parameters are only ever read (mlp_forward takes
   // the view by const reference); they may live in read-only memory.
   MlpView net;
   float* scratch_a = nullptr;  // units floats each: the batch-1 activations
   float* scratch_b = nullptr;
+  // What policy_act_checked accepts; the unchecked calls ignore it.
+  ObservationLimits limits;
 };
 
 // Bytes for policy_init_from_blob: the parameters plus 2 x units floats of
@@ -77,16 +138,36 @@ constexpr std::size_t policy_scratch_bytes(const ArchConfig& arch) {
 // A policy over parameters the caller keeps (flash, a trainer's network):
 // `params` must hold `param_count` == param_count(arch) finite floats and
 // outlive the policy; `scratch` at least policy_scratch_bytes(arch) bytes.
-// Nothing is copied. On failure *policy is unchanged.
+// `limits` (validated) are the plant's, for policy_act_checked; the default
+// is the paper's pendulum. Nothing is copied. On failure *policy is
+// unchanged.
 Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, std::size_t param_count,
-                   void* scratch, std::size_t scratch_bytes);
+                   void* scratch, std::size_t scratch_bytes, const ObservationLimits& limits = ObservationLimits{});
+
+// Replaces the limits of an initialised policy (a plant with another
+// max_speed, a noisier sensor); on failure they stay as they were.
+Status policy_set_observation_limits(Policy& policy, const ObservationLimits& limits);
 
 // Greedy action of one observation (3 floats): argmax_action of the
 // Q-values. Constant work: one batch-1 forward pass and a 3-way argmax.
+// Unchecked: the observation must be valid (observation_check), which is the
+// caller's responsibility; the training and evaluation loops feed the
+// plant's own observations here.
 std::uint32_t policy_act(Policy& policy, const float* observation);
 
 // The Q-values (3 floats) of one observation; returns the greedy action.
+// Unchecked, like policy_act.
 std::uint32_t policy_q_values(Policy& policy, const float* observation, float* q_out);
+
+// The entry point for readings from outside: observation_check against
+// policy.limits, then exactly policy_q_values (same bits, same action).
+// q_out (3 floats) may be null. Errors: kInvalidArgument (observation or
+// action null), kFailedPrecondition (policy not initialised),
+// kInvalidObservation. On every error *action (when action is not null) is
+// kSafeAction and q_out (when not null) holds three kRefusedQBits NaNs,
+// so a caller that ignores the status neither drives the plant nor reads
+// Q-values that look real.
+Status policy_act_checked(Policy& policy, const float* observation, std::uint32_t* action, float* q_out);
 
 // --- the policy blob ------------------------------------------------------
 
@@ -108,8 +189,9 @@ Status policy_blob_arch(const std::uint8_t* bytes, std::size_t size, ArchConfig*
 // policy_storage_bytes of the blob's architecture, float-aligned) and
 // carves the scratch after them. A bad or truncated blob, or storage that
 // is too small, is refused with *policy and the storage unchanged.
+// `limits` as for policy_init.
 Status policy_init_from_blob(Policy* policy, const std::uint8_t* bytes, std::size_t size, void* storage,
-                             std::size_t storage_bytes);
+                             std::size_t storage_bytes, const ObservationLimits& limits = ObservationLimits{});
 
 // --- greedy evaluation ----------------------------------------------------
 

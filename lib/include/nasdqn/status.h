@@ -17,7 +17,8 @@ enum class StatusCode : std::uint8_t {
   kBufferTooSmall,    // caller-provided storage is smaller than required
   kCorruptData,       // a serialized blob failed validation
   kVersionMismatch,   // a serialized blob of another format version
-  kFailedPrecondition // the object is not in a state that allows the call
+  kFailedPrecondition, // the object is not in a state that allows the call
+  kInvalidObservation  // a sensor reading outside what the plant can produce
 };
 
 struct [[nodiscard]] Status {
