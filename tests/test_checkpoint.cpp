@@ -169,14 +169,16 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   CHECK(checkpoint_load(*t, bad.data(), bad.size()).code == StatusCode::kCorruptData);
 
   // Another version with a valid CRC: refused as another version; the
-  // earlier versions (before the transfer modes, grow, race) by name.
-  REQUIRE(kCheckpointVersion == 4u);
+  // earlier versions (before the transfer modes, grow, race, the
+  // divergence check) by name.
+  REQUIRE(kCheckpointVersion == 5u);
   struct Refused {
     std::uint8_t version;
     const char* needle;
   };
   for (const Refused r : {Refused{1, "version 1 predates"}, Refused{2, "version 2 predates"},
-                          Refused{3, "version 3 predates the race"}, Refused{5, "reads version 4"}}) {
+                          Refused{3, "version 3 predates the race"}, Refused{4, "version 4 predates the divergence"},
+                          Refused{6, "reads version 5"}}) {
     CAPTURE(r.version);
     bad = good;
     bad[8] = r.version;

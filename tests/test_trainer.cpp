@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "nasdqn/checkpoint.h"
 #include "nasdqn/golden.h"
+#include "nasdqn/hash.h"
 #include "nasdqn/trainer.h"
 #include "support/trainer_fixture.h"
 
@@ -163,4 +166,122 @@ TEST_CASE("time-limit bootstrapping is a parameter: the last transition's done f
   TrainerBox truncating(c);
   trainer_run(*truncating, nullptr);
   CHECK(replay_at(truncating->replay, truncating->replay.size - 1).done == 0u);
+}
+
+namespace {
+
+// The settings that make plain SGD blow up within a few updates: a huge
+// step, and neither the gradient clip nor the Huber clip holding it back.
+TrainerConfig diverging(std::uint32_t agent_index) {
+  TrainerConfig c = golden_config(agent_index);
+  c.dqn.learning_rate = 100.0f;
+  c.dqn.grad_clip = 1e30f;
+  c.dqn.huber_delta = 1e30f;
+  return c;
+}
+
+void collect_episode(void* ctx, const EpisodeRecord& r) {
+  static_cast<std::vector<EpisodeRecord>*>(ctx)->push_back(r);
+}
+
+}  // namespace
+
+TEST_CASE("divergence: the first non-finite TD error stops the trainer where it happened") {
+  for (const std::uint32_t agent : {3u, 7u}) {  // medium; race, whose every candidate is checked
+    CAPTURE(golden_agent_name(agent));
+    TrainerBox box(diverging(agent));
+    std::vector<EpisodeRecord> episodes;
+    TrainerSink sink;
+    sink.context = &episodes;
+    sink.on_episode = collect_episode;
+    trainer_run(*box, &sink);
+    REQUIRE(trainer_diverged(*box));
+    CHECK_FALSE(trainer_finished(*box));
+    const Divergence d = box->divergence;
+    CHECK(d.kind != DivergenceKind::kNone);
+    // Updates start at step 50 (episode 2 of 40-step episodes); plain SGD
+    // at rate 100 overflows within a few of them.
+    CHECK(d.episode >= 2u);
+    CHECK(d.episode <= 3u);
+    CHECK(d.total_step == box->total_steps);
+    CHECK(episodes.size() == d.episode - (d.episode_step == 0u ? 0u : 1u));
+    // Nothing moves any more, and the state is not saved over a good checkpoint.
+    const std::uint64_t steps = box->total_steps;
+    const StepEvents after = trainer_step(*box, &sink);
+    CHECK_FALSE(after.diverged);
+    CHECK(box->total_steps == steps);
+    trainer_run_episode(*box, &sink);
+    CHECK(box->total_steps == steps);
+    std::vector<std::uint8_t> out(1u << 20);
+    std::size_t written = 0;
+    CHECK(checkpoint_save(*box, out.data(), out.size(), &written).code == StatusCode::kFailedPrecondition);
+  }
+}
+
+TEST_CASE("divergence: a parameter gone non-finite is found by the scan at the episode's end") {
+  // Before learning starts no TD error is computed; a corrupted weight is
+  // then caught at the end of the episode, and that episode still reported.
+  TrainerConfig c = golden_config(3);
+  c.dqn.learning_starts = 400;
+  TrainerBox box(c);
+  std::vector<EpisodeRecord> episodes;
+  TrainerSink sink;
+  sink.context = &episodes;
+  sink.on_episode = collect_episode;
+  trainer_run_episode(*box, &sink);
+  REQUIRE_FALSE(trainer_diverged(*box));
+  box->online.params[5] = std::nanf("");
+  StepEvents events;
+  while (!events.diverged && box->episode_step < 1000u) events = trainer_step(*box, &sink);
+  REQUIRE(events.diverged);
+  CHECK(events.episode_ended);
+  CHECK(box->divergence.kind == DivergenceKind::kParameters);
+  CHECK(box->divergence.episode == 2u);
+  CHECK(box->divergence.episode_step == 0u);
+  CHECK(episodes.size() == 2u);
+  CHECK(std::string(divergence_kind_text(DivergenceKind::kParameters)) == "the network's parameters");
+  CHECK(std::string(divergence_kind_text(DivergenceKind::kTdError)) == "the TD error");
+  CHECK(std::string(divergence_kind_text(DivergenceKind::kNone)) == "none");
+}
+
+TEST_CASE("divergence: the scan every finite_check_every updates, and 0 refused") {
+  TrainerConfig c = golden_config(3);
+  c.dqn.finite_check_every = 0;
+  CHECK(init_with(c).code == StatusCode::kInvalidArgument);
+  // An infinite output bias mid-run is found within the episode, by the
+  // next update's TD errors or by the scan after it, not at the episode's end.
+  c.dqn.finite_check_every = 1;
+  TrainerBox box(c);
+  trainer_run_episode(*box, nullptr);
+  trainer_run_episode(*box, nullptr);  // updates have started
+  REQUIRE(box->total_updates > 0u);
+  box->online.params[param_count(box->online.arch) - 1] = std::numeric_limits<float>::infinity();
+  StepEvents events;
+  while (!events.diverged && !events.episode_ended) events = trainer_step(*box, nullptr);
+  REQUIRE(events.diverged);
+  CHECK_FALSE(events.episode_ended);  // found within the episode, not at its end
+}
+
+TEST_CASE("the episode's mean loss: 0 before updates, then finite and positive; it moves no golden hash") {
+  TrainerConfig c = golden_config(3);
+  TrainerBox box(c);
+  std::vector<EpisodeRecord> episodes;
+  TrainerSink sink;
+  sink.context = &episodes;
+  sink.on_episode = collect_episode;
+  trainer_run(*box, &sink);
+  REQUIRE(episodes.size() == c.total_episodes);
+  CHECK(episodes[0].updates == 0u);
+  CHECK(episodes[0].mean_loss == 0.0f);
+  for (std::size_t k = 1; k < episodes.size(); ++k) {
+    CHECK(episodes[k].updates > 0u);
+    CHECK(std::isfinite(episodes[k].mean_loss));
+    CHECK(episodes[k].mean_loss > 0.0f);
+  }
+  EpisodeRecord other = episodes[3];
+  other.mean_loss = 123.0f;
+  Hasher a, b;
+  hash_episode(a, episodes[3]);
+  hash_episode(b, other);
+  CHECK(a.state == b.state);
 }

@@ -74,6 +74,7 @@ void io_config(IO& io, TrainerConfig& c) {
   io.f32(d.gamma); io.u32(d.batch_size); io.u32(d.replay_capacity); io.u32(d.learning_starts);
   io.u32(d.target_sync_steps); io.f32(d.learning_rate); io.f32(d.grad_clip); io.f32(d.huber_delta);
   io.f32(d.epsilon_start); io.f32(d.epsilon_decay); io.f32(d.epsilon_min); io.boolean(d.bootstrap_on_time_limit);
+  io.u32(d.finite_check_every);
   ControllerConfig& k = c.controller;
   io.f32(k.epsilon_start); io.f32(k.epsilon_decay); io.f32(k.epsilon_min); io.f32(k.temperature);
   io.f32(k.zscore_epsilon); io.u32(k.top_k); io_enum(io, k.score_rule);
@@ -147,6 +148,7 @@ void io_state(IO& io, Trainer& t) {
   io.u32(t.episodes_done);
   io.u32(t.episode_step);
   io.u32(t.episode_updates);
+  io.f32(t.episode_loss_sum);
   io.f32(t.episode_return);
   io.u64(t.total_steps);
   io.u64(t.total_updates);
@@ -307,16 +309,19 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
   if (version != kCheckpointVersion) {
     // Version 1 (before the transfer modes) lacks the transfer configuration
     // and the distillation stream, version 2 the grow and deploy
-    // configuration, version 3 the race and select configuration: resuming
-    // any of them would guess them.
+    // configuration, version 3 the race and select configuration, version
+    // 4 dqn.finite_check_every and the episode's loss: resuming any of them
+    // would guess them.
     return make_error(StatusCode::kVersionMismatch,
-                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 4; "
+                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 5; "
                                         "version 1 predates the transfer modes: rerun from the start)"
-                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 4; "
+                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 5; "
                                         "version 2 predates the grow agent: rerun from the start)"
-                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 4; "
+                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 5; "
                                         "version 3 predates the race agent: rerun from the start)"
-                                      : "checkpoint format version is not supported (this build reads version 4)");
+                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 5; "
+                                        "version 4 predates the divergence check: rerun from the start)"
+                                      : "checkpoint format version is not supported (this build reads version 5)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {
@@ -440,6 +445,13 @@ std::size_t checkpoint_size(const Trainer& t) {
 }
 
 Status checkpoint_save(const Trainer& t, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
+  // A diverged trainer's state holds the NaN or Inf that stopped it: a
+  // checkpoint of it could only be resumed into the same failure, so the
+  // last one saved before stays the one to keep.
+  if (trainer_diverged(t)) {
+    return make_error(StatusCode::kFailedPrecondition,
+                      "the trainer diverged (a non-finite value in its state); not saving it over a finite checkpoint");
+  }
   const std::size_t total = checkpoint_size(t);
   if (out == nullptr || capacity < total) {
     return make_error(StatusCode::kBufferTooSmall, "checkpoint buffer is smaller than checkpoint_size()");

@@ -28,13 +28,16 @@ Status dqn_validate(const DqnConfig& c) {
   if (c.epsilon_min > c.epsilon_start) {
     return make_error(StatusCode::kInvalidArgument, "dqn.epsilon_min must be <= dqn.epsilon_start");
   }
+  if (c.finite_check_every < 1u) {
+    return make_error(StatusCode::kInvalidArgument, "dqn.finite_check_every must be >= 1 (updates between scans)");
+  }
   return ok_status();
 }
 
-void dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target,
-                const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
+DqnLearnResult dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target,
+                          const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
   dqn_gather(c, replay, replay_rng, ws);
-  dqn_learn(c, online, target, ws);
+  return dqn_learn(c, online, target, ws);
 }
 
 void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
@@ -52,7 +55,8 @@ void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng,
   }
 }
 
-void dqn_learn(const DqnConfig& c, const MlpView& online, const MlpView& target, const DqnWorkspace& ws) {
+DqnLearnResult dqn_learn(const DqnConfig& c, const MlpView& online, const MlpView& target,
+                         const DqnWorkspace& ws) {
   const std::uint32_t n = c.batch_size;
   // Double DQN target: the online network picks a', the target network
   // evaluates it.
@@ -63,12 +67,20 @@ void dqn_learn(const DqnConfig& c, const MlpView& online, const MlpView& target,
   // dJ/dQ(s_i, a_i) = -clip(y_i - Q, -delta, delta) / N; zero for the other
   // actions. N is applied here so the backward pass needs no extra scaling.
   const float batch_f = static_cast<float>(n);
+  DqnLearnResult result;
+  float loss_sum = 0.0f;
+  const float delta = c.huber_delta;
   for (std::uint32_t k = 0; k < n; ++k) {
     const float* q_next = ws.q_next_online + k * kActionCount;
     const std::uint32_t a_star = argmax_action(q_next);
     float y = ws.rewards[k];
     if (ws.dones[k] == 0u) y = y + c.gamma * ws.q_next_target[k * kActionCount + a_star];
     float err = y - ws.q[k * kActionCount + ws.actions[k]];
+    // The Huber loss of the raw error (its gradient is the clipped error
+    // below): 0.5 e^2 within delta, delta (|e| - 0.5 delta) beyond.
+    const float abs_err = err < 0.0f ? -err : err;
+    loss_sum = loss_sum + (abs_err <= delta ? 0.5f * abs_err * abs_err : delta * (abs_err - 0.5f * delta));
+    result.td_finite = result.td_finite && is_finite(err);
     err = err < -c.huber_delta ? -c.huber_delta : err;
     err = err > c.huber_delta ? c.huber_delta : err;
     for (int a = 0; a < kActionCount; ++a) ws.dq[k * kActionCount + static_cast<std::uint32_t>(a)] = 0.0f;
@@ -77,6 +89,8 @@ void dqn_learn(const DqnConfig& c, const MlpView& online, const MlpView& target,
 
   mlp_backward(online, ws.states, n, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b, ws.transpose);
   mlp_sgd_step(online, ws.grads, c.learning_rate, c.grad_clip);
+  result.mean_loss = loss_sum / batch_f;
+  return result;
 }
 
 std::uint32_t dqn_select_action(const MlpView& online, const float* observation, float epsilon,

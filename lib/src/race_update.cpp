@@ -196,13 +196,23 @@ void race_start(Trainer& t) {
   }
 }
 
-void race_learn(Trainer& t) {
+DqnLearnResult race_learn(Trainer& t) {
   const DqnConfig& d = t.config.dqn;
   dqn_gather(d, t.replay, t.replay_rng, t.work);
-  dqn_learn(d, t.online, t.target, t.work);
+  DqnLearnResult result = dqn_learn(d, t.online, t.target, t.work);
   for (std::uint8_t s = 0; s < t.race.candidates; ++s) {
-    if (s != t.race.incumbent) dqn_learn(d, online_of(t, s), target_of(t, s), t.work);
+    if (s == t.race.incumbent) continue;
+    const DqnLearnResult c = dqn_learn(d, online_of(t, s), target_of(t, s), t.work);
+    result.td_finite = result.td_finite && c.td_finite;
   }
+  return result;
+}
+
+bool race_params_finite(const Trainer& t) {
+  for (std::uint8_t s = 0; s < t.race.candidates; ++s) {
+    if (!params_finite(t.race.online[s], param_count(t.space.configs[t.race.config[s]]))) return false;
+  }
+  return true;
 }
 
 void race_sync_targets(Trainer& t) {

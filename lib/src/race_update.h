@@ -16,7 +16,10 @@ void race_start(Trainer& trainer);
 
 // One minibatch from the replay memory, then one Double-DQN step of every
 // candidate on it: the incumbent first, then the others in slot order.
-void race_learn(Trainer& trainer);
+// The incumbent's loss, and whether every candidate's TD errors were finite.
+DqnLearnResult race_learn(Trainer& trainer);
+// Whether every candidate's parameters are finite.
+bool race_params_finite(const Trainer& trainer);
 
 // Every candidate's target network <- its online network.
 void race_sync_targets(Trainer& trainer);

@@ -157,6 +157,21 @@ void begin_episode(Trainer& t) {
   pendulum_observe(t.env, t.observation);
   t.episode_return = 0.0f;
   t.episode_updates = 0;
+  t.episode_loss_sum = 0.0f;
+}
+
+// The learning networks' parameters: the acting one, and every race
+// candidate.
+bool learning_params_finite(const Trainer& t) {
+  if (t.config.agent == AgentKind::kRace) return race_params_finite(t);
+  return params_finite(t.online.params, param_count(t.online.arch));
+}
+
+void mark_diverged(Trainer& t, DivergenceKind kind) {
+  t.divergence.kind = kind;
+  t.divergence.episode = t.episodes_done + 1u;
+  t.divergence.episode_step = t.episode_step;
+  t.divergence.total_step = t.total_steps;
 }
 
 // Lines 9-14: act epsilon-greedily on Q_w(s_t, .), execute, store the
@@ -183,13 +198,17 @@ bool act_and_learn(Trainer& t) {
   t.total_steps += 1u;
   const bool race = cfg.agent == AgentKind::kRace;
   if (t.replay.size >= cfg.dqn.learning_starts) {
-    if (race) {
-      race_learn(t);  // one minibatch, every candidate learns on it
-    } else {
-      dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
-    }
+    // One minibatch; in a race every candidate learns on it.
+    const DqnLearnResult learned =
+        race ? race_learn(t) : dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
     t.total_updates += 1u;
     t.episode_updates += 1u;
+    t.episode_loss_sum = t.episode_loss_sum + learned.mean_loss;
+    if (!learned.td_finite) {
+      mark_diverged(t, DivergenceKind::kTdError);
+    } else if (t.total_updates % cfg.dqn.finite_check_every == 0u && !learning_params_finite(t)) {
+      mark_diverged(t, DivergenceKind::kParameters);
+    }
   }
   if (t.total_steps % cfg.dqn.target_sync_steps == 0u) {
     if (race) {
@@ -213,6 +232,7 @@ void end_episode(Trainer& t, const TrainerSink* sink) {
   er.steps = t.episode_step;
   er.updates = t.episode_updates;
   er.epsilon = t.epsilon;
+  er.mean_loss = t.episode_updates == 0u ? 0.0f : t.episode_loss_sum / static_cast<float>(t.episode_updates);
   notify_episode(sink, er);
   t.epsilon = decay_epsilon(t.epsilon, t.config.dqn.epsilon_decay, t.config.dqn.epsilon_min);
   t.episode_step = 0;
@@ -374,11 +394,24 @@ bool trainer_finished(const Trainer& t) { return t.episodes_done >= t.config.tot
 
 StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
   StepEvents events;
-  if (trainer_finished(t)) return events;
+  if (trainer_finished(t) || trainer_diverged(t)) return events;
   if (t.episode_step == 0u) begin_episode(t);     // lines 6-7
-  if (!act_and_learn(t)) return events;            // lines 9-14
+  const bool done = act_and_learn(t);              // lines 9-14
+  if (trainer_diverged(t)) {
+    events.diverged = true;
+    return events;
+  }
+  if (!done) return events;
   events.episode_ended = true;
   end_episode(t, sink);                            // lines 15-17
+  // The scan at every episode end, whatever dqn.finite_check_every says
+  // (the network may also be a freshly transferred one after a switch).
+  if (!learning_params_finite(t)) {
+    mark_diverged(t, DivergenceKind::kParameters);
+    t.divergence.episode = t.episodes_done;
+    events.diverged = true;
+    return events;
+  }
   if (!interval_complete(t)) return events;        // line 18
   events.architecture_updated = true;
   events.switched = update_architecture(t, sink);  // lines 19-31
@@ -386,14 +419,23 @@ StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
 }
 
 void trainer_run_episode(Trainer& t, const TrainerSink* sink) {
-  if (trainer_finished(t)) return;
+  if (trainer_finished(t) || trainer_diverged(t)) return;
   do {
     trainer_step(t, sink);
-  } while (t.episode_step != 0u);
+  } while (t.episode_step != 0u && !trainer_diverged(t));
 }
 
 void trainer_run(Trainer& t, const TrainerSink* sink) {
-  while (!trainer_finished(t)) trainer_step(t, sink);
+  while (!trainer_finished(t) && !trainer_diverged(t)) trainer_step(t, sink);
+}
+
+const char* divergence_kind_text(DivergenceKind kind) {
+  switch (kind) {
+    case DivergenceKind::kNone: return "none";
+    case DivergenceKind::kTdError: return "the TD error";
+    case DivergenceKind::kParameters: return "the network's parameters";
+  }
+  return "none";  // GCOVR_EXCL_LINE: the switch covers every kind
 }
 
 MlpView trainer_trained_network(const Trainer& t) {

@@ -21,7 +21,7 @@ const char* const kFile = "nas-seed1.csv";
 // Episode e (1-based) as the run loop writes it: return 10 * e, 2x32-relu.
 std::string row(std::size_t e) {
   char line[128];
-  std::snprintf(line, sizeof line, "%zu,%.9g,2,32,relu,0.5,200,1.250\n", e, 10.0 * static_cast<double>(e));
+  std::snprintf(line, sizeof line, "%zu,%.9g,2,32,relu,0.5,200,0.25,1.250\n", e, 10.0 * static_cast<double>(e));
   return line;
 }
 
@@ -96,24 +96,24 @@ TEST_CASE("episodes: reading stops at the first malformed row") {
     std::string problem;
   };
   const Case cases[] = {
-      {"3,30,2,32", "expected 8 fields, found 4"},
-      {"3,30,2,32,relu,0.5,200,1.250,7", "expected 8 fields, found 9"},
-      {"4,30,2,32,relu,0.5,200,1.250", "episode is '4', expected 3"},
-      {"2,30,2,32,relu,0.5,200,1.250", "episode is '2', expected 3"},
-      {"03,30,2,32,relu,0.5,200,1.250", "episode is '03', expected 3"},
-      {"3,3O,2,32,relu,0.5,200,1.250", "return '3O' is not a number"},
-      {"3, 30,2,32,relu,0.5,200,1.250", "return ' 30' is not a number"},
-      {"3,,2,32,relu,0.5,200,1.250", "return '' is not a number"},
-      {"3,1e999,2,32,relu,0.5,200,1.250", "return '1e999' is not a number"},
-      {"3,0x1e,2,32,relu,0.5,200,1.250", "return '0x1e' is not a number"},
-      {"3,nan(1),2,32,relu,0.5,200,1.250", "return 'nan(1)' is not a number"},
-      {std::string("3,3\0,2,32,relu,0.5,200,1.250", 28), "return '3?' is not a number"},
-      {"3,30,0,32,relu,0.5,200,1.250", "layers '0' is not 1..8"},
-      {"3,30,9,32,relu,0.5,200,1.250", "layers '9' is not 1..8"},
-      {"3,30,2,1025,relu,0.5,200,1.250", "units '1025' is not 1..1024"},
-      {"3,30,2,99999999999999999999,relu,0.5,200,1.250", "units '99999999999999999999' is not 1..1024"},
-      {"3,30,2,32,sigmoid,0.5,200,1.250", "activation 'sigmoid' is not relu, tanh or leaky_relu"},
-      {"3,30,2,32,relu\r,0.5,200,1.250", "activation 'relu?' is not relu, tanh or leaky_relu"},
+      {"3,30,2,32", "expected 9 fields, found 4"},
+      {"3,30,2,32,relu,0.5,200,0.25,1.250,7", "expected 9 fields, found 10"},
+      {"4,30,2,32,relu,0.5,200,0.25,1.250", "episode is '4', expected 3"},
+      {"2,30,2,32,relu,0.5,200,0.25,1.250", "episode is '2', expected 3"},
+      {"03,30,2,32,relu,0.5,200,0.25,1.250", "episode is '03', expected 3"},
+      {"3,3O,2,32,relu,0.5,200,0.25,1.250", "return '3O' is not a number"},
+      {"3, 30,2,32,relu,0.5,200,0.25,1.250", "return ' 30' is not a number"},
+      {"3,,2,32,relu,0.5,200,0.25,1.250", "return '' is not a number"},
+      {"3,1e999,2,32,relu,0.5,200,0.25,1.250", "return '1e999' is not a number"},
+      {"3,0x1e,2,32,relu,0.5,200,0.25,1.250", "return '0x1e' is not a number"},
+      {"3,nan(1),2,32,relu,0.5,200,0.25,1.250", "return 'nan(1)' is not a number"},
+      {std::string("3,3\0,2,32,relu,0.5,200,0.25,1.250", 33), "return '3?' is not a number"},
+      {"3,30,0,32,relu,0.5,200,0.25,1.250", "layers '0' is not 1..8"},
+      {"3,30,9,32,relu,0.5,200,0.25,1.250", "layers '9' is not 1..8"},
+      {"3,30,2,1025,relu,0.5,200,0.25,1.250", "units '1025' is not 1..1024"},
+      {"3,30,2,99999999999999999999,relu,0.5,200,0.25,1.250", "units '99999999999999999999' is not 1..1024"},
+      {"3,30,2,32,sigmoid,0.5,200,0.25,1.250", "activation 'sigmoid' is not relu, tanh or leaky_relu"},
+      {"3,30,2,32,relu\r,0.5,200,0.25,1.250", "activation 'relu?' is not relu, tanh or leaky_relu"},
   };
   for (const Case& c : cases) {
     INFO(c.bad_row);
@@ -126,7 +126,7 @@ TEST_CASE("episodes: reading stops at the first malformed row") {
   }
 
   SUBCASE("the count of later lines includes a torn tail, which gets no warning of its own") {
-    const RunData run = parse(damaged("3,x,2,32,relu,0.5,200,1.250") + "6,6");
+    const RunData run = parse(damaged("3,x,2,32,relu,0.5,200,0.25,1.250") + "6,6");
     REQUIRE(run.warnings.size() == 1);
     CHECK(run.warnings[0] == "nas-seed1.csv line 4: return 'x' is not a number; stopped here: this and 3 later lines "
                              "ignored");
@@ -134,15 +134,15 @@ TEST_CASE("episodes: reading stops at the first malformed row") {
   SUBCASE("one later line, and none") {
     const RunData one = parse(file_with(2) + "x\n" + row(3));
     REQUIRE(one.warnings.size() == 1);
-    CHECK(one.warnings[0] == "nas-seed1.csv line 4: expected 8 fields, found 1; stopped here: this and 1 later line "
+    CHECK(one.warnings[0] == "nas-seed1.csv line 4: expected 9 fields, found 1; stopped here: this and 1 later line "
                              "ignored");
-    const RunData none = parse(file_with(2) + "4,40,2,32,relu,0.5,200,1.250\n");
+    const RunData none = parse(file_with(2) + "4,40,2,32,relu,0.5,200,0.25,1.250\n");
     CHECK(none.returns == prefix(2));
     REQUIRE(none.warnings.size() == 1);
     CHECK(none.warnings[0] == "nas-seed1.csv line 4: episode is '4', expected 3; stopped here: this line ignored");
   }
   SUBCASE("a long damaged field is shown shortened") {
-    const RunData run = parse(file_with(2) + "3," + std::string(40, 'z') + ",2,32,relu,0.5,200,1.250\n");
+    const RunData run = parse(file_with(2) + "3," + std::string(40, 'z') + ",2,32,relu,0.5,200,0.25,1.250\n");
     REQUIRE(run.warnings.size() == 1);
     CHECK(run.warnings[0] == "nas-seed1.csv line 4: return 'zzzzzzzzzzzzzzzzzzzzzzzz...' is not a number; stopped "
                              "here: this line ignored");
@@ -154,7 +154,7 @@ TEST_CASE("episodes: non-finite returns are kept in place, with one warning") {
   std::string text = std::string(kEpisodeCsvHeader) + "\n" + row(1);
   std::size_t e = 2;
   for (const char* r : {"nan", "-nan", "inf", "-inf", "NaN", "Infinity"}) {
-    text += std::to_string(e++) + "," + r + ",2,32,relu,0.5,200,1.250\n";
+    text += std::to_string(e++) + "," + r + ",2,32,relu,0.5,200,0.25,1.250\n";
   }
   const RunData run = parse(text + row(e));
   REQUIRE(run.returns.size() == 8);

@@ -53,7 +53,7 @@ void write_episodes(const fs::path& dir, const std::string& agent, unsigned seed
   std::string text = std::string(kEpisodeCsvHeader) + "\n";
   char line[256];
   for (std::size_t i = 0; i < eps.size(); ++i) {
-    std::snprintf(line, sizeof line, "%zu,%.9g,%d,%d,%s,%.9g,%d,%.3f\n", i + 1, eps[i].ret, eps[i].layers,
+    std::snprintf(line, sizeof line, "%zu,%.9g,%d,%d,%s,%.9g,%d,0.25,%.3f\n", i + 1, eps[i].ret, eps[i].layers,
                   eps[i].units, eps[i].activation, 0.5, 200, 1.25);
     text += line;
   }
@@ -164,10 +164,11 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     REQUIRE(lines.size() == 6);  // header, 4 runs, final newline
     CHECK(lines[0] ==
           "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean,"
-          "switches_counted,switch_dip_mean,switch_ratio,switch_recovery_median,switch_never_recovered");
+          "switches_counted,switch_dip_mean,switch_ratio,switch_recovery_median,switch_never_recovered,"
+          "diverged_episode");
     CHECK(lines[5].empty());
     const std::vector<std::string> nas1 = split(lines[1], ',');
-    REQUIRE(nas1.size() == 14);
+    REQUIRE(nas1.size() == 15);
     CHECK(nas1[0] == "nas");
     CHECK(nas1[1] == "1");
     CHECK(std::stod(nas1[2]) == doctest::Approx(141.0));  // mean of 2*(21..120)
@@ -186,9 +187,9 @@ TEST_CASE("build_report writes every output with the expected numbers") {
     CHECK(nas1[13] == "0");
     // No greedy evaluation recorded: empty; a decisions file without a
     // switch: 0 counted, the rest empty.
-    CHECK(lines[2] == "nas,2,200,0,200,50,12,0.5,,0,,,,");
-    CHECK(lines[3] == "small,1,100,0,100,,8,0,,,,,,");    // no decisions file: all switch cells empty
-    CHECK(lines[4] == "small,2,100,10,110,,,,,,,,,");  // no run.json: times empty
+    CHECK(lines[2] == "nas,2,200,0,200,50,12,0.5,,0,,,,,");
+    CHECK(lines[3] == "small,1,100,0,100,,8,0,,,,,,,");    // no decisions file: all switch cells empty
+    CHECK(lines[4] == "small,2,100,10,110,,,,,,,,,,");  // no run.json: times empty
   }
 
   SUBCASE("summary.json is valid JSON with the per-agent numbers") {

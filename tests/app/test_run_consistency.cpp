@@ -105,7 +105,7 @@ TEST_CASE("damaged files on disk: read_run reads the prefix, the report lists th
   const std::string stem = run_stem("nas", 1);
   std::string episodes = std::string(kEpisodeCsvHeader) + "\n";
   for (int e = 1; e <= 6; ++e) {
-    episodes += std::to_string(e) + "," + std::to_string(10 * e) + ",2,32,relu,0.5,200,1.250\n";
+    episodes += std::to_string(e) + "," + std::to_string(10 * e) + ",2,32,relu,0.5,200,0.25,1.250\n";
   }
   // Episode 4's row lost its return and was followed by a torn write.
   episodes.replace(episodes.find("4,40,"), 5, "4,,");

@@ -358,8 +358,8 @@ TEST_CASE("the report shows the cost of a switch in every output") {
   // final_mean 95 (five zeros among 100 episodes), peak 100, no run.json.
   const std::string csv = read_text(dir / "summary.csv");
   CHECK(contains(csv, "\nnas-fp,1,95,"));
-  CHECK(contains(csv, ",100,,,,,1,-25,0.75,24,0\nrandom-fp,"));
-  CHECK(contains(csv, "\nmedium,1,100,0,100,,,,,0,,,,\n"));
+  CHECK(contains(csv, ",100,,,,,1,-25,0.75,24,0,\nrandom-fp,"));
+  CHECK(contains(csv, "\nmedium,1,100,0,100,,,,,0,,,,,\n"));
 
   JsonValue v;
   REQUIRE_MESSAGE(parse_json(read_text(dir / "summary.json"), &v, &error), error);

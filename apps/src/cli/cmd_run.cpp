@@ -70,9 +70,12 @@ int execute(const std::string& command, ExperimentOptions& o, const RunOptions& 
   }
 
   const unsigned jobs = o.jobs == 0 ? nasdqn_host::hardware_threads() : o.jobs;
-  const int outcome = report_schedule(command, run_all(specs, jobs), o.out_dir,
+  const ScheduleResult schedule = run_all(specs, jobs);
+  const int outcome = report_schedule(command, schedule, o.out_dir,
                                       shared_dir ? " (and the same --agent/--seed/--set options)" : "");
-  if (outcome != kExitOk) return outcome;
+  // Runs that diverged stop the exit status, not the report of the others.
+  const bool diverged_only = schedule.all_ok && !schedule.interrupted && !schedule.diverged.empty();
+  if (outcome != kExitOk && (shared_dir || !diverged_only)) return outcome;
   if (shared_dir) {
     // One run: what each of its switches kept and cost (the full report's
     // "Cost of a switch" table is per agent; this is the run's own record).
@@ -94,7 +97,7 @@ int execute(const std::string& command, ExperimentOptions& o, const RunOptions& 
     }
     std::fprintf(stderr, "nasdqn %s: report written to %s/report.html\n", command.c_str(), o.out_dir.c_str());
   }
-  return kExitOk;
+  return outcome;
 }
 
 // --resume: agents, seeds and every parameter from DIR/config.json.

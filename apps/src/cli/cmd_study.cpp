@@ -241,8 +241,12 @@ int cmd_study(int argc, char** argv, int first) {
   }
 
   const unsigned jobs = s.base.jobs == 0 ? nasdqn_host::hardware_threads() : s.base.jobs;
-  const int outcome = report_schedule("study", run_all(specs, jobs), s.base.out_dir, " (and the same options)");
-  if (outcome != kExitOk) return outcome;
+  const ScheduleResult schedule = run_all(specs, jobs);
+  const int outcome = report_schedule("study", schedule, s.base.out_dir, " (and the same options)");
+  // Runs that diverged stop the exit status, not the reports: they say
+  // which runs diverged, beside the others' numbers.
+  const bool diverged_only = schedule.all_ok && !schedule.interrupted && !schedule.diverged.empty();
+  if (outcome != kExitOk && !diverged_only) return outcome;
   for (const ExperimentOptions& o : per_scenario) {
     std::string error;
     if (!build_report(o.out_dir, &error)) {
@@ -263,7 +267,7 @@ int cmd_study(int argc, char** argv, int first) {
     return kExitFailure;
   }
   std::fprintf(stderr, "nasdqn study: study report written to %s/study.html\n", s.base.out_dir.c_str());
-  return kExitOk;
+  return outcome;
 }
 
 }  // namespace nasdqn_app

@@ -64,6 +64,8 @@ const Entry kEntries[] = {
     F32("dqn.epsilon_decay", dqn.epsilon_decay, "per-episode factor (default 0.995)"),
     F32("dqn.epsilon_min", dqn.epsilon_min, "floor (default 0.01)"),
     FLAG("dqn.bootstrap_on_time_limit", dqn.bootstrap_on_time_limit, "bootstrap through T (default false)"),
+    U32("dqn.finite_check_every", dqn.finite_check_every,
+        "updates between scans of the parameters for NaN/Inf, >= 1 (default 1; also at every episode end)"),
     F32("controller.epsilon_start", controller.epsilon_start, "eps_0 (default 1)"),
     F32("controller.epsilon_decay", controller.epsilon_decay, "rho (default 0.95)"),
     F32("controller.epsilon_min", controller.epsilon_min, "eps_min (default 0.1)"),

@@ -96,6 +96,7 @@ bool share_config(const ExperimentOptions& o, std::string* error) {
 int report_schedule(const std::string& command, const ScheduleResult& r, const std::string& out_dir,
                     const std::string& resume_hint) {
   for (const std::string& e : r.errors) std::fprintf(stderr, "nasdqn %s: %s\n", command.c_str(), e.c_str());
+  for (const std::string& d : r.diverged) std::fprintf(stderr, "nasdqn %s: %s\n", command.c_str(), d.c_str());
   if (!r.all_ok) {
     std::fprintf(stderr,
                  "nasdqn %s: stopped; the last checkpoints and the rows they cover are intact. After fixing "
@@ -103,6 +104,8 @@ int report_schedule(const std::string& command, const ScheduleResult& r, const s
                  command.c_str(), command.c_str(), out_dir.c_str(), resume_hint.c_str());
     return kExitFailure;
   }
+  // A diverged run is no failure to resume from: its line says what to do.
+  if (!r.diverged.empty()) return kExitFailure;
   if (r.interrupted) {
     std::fprintf(stderr,
                  "nasdqn %s: interrupted; every run's state is checkpointed in %s/checkpoints.\n"

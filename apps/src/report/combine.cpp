@@ -50,6 +50,19 @@ bool is_new_agent_parameter(const std::string& key) {
   return false;
 }
 
+// Parameters added after summaries were committed, with the default every
+// run made before them used: absent on one side and at this value on the
+// other is no conflict.
+const char* later_parameter_default(const std::string& key) {
+  if (key == "dqn.finite_check_every") return "1";
+  return nullptr;
+}
+
+bool absent_means_default(const std::string& key, const std::string& value) {
+  const char* d = later_parameter_default(key);
+  return d != nullptr && value == d;
+}
+
 std::string config_conflict(const ConfigMembers& runs_config, const ConfigMembers& summary_config,
                             const std::string& runs_side) {
   if (summary_config.empty()) {
@@ -60,6 +73,7 @@ std::string config_conflict(const ConfigMembers& runs_config, const ConfigMember
     if (!shared(member.first)) continue;
     const std::string* other = value_of(summary_config, member.first);
     if (other == nullptr) {
+      if (absent_means_default(member.first, member.second)) continue;
       return member.first + " is " + member.second + " in " + runs_side + " and absent from summary.json";
     }
     if (*other != member.second) {
@@ -67,7 +81,8 @@ std::string config_conflict(const ConfigMembers& runs_config, const ConfigMember
     }
   }
   for (const auto& member : summary_config) {
-    if (shared(member.first) && value_of(runs_config, member.first) == nullptr) {
+    if (shared(member.first) && value_of(runs_config, member.first) == nullptr &&
+        !absent_means_default(member.first, member.second)) {
       return member.first + " is absent from " + runs_side + " and " + member.second + " in summary.json";
     }
   }

@@ -62,6 +62,7 @@ ReportContents assemble_report(std::vector<RunData> runs, std::vector<RunMetrics
   // The agents and the claims from the metrics alone, as for a summary.json.
   ReportContents r = report_from_metrics(std::move(metrics), std::move(params), options);
   r.runs = std::move(runs);
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   r.warnings = std::move(warnings);
   return r;
 }
@@ -75,6 +76,13 @@ ReportContents report_from_metrics(std::vector<RunMetrics> metrics,
   r.run_metrics = std::move(metrics);
   r.agents = summarise_agents(r.run_metrics, options.bootstrap);
   r.claims = judge_claims(r.agents, options.claims);
+  // A diverged run is said, never left a silent number.
+  for (const RunMetrics& m : r.run_metrics) {
+    if (!std::isfinite(m.diverged_episode)) continue;
+    r.warnings.push_back(m.agent + "-seed" + std::to_string(m.seed) + " diverged" +
+                         (m.diverged_episode > 0.0 ? " in episode " + fmt_num(m.diverged_episode) : std::string()) +
+                         ": a NaN or Inf stopped it, and its metrics cover only the episodes before");
+  }
   return r;
 }
 

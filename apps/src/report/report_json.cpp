@@ -1,5 +1,7 @@
 #include "report/report_json.h"
 
+#include <cmath>
+
 #include "report/json_mini.h"
 
 namespace nasdqn_app {
@@ -71,6 +73,7 @@ std::string later_members_json(const RunMetrics& m) {
   std::string out;
   if (!m.kept.networks.empty()) out += ",\n     \"kept\": " + kept_json(m.kept);
   if (m.race.present) out += ",\n     \"race\": " + race_json(m.race);
+  if (std::isfinite(m.diverged_episode)) out += ", \"diverged_episode\": " + exact(m.diverged_episode);
   return out;
 }
 

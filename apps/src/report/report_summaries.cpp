@@ -106,6 +106,7 @@ RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config) 
   m.updates = run.decisions.size();
   for (const DecisionRow& d : run.decisions) m.switches += d.switched ? 1u : 0u;
   m.kept = run.summary.kept;
+  m.diverged_episode = run.summary.diverged_episode;
   std::vector<RaceCheckRow> checks;
   for (const DecisionRow& d : run.decisions) {
     if (d.race_check) checks.push_back({d.episode, d.previous, d.chosen, d.candidates, d.candidate_evals});

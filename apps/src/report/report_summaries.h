@@ -51,6 +51,10 @@ struct RunMetrics {
   // (race_record.h).
   KeptNetworks kept;
   RaceRunStats race;
+  // Stopped by divergence in this episode (1-based; 0 when the run.json
+  // says so but not where); NaN for a run that did not diverge. Its
+  // metrics cover the episodes before.
+  double diverged_episode = std::numeric_limits<double>::quiet_NaN();
 };
 
 RunMetrics compute_run_metrics(const RunData& run, const MetricsConfig& config);

@@ -64,7 +64,7 @@ std::string summary_csv(const ReportContents& report) {
     out += csv_field(m.agent) + "," + std::to_string(m.seed) + "," + csv_number(m.final_mean) + "," +
            csv_number(m.final_std) + "," + csv_number(m.peak) + "," + optional_count(m.episodes_to_threshold) + "," +
            csv_number(m.train_seconds) + "," + csv_number(m.switch_seconds) + "," + csv_number(m.greedy_mean) + "," +
-           switch_cost_csv(m) + "\n";
+           switch_cost_csv(m) + "," + csv_number(m.diverged_episode) + "\n";
   }
   return out;
 }

@@ -11,7 +11,7 @@ namespace nasdqn_app {
 
 constexpr const char* kSummaryCsvHeader =
     "agent,seed,final_mean,final_std,peak,episodes_to_threshold,train_seconds,switch_seconds,greedy_mean,"
-    "switches_counted,switch_dip_mean,switch_ratio,switch_recovery_median,switch_never_recovered";
+    "switches_counted,switch_dip_mean,switch_ratio,switch_recovery_median,switch_never_recovered,diverged_episode";
 
 std::string summary_csv(const ReportContents& report);
 

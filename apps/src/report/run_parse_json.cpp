@@ -195,6 +195,15 @@ void parse_run_json_text(const std::string& text, const std::string& file_name, 
   r.flag("finished", true, &s.finished, &s.has_finished);
   read_deployed_network(r, &s);
   read_kept_networks(r, &s);
+  bool diverged = false;
+  r.flag("diverged", false, &diverged);
+  if (diverged) {
+    r.number("diverged_episode", Rule::kCount, true, &s.diverged_episode);
+    if (const JsonValue* what = r.get("diverged_what", JsonKind::kString, "a string", true); what != nullptr) {
+      s.diverged_what = what->text;
+    }
+    if (!std::isfinite(s.diverged_episode)) s.diverged_episode = 0;  // said, but not where
+  }
 
   // Contradictions are kept (which member is wrong cannot be told) and
   // said; the report's own checks then compare them with the CSVs.

@@ -89,6 +89,10 @@ struct RunSummaryFile {
   bool has_finished = false;
   // grow and race: the networks the run kept (empty when it lists none).
   KeptNetworks kept;
+  // A run stopped by divergence: the episode (1-based) and what went
+  // non-finite; NaN and "" otherwise.
+  double diverged_episode = kMissing;
+  std::string diverged_what;
 };
 
 struct RunData {

@@ -166,6 +166,11 @@ bool parse_later_members(Fields& f, RunMetrics* m) {
     if (known) m->deployed_macs = static_cast<double>(macs);
   }
   complete_deployed_network(m->agent, &m->deployed_arch, &m->deployed_macs);
+  if (const JsonValue* d = json_member(f.object, "diverged_episode"); d != nullptr) {
+    std::size_t episode = 0;
+    if (!f.count("diverged_episode", &episode)) return false;
+    m->diverged_episode = static_cast<double>(episode);
+  }
   return parse_kept(f, m) && parse_race(f, m);
 }
 

@@ -3,10 +3,13 @@
 // for both sides at once.
 //
 // DIR/runs/<agent>-seed<K>.csv — one row per episode:
-//   episode,return,layers,units,activation,epsilon,steps,wall_ms
-//   episode 1-based; return and epsilon printed with %.9g (exact float
-//   round trip); activation is relu|tanh|leaky_relu; wall_ms is the
-//   episode's own wall time in milliseconds (%.3f).
+//   episode,return,layers,units,activation,epsilon,steps,mean_loss,wall_ms
+//   episode 1-based; return, epsilon and mean_loss printed with %.9g (exact
+//   float round trip); activation is relu|tanh|leaky_relu; mean_loss is the
+//   mean over the episode's minibatch updates of their mean Huber loss (0
+//   before updates start; nasdqn::EpisodeRecord); wall_ms is the episode's
+//   own wall time in milliseconds (%.3f). Files written before mean_loss
+//   existed lack the column and are read as they are.
 //
 // DIR/runs/<agent>-seed<K>-decisions.csv — one row per architecture update:
 //   update,episode,previous,interval_score,score_updated,epsilon_k,
@@ -67,6 +70,10 @@
 //   network is a freshly transferred one that never trained: it is written
 //   beside as <agent>-seed<K>-post-update.policy (export --post-update),
 //   and run.json adds "final_switch": true and its greedy_mean_post_update.
+//   A run stopped by divergence (nasdqn::trainer_diverged) is not finished
+//   and adds "diverged": true, "diverged_episode" (1-based) and
+//   "diverged_what" ("the TD error" or "the network's parameters"); its
+//   checkpoint is the last one saved before, with finite weights.
 //   Every run.json of a finished run names the deployed network:
 //   "deployed_arch": "3x64-relu", "deployed_macs": 8576 (nasdqn::arch_macs).
 //
@@ -93,7 +100,8 @@
 
 namespace nasdqn_app {
 
-constexpr const char* kEpisodeCsvHeader = "episode,return,layers,units,activation,epsilon,steps,wall_ms";
+constexpr const char* kEpisodeCsvHeader =
+    "episode,return,layers,units,activation,epsilon,steps,mean_loss,wall_ms";
 constexpr const char* kDecisionCsvHeader =
     "update,episode,previous,interval_score,score_updated,epsilon_k,explore_draw,explored,"
     "choice_draw,best_configs,best_scores,best_z,best_probs,chosen,switched,epsilon_after,"

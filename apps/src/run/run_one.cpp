@@ -42,9 +42,9 @@ void on_episode(void* ctx, const nasdqn::EpisodeRecord& r) {
   const double now = nasdqn_host::monotonic_seconds();
   const double wall_ms = (now - s.episode_started) * 1000.0;
   s.episode_started = now;
-  s.episodes->print(nullptr, "%u,%s,%u,%u,%s,%s,%u,%.3f\n", r.episode, format_float(r.episode_return).c_str(),
+  s.episodes->print(nullptr, "%u,%s,%u,%u,%s,%s,%u,%s,%.3f\n", r.episode, format_float(r.episode_return).c_str(),
                r.arch.layers, r.arch.units, nasdqn::activation_name(r.arch.activation),
-               format_float(r.epsilon).c_str(), r.steps, wall_ms);
+               format_float(r.epsilon).c_str(), r.steps, format_float(r.mean_loss).c_str(), wall_ms);
   // One row, one write(2): a kill leaves whole rows and at most one torn
   // last line, which resume drops.
   if (!s.episodes->flush(s.error.empty() ? &s.error : nullptr)) return;
@@ -438,6 +438,46 @@ bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error) 
   return true;
 }
 
+namespace {
+
+// The one line a diverged run ends with.
+std::string divergence_line(const RunSpec& spec, const nasdqn::Trainer& t) {
+  const nasdqn::Divergence& d = t.divergence;
+  const std::string where = d.episode_step == 0u ? "at the end of episode " + std::to_string(d.episode)
+                                                : "in episode " + std::to_string(d.episode) + ", step " +
+                                                      std::to_string(d.episode_step);
+  return run_stem(spec.agent, static_cast<unsigned>(spec.seed)) + " diverged " + where + ": " +
+         nasdqn::divergence_kind_text(d.kind) +
+         " went non-finite (usually dqn.learning_rate too large, or dqn.grad_clip or dqn.huber_delta too loose); " +
+         (nasdqn_host::path_exists(checkpoint_path(spec.out_dir, spec.agent, spec.seed))
+              ? "its last checkpoint holds finite weights, but --resume would repeat the same run"
+              : "no checkpoint was saved before it") +
+         ": start a new run with a changed parameter";
+}
+
+// Divergence: the rows so far are kept and synced, run.json says where it
+// happened, and the checkpoint is left as it was (the last one saved, with
+// finite weights; checkpoint_save refuses a diverged trainer anyway).
+RunResult stop_diverged(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
+                        nasdqn_host::OutputFile* episodes, nasdqn_host::OutputFile* decisions, RunResult result) {
+  std::string error;
+  std::string json = run_json(spec, t, result, nullptr);
+  json.erase(json.size() - 2);  // "}\n"
+  json += ", \"diverged\": true, \"diverged_episode\": " + std::to_string(t.divergence.episode) +
+          ", \"diverged_what\": \"" + nasdqn::divergence_kind_text(t.divergence.kind) + "\"}\n";
+  if (!sync_rows(episodes, decisions, &error) || !episodes->close(&error) || !decisions->close(&error) ||
+      !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem), json, &error)) {
+    result.error = error;
+    return result;
+  }
+  result.ok = true;
+  result.diverged = true;
+  result.divergence_line = divergence_line(spec, t);
+  return result;
+}
+
+}  // namespace
+
 RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   RunResult result;
   std::string error;
@@ -523,7 +563,9 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
       result.interrupted = true;
       break;
     }
-    if (!nasdqn::trainer_step(trainer, &sink).episode_ended) continue;
+    const nasdqn::StepEvents events = nasdqn::trainer_step(trainer, &sink);
+    if (events.diverged) break;
+    if (!events.episode_ended) continue;
     // A row that did not reach its file ends the run here: the last good
     // checkpoint and the rows before it stay as they are.
     if (!rs.error.empty()) {
@@ -555,6 +597,7 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     result.error = rs.error;
     return result;
   }
+  if (nasdqn::trainer_diverged(trainer)) return stop_diverged(spec, stem, trainer, &episodes, &decisions, result);
   if (!sync_rows(&episodes, &decisions, &error) || !episodes.close(&error) || !decisions.close(&error) ||
       !save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
       (finished && !save_final_policy(spec, stem, trainer, &policies, &error)) ||

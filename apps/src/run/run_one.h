@@ -40,6 +40,11 @@ struct RunResult {
   bool ok = false;
   bool skipped = false;      // resume found the run already finished
   bool interrupted = false;  // stopped by SIGINT/SIGTERM
+  // Stopped by divergence (ok stays true: the run did what it should, stop
+  // at once): one line naming the run, the episode, what went non-finite
+  // and the usual causes.
+  bool diverged = false;
+  std::string divergence_line;
   std::string error;
   double train_seconds = 0;
   double switch_seconds = 0;

@@ -53,9 +53,10 @@ ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs) {
         result.all_ok = false;
         result.errors.push_back(specs[k].agent + " seed " + std::to_string(specs[k].seed) + ": " + r.error);
       }
+      if (r.diverged) result.diverged.push_back(r.divergence_line);
       if (r.interrupted) result.interrupted = true;
       // A failed run's line is its error, printed once the runs stop.
-      if (!terminal && r.ok && !r.skipped) {
+      if (!terminal && r.ok && !r.skipped && !r.diverged) {
         std::fprintf(stderr, "finished %s seed %llu: %u episodes in %.1f s%s\n", specs[k].agent.c_str(),
                      static_cast<unsigned long long>(specs[k].seed), r.episodes_done, r.train_seconds,
                      r.interrupted ? " (interrupted)" : "");

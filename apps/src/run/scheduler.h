@@ -13,6 +13,9 @@ struct ScheduleResult {
   bool all_ok = true;
   bool interrupted = false;
   std::vector<std::string> errors;
+  // One line per run stopped by divergence (RunResult::divergence_line);
+  // the other runs go on.
+  std::vector<std::string> diverged;
 };
 
 ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs);

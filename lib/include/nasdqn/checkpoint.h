@@ -32,8 +32,9 @@ namespace nasdqn {
 // and the network a finished run deploys; version 3 the grow and deploy
 // configuration, grow's state and its kept networks; version 4 the race and
 // select configuration, the race's state and every candidate's online and
-// target network. Versions 1, 2 and 3 are refused by name.
-constexpr std::uint32_t kCheckpointVersion = 4;
+// target network; version 5 dqn.finite_check_every and the running
+// episode's loss sum. Versions 1 to 4 are refused by name.
+constexpr std::uint32_t kCheckpointVersion = 5;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.
@@ -43,7 +44,8 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes);
 std::size_t checkpoint_size(const Trainer& trainer);
 
 // Writes the checkpoint; *written receives its length. kBufferTooSmall (and
-// nothing written) when `capacity` is less than checkpoint_size().
+// nothing written) when `capacity` is less than checkpoint_size();
+// kFailedPrecondition (nothing written) for a trainer that diverged.
 Status checkpoint_save(const Trainer& trainer, std::uint8_t* out, std::size_t capacity,
                        std::size_t* written);
 

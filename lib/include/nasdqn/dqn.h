@@ -34,6 +34,14 @@ struct DqnConfig {
   // step). true bootstraps through the time limit instead (Gymnasium's
   // truncation convention).
   bool bootstrap_on_time_limit = false;
+  // Updates between the trainer's scans of the learning networks'
+  // parameters for NaN/Inf (>= 1; the scan also runs at every episode end).
+  // 1, every update: the scan reads each parameter once, against the
+  // update's forward and backward passes over batch_size samples (about
+  // 3 x batch_size multiply-adds per parameter), well under 1% of it at
+  // the paper's batch of 64. A larger value trades detection latency for
+  // that sliver on tiny batches.
+  std::uint32_t finite_check_every = 1;
 };
 
 Status dqn_validate(const DqnConfig& config);
@@ -57,10 +65,19 @@ struct DqnWorkspace {
   float* transpose = nullptr;     // largest layer's n_in*n_out: transposed weights in backprop
 };
 
+// What one update measured, beside the update itself (which it does not
+// change): the mean Huber loss of its minibatch, over the TD errors before
+// the Huber clip, summed in batch order; and whether every TD error was
+// finite (a NaN or Inf TD error is the first sign of divergence).
+struct DqnLearnResult {
+  float mean_loss = 0.0f;
+  bool td_finite = true;
+};
+
 // One minibatch update of `online` (target is read only): dqn_gather, then
 // dqn_learn.
-void dqn_update(const DqnConfig& config, const MlpView& online, const MlpView& target,
-                const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws);
+DqnLearnResult dqn_update(const DqnConfig& config, const MlpView& online, const MlpView& target,
+                          const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws);
 
 // Draws a minibatch (batch_size indices in batch order) into ws.states,
 // next_states, rewards, actions and dones.
@@ -68,7 +85,8 @@ void dqn_gather(const DqnConfig& config, const ReplayBuffer& replay, Rng& replay
 
 // One update of `online` on the minibatch already in `ws` (read only there):
 // several learners can train on one gather, as the race agent's do.
-void dqn_learn(const DqnConfig& config, const MlpView& online, const MlpView& target, const DqnWorkspace& ws);
+DqnLearnResult dqn_learn(const DqnConfig& config, const MlpView& online, const MlpView& target,
+                         const DqnWorkspace& ws);
 
 // epsilon-greedy action for one observation: one uniform draw u; u < epsilon
 // explores with a second draw uniform over the 3 actions, otherwise argmax Q.

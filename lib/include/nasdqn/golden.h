@@ -43,7 +43,9 @@ struct GoldenAgentResult {
   std::uint16_t arch_per_episode[kGoldenEpisodes] = {};
   std::uint32_t decisions = 0;
   std::uint32_t switches = 0;
-  std::uint64_t episodes_hash = 0;   // every EpisodeRecord field
+  // Every EpisodeRecord field but mean_loss: a diagnostic added after the
+  // hashes were fixed, left out so that they did not move.
+  std::uint64_t episodes_hash = 0;
   std::uint64_t decisions_hash = 0;  // every DecisionRecord field
   std::uint64_t weights_hash = 0;    // final online then target network
   std::uint64_t hash = 0;            // the three above combined

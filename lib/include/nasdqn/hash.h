@@ -26,6 +26,7 @@ void hash_floats(Hasher& h, const float* values, std::size_t count);
 void hash_arch(Hasher& h, const ArchConfig& arch);
 // Architecture, then every parameter in layout order.
 void hash_mlp(Hasher& h, const MlpView& net);
+// Every field but mean_loss (nasdqn/golden.h says why).
 void hash_episode(Hasher& h, const EpisodeRecord& record);
 void hash_decision(Hasher& h, const DecisionRecord& record);
 

@@ -19,6 +19,11 @@ struct EpisodeRecord {
   std::uint32_t steps = 0;         // environment steps in this episode
   std::uint32_t updates = 0;       // minibatch updates in this episode
   float epsilon = 0.0f;            // epsilon-greedy value used in this episode
+  // Mean over the episode's updates of each minibatch's mean Huber loss
+  // (nasdqn::DqnLearnResult; the acting network's), 0 without updates.
+  // Not part of hash_episode (nasdqn/golden.h): a diagnostic, added after
+  // the golden hashes were fixed.
+  float mean_loss = 0.0f;
 };
 
 // One architecture update (lines 19-31 of Algorithm 1).

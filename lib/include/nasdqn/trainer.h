@@ -105,6 +105,27 @@ Status trainer_storage_bytes(const TrainerConfig& config, std::size_t* bytes);
 // Alignment the storage block must have.
 constexpr std::size_t kStorageAlignment = 64;
 
+// What went non-finite first when a run diverged.
+enum class DivergenceKind : std::uint8_t {
+  kNone = 0,
+  kTdError = 1,     // a TD error of a minibatch update (dqn_learn)
+  kParameters = 2,  // a parameter of a learning network, found by the scan
+};
+
+// "none", "the TD error", "the network's parameters".
+const char* divergence_kind_text(DivergenceKind kind);
+
+// The divergence event: where the first non-finite value was seen. The
+// trainer stops there: trainer_step is a no-op from then on, and
+// checkpoint_save refuses the trainer (its state holds the non-finite
+// values; the last checkpoint saved before is the one to keep).
+struct Divergence {
+  DivergenceKind kind = DivergenceKind::kNone;
+  std::uint32_t episode = 0;      // 1-based, the episode in progress
+  std::uint32_t episode_step = 0; // its steps taken when it was seen (0: by the scan at its end)
+  std::uint64_t total_step = 0;   // steps of the whole run
+};
+
 struct Trainer {
   TrainerConfig config;
   SearchSpace space;            // effective space ({fixed_arch} for kFixed)
@@ -143,6 +164,8 @@ struct Trainer {
   std::uint32_t episodes_done = 0;   // completed episodes
   std::uint32_t episode_step = 0;    // steps taken in the running episode
   std::uint32_t episode_updates = 0;
+  float episode_loss_sum = 0.0f;     // sum of the episode's minibatch mean losses
+  Divergence divergence;             // kind kNone while the run is finite
   float episode_return = 0.0f;       // G
   std::uint64_t total_steps = 0;
   std::uint64_t total_updates = 0;
@@ -164,15 +187,25 @@ Status trainer_init(Trainer* trainer, const TrainerConfig& config, void* storage
 
 bool trainer_finished(const Trainer& trainer);
 
+// A non-finite TD error or parameter was seen (trainer.divergence says
+// where); the trainer steps no further.
+inline bool trainer_diverged(const Trainer& t) { return t.divergence.kind != DivergenceKind::kNone; }
+
 // What one trainer_step did, so a caller need not compare counters.
 struct StepEvents {
   bool episode_ended = false;         // the step ended an episode (lines 15-17 ran)
   bool architecture_updated = false;  // and closed an interval: lines 19-31 ran
   bool switched = false;              // and the update switched the network
+  bool diverged = false;              // the step saw the first non-finite value (trainer_diverged)
 };
 
 // One environment step of Algorithm 1 (with episode end and architecture
-// update when they fall due). A no-op once finished. `sink` may be null.
+// update when they fall due). A no-op once finished or diverged. The TD
+// errors of every update are checked, the learning networks' parameters
+// every dqn.finite_check_every updates and at every episode end; on the
+// first non-finite value the step reports `diverged` and does nothing
+// more (an episode whose end found it is still reported to the sink, but
+// no interval closes). `sink` may be null.
 StepEvents trainer_step(Trainer& trainer, const TrainerSink* sink);
 
 // Steps until the episode in progress (or the next one) has ended.
