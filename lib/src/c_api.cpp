@@ -238,6 +238,7 @@ const char* nasdqn_status_message(int status) {
     case NASDQN_FAILED_PRECONDITION: return "failed precondition: the object is not in a state that allows the call";
     case NASDQN_INVALID_OBSERVATION:
       return "invalid observation: NaN, Inf or a value outside the plant's limits (the safe action was returned)";
+    case NASDQN_DIVERGED: return "diverged: training met a NaN or Inf and stopped; do not deploy its networks";
     default: return "unknown nasdqn status code";
   }
 }
@@ -425,13 +426,15 @@ int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended) {
   if (episode_ended != nullptr) *episode_ended = 0;
   if (trainer == nullptr) return kNull;
   nasdqn::Trainer& t = trainer->trainer;
+  if (nasdqn::trainer_diverged(t)) return NASDQN_DIVERGED;
   if (nasdqn::trainer_finished(t)) return NASDQN_FAILED_PRECONDITION;
-  if (nasdqn::trainer_step(t, nullptr).episode_ended) {
+  const nasdqn::StepEvents events = nasdqn::trainer_step(t, nullptr);
+  if (events.episode_ended) {
     // G stays in episode_return until the next step starts an episode.
     trainer->last_return = t.episode_return;
     if (episode_ended != nullptr) *episode_ended = 1;
   }
-  return NASDQN_OK;
+  return events.diverged ? NASDQN_DIVERGED : NASDQN_OK;
 }
 
 int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out) {
@@ -445,6 +448,7 @@ int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_pr
   out->arch_updates = t.arch_updates;
   out->switches = t.switches;
   out->arch = from_arch(nasdqn::trainer_current_arch(t));
+  out->diverged_episode = nasdqn::trainer_diverged(t) ? t.divergence.episode : 0u;
   return NASDQN_OK;
 }
 

@@ -56,7 +56,7 @@ static const float kParams[17] = {
 
 static void test_status_messages(void) {
   int code;
-  for (code = NASDQN_OK; code <= NASDQN_INVALID_OBSERVATION; ++code) {
+  for (code = NASDQN_OK; code <= NASDQN_DIVERGED; ++code) {
     const char* m = nasdqn_status_message(code);
     CHECK(m != NULL && strlen(m) > 1);
     if (code > NASDQN_OK) CHECK(strcmp(m, nasdqn_status_message(code - 1)) != 0);

@@ -204,18 +204,19 @@ std::vector<std::vector<float>> invalid_observations(float max_speed, float tole
 
 }  // namespace
 
-TEST_CASE("nasdqn_status_message: a static non-empty text for every int, the nine codes distinct") {
+TEST_CASE("nasdqn_status_message: a static non-empty text for every int, the ten codes distinct") {
   const int probes[] = {INT_MIN, -1000, -1, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 100, INT_MAX};
   for (int code : probes) {
     const char* m = nasdqn_status_message(code);
     REQUIRE(m != nullptr);
     CHECK(std::strlen(m) > 1);
   }
-  for (int a = NASDQN_OK; a <= NASDQN_INVALID_OBSERVATION; ++a) {
+  for (int a = NASDQN_OK; a <= NASDQN_DIVERGED; ++a) {
     for (int b = NASDQN_OK; b < a; ++b) CHECK(std::strcmp(nasdqn_status_message(a), nasdqn_status_message(b)) != 0);
   }
   CHECK(std::string(nasdqn_status_message(NASDQN_INVALID_OBSERVATION)).find("observation") != std::string::npos);
-  CHECK(std::string(nasdqn_status_message(NASDQN_INVALID_OBSERVATION + 1)).find("unknown") != std::string::npos);
+  CHECK(std::string(nasdqn_status_message(NASDQN_DIVERGED)).find("diverged") != std::string::npos);
+  CHECK(std::string(nasdqn_status_message(NASDQN_DIVERGED + 1)).find("unknown") != std::string::npos);
   CHECK(std::string(nasdqn_status_message(-1)).find("unknown") != std::string::npos);
 }
 

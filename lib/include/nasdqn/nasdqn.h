@@ -58,7 +58,8 @@ enum nasdqn_status_code {
   NASDQN_CORRUPT_DATA = 5,       /* a blob failed validation */
   NASDQN_VERSION_MISMATCH = 6,   /* a blob of another format version */
   NASDQN_FAILED_PRECONDITION = 7, /* e.g. stepping a trainer that has finished */
-  NASDQN_INVALID_OBSERVATION = 8  /* a sensor reading the plant cannot produce (see nasdqn_policy_act) */
+  NASDQN_INVALID_OBSERVATION = 8, /* a sensor reading the plant cannot produce (see nasdqn_policy_act) */
+  NASDQN_DIVERGED = 9             /* training met a NaN or Inf and stopped (see nasdqn_trainer_step) */
 };
 
 /* The action a refused observation gets: a = 1, torque (a - 1) tau_max = 0. */
@@ -273,8 +274,12 @@ int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_traine
  * step ended an episode. NASDQN_FAILED_PRECONDITION once all episodes are
  * done (nothing happens then), so `while (nasdqn_trainer_step(t, 0) == 0)`
  * trains to the end. *episode_ended is 0 after every call that did not end
- * an episode, failed calls included.
- * Status: OK; INVALID_ARGUMENT (trainer NULL); FAILED_PRECONDITION. */
+ * an episode, failed calls included. NASDQN_DIVERGED from the step whose
+ * update or parameter scan met the first NaN or Inf (nasdqn::trainer_step)
+ * and on every call after it: the trainer does nothing more, its networks
+ * must not be deployed, and progress says where it happened.
+ * Status: OK; INVALID_ARGUMENT (trainer NULL); FAILED_PRECONDITION;
+ * DIVERGED. */
 int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended);
 
 typedef struct nasdqn_trainer_progress {
@@ -286,6 +291,7 @@ typedef struct nasdqn_trainer_progress {
   uint32_t arch_updates;    /* architecture updates so far */
   uint32_t switches;        /* of which changed the architecture */
   nasdqn_arch arch;         /* configuration being trained */
+  uint32_t diverged_episode; /* 0, or the episode (1-based) in which training diverged */
 } nasdqn_trainer_progress;
 
 /* Status: OK; INVALID_ARGUMENT (a NULL pointer). */
