@@ -21,7 +21,7 @@ const char* activation_name(Activation a) {
     case Activation::kTanh: return "tanh";
     case Activation::kLeakyRelu: return "leaky_relu";
   }
-  return "unknown";
+  return "unknown";  // GCOVR_EXCL_LINE: the switch above covers every value
 }
 
 namespace {

@@ -14,7 +14,7 @@ const char* status_code_name(StatusCode code) {
     case StatusCode::kFailedPrecondition: return "failed_precondition";
     case StatusCode::kInvalidObservation: return "invalid_observation";
   }
-  return "unknown";
+  return "unknown";  // GCOVR_EXCL_LINE: the switch above covers every value
 }
 
 }  // namespace nasdqn

@@ -83,7 +83,7 @@ const char* transfer_mode_name(TransferMode m) {
     case TransferMode::kDistill: return "distill";
     case TransferMode::kPreserveDistill: return "preserve+distill";
   }
-  return "unknown";
+  return "unknown";  // GCOVR_EXCL_LINE: the switch above covers every value
 }
 
 bool transfer_is_exact(const ArchConfig& from, const ArchConfig& to) {
