@@ -251,3 +251,33 @@ TEST_CASE("study report: the cost table and figure per scenario, the cost in stu
   CHECK(race.pairs[0].b == "random-race");
   CHECK(race.pairs[0].p == 1.0);
 }
+
+TEST_CASE("cost plane: the Pareto set of a race's final candidates, a point per shape, no marker") {
+  std::vector<RunMetrics> runs = {run("medium", 1, 196.0, ""), run("race", 1, 190.0, "3x64-relu"),
+                                  run("race", 2, 194.0, "2x64-relu")};
+  // Seed 1 ended with 2x32 (150) and 3x64 (190); seed 2 with 2x32 (170),
+  // 2x64 (194) and 4x128 (192). 2x32 averages 160; 3x64 and 4x128 are
+  // dearer than 2x64 and worse, so the set is 2x32 and 2x64.
+  runs[1].kept.random_return = 90.0;
+  runs[1].kept.networks = {{"2x32-relu", 1216, 150.0, 150.0}, {"3x64-relu", 8576, 191.0, 190.0}};
+  runs[2].kept.random_return = 90.0;
+  runs[2].kept.networks = {
+      {"2x32-relu", 1216, 171.0, 170.0}, {"2x64-relu", 4480, 195.0, 194.0}, {"4x128-relu", 49920, 193.0, 192.0}};
+  ReportOptions options;
+  options.bootstrap.resamples = 200;
+  const ReportContents r = report_from_metrics(runs, {}, options);
+  const CostPlane plane = cost_plane_of(r, optimum_200());
+  REQUIRE(plane.pareto.size() == 1);
+  const CostPlaneAgent& p = plane.pareto[0];
+  CHECK(p.agent == "race");
+  REQUIRE(p.macs.size() == 2);
+  CHECK(p.macs[0] == 1216.0);
+  CHECK(p.score[0] == doctest::Approx(80.0));  // 160 of 200
+  CHECK(p.macs[1] == 4480.0);
+  CHECK(p.score[1] == doctest::Approx(97.0));
+  const std::string svg = cost_plane_svg(plane, "t");
+  CHECK(svg.find("Pareto set of the final candidates") != std::string::npos);
+  CHECK(cost_plane_caption(plane).find("Pareto set") != std::string::npos);
+  // The medium network kept nothing: no set for it.
+  CHECK(cost_plane_of(contents(), optimum_200()).pareto.empty());
+}

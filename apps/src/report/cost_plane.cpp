@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "report/m4_act_cost.h"
+#include "report/race_tables.h"
 #include "report/report_format.h"
 #include "report/stats.h"
 #include "svg/svg_scatter.h"
@@ -92,6 +93,19 @@ CostPlane cost_plane_of(const ReportContents& report, const Yardstick& yardstick
     agent.score_summary = s;
     plane.agents.push_back(agent);
   }
+  for (const AgentSummary& a : report.agents) {
+    const std::vector<ParetoShape> front = pareto_shapes(report, a.agent);
+    if (front.empty()) continue;
+    CostPlaneAgent p;
+    p.agent = a.agent;
+    p.label = a.label + ": Pareto set of the final candidates (a point per shape)";
+    p.colour = a.colour;
+    for (const ParetoShape& shape : front) {
+      p.macs.push_back(shape.macs);
+      p.score.push_back(scaled(yardstick, shape.mean_greedy));
+    }
+    plane.pareto.push_back(p);
+  }
   return plane;
 }
 
@@ -112,6 +126,10 @@ std::string cost_plane_svg(const CostPlane& plane, const std::string& title) {
     chart.groups.push_back({a.label, a.colour, a.macs, a.score, a.mean_macs, a.score_summary.mean,
                             a.score_summary.ci_lo, a.score_summary.ci_hi});
   }
+  const double none = std::nan("");
+  for (const CostPlaneAgent& p : plane.pareto) {
+    chart.groups.push_back({p.label, p.colour, p.macs, p.score, none, none, none, none});
+  }
   return render_scatter_chart(chart);
 }
 
@@ -122,6 +140,10 @@ std::string cost_plane_caption(const CostPlane& plane) {
                     ": a light point per run, a marker per agent at the mean cost and the mean return of its runs, "
                     "the bar the 95% bootstrap CI of that return; the fixed networks are the reference at their "
                     "own cost.";
+  if (!plane.pareto.empty()) {
+    out += " For the agents that keep their candidates, the Pareto set of the final candidates too: a point per "
+           "shape at its cost and the mean greedy return of the runs that ended with it.";
+  }
   if (!plane.left_out.empty()) {
     out += " Left out, no run with a known deployed network and a greedy mean: " + joined_labels(plane.left_out) + ".";
   }

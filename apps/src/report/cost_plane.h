@@ -35,6 +35,10 @@ struct CostPlaneAgent {
 struct CostPlane {
   bool percent = false;                  // y in % of the optimum
   std::vector<CostPlaneAgent> agents;    // report order; those with a run on the plane
+  // Per agent whose runs kept their candidates (race, grow): the Pareto
+  // set of the final candidates (race_tables.h), a point per shape at its
+  // MACs and mean greedy return; no marker.
+  std::vector<CostPlaneAgent> pareto;
   std::vector<std::string> left_out;     // labels of the others
 };
 

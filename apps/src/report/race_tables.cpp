@@ -158,40 +158,39 @@ TextTable cheaper_choice_table(const ReportContents& r) {
   return t;
 }
 
+std::vector<ParetoShape> pareto_shapes(const ReportContents& r, const std::string& agent) {
+  std::map<std::string, ParetoShape> shapes;
+  for (const RunMetrics* m : runs_of(r, agent)) {
+    for (const KeptNetwork& n : m->kept.networks) {
+      if (!std::isfinite(n.greedy_mean)) continue;
+      ParetoShape& s = shapes[n.arch];
+      s.arch = n.arch;
+      s.macs = n.macs;
+      s.mean_greedy += n.greedy_mean;  // a sum until below
+      ++s.runs;
+    }
+  }
+  for (auto& entry : shapes) entry.second.mean_greedy /= static_cast<double>(entry.second.runs);
+  std::vector<ParetoShape> front;
+  for (const auto& [name, s] : shapes) {
+    bool dominated = false;
+    for (const auto& [other_name, o] : shapes) {
+      if (other_name != name && o.macs <= s.macs && o.mean_greedy > s.mean_greedy) dominated = true;
+    }
+    if (!dominated) front.push_back(s);
+  }
+  std::sort(front.begin(), front.end(), [](const ParetoShape& x, const ParetoShape& y) {
+    return x.macs != y.macs ? x.macs < y.macs : x.arch < y.arch;
+  });
+  return front;
+}
+
 TextTable pareto_table(const ReportContents& r) {
   TextTable t;
   t.header = {"agent", "shape", "MACs per action", "runs that ended with it", "mean greedy return"};
   for (const AgentSummary& a : r.agents) {
-    struct Shape {
-      double macs = 0.0, sum = 0.0;
-      std::size_t runs = 0;
-    };
-    std::map<std::string, Shape> shapes;
-    for (const RunMetrics* m : runs_of(r, a.agent)) {
-      for (const KeptNetwork& n : m->kept.networks) {
-        if (!std::isfinite(n.greedy_mean)) continue;
-        Shape& s = shapes[n.arch];
-        s.macs = n.macs;
-        s.sum += n.greedy_mean;
-        ++s.runs;
-      }
-    }
-    std::vector<std::pair<std::string, Shape>> front;
-    for (const auto& [name, s] : shapes) {
-      const double mean = s.sum / static_cast<double>(s.runs);
-      bool dominated = false;
-      for (const auto& [other_name, o] : shapes) {
-        const double other = o.sum / static_cast<double>(o.runs);
-        if (other_name != name && o.macs <= s.macs && other > mean) dominated = true;
-      }
-      if (!dominated) front.emplace_back(name, s);
-    }
-    std::sort(front.begin(), front.end(), [](const auto& x, const auto& y) {
-      return x.second.macs != y.second.macs ? x.second.macs < y.second.macs : x.first < y.first;
-    });
-    for (const auto& [name, s] : front) {
-      t.rows.push_back({a.label, name, fmt_num(s.macs), std::to_string(s.runs),
-                        fmt_num(s.sum / static_cast<double>(s.runs))});
+    for (const ParetoShape& s : pareto_shapes(r, a.agent)) {
+      t.rows.push_back({a.label, s.arch, fmt_num(s.macs), std::to_string(s.runs), fmt_num(s.mean_greedy)});
     }
   }
   return t;

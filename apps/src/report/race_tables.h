@@ -26,6 +26,17 @@ struct TextTable {
 constexpr double kCostRuleShare = 0.02;
 constexpr double kSmallestWithinPercent = 2.0;
 
+// One shape of an agent's return-cost Pareto set: the mean greedy return,
+// on the report's 100 states, of the runs that ended with it as a candidate.
+struct ParetoShape {
+  std::string arch;
+  double macs = 0.0;
+  double mean_greedy = 0.0;
+  std::size_t runs = 0;
+};
+// Cheapest first; empty for an agent whose runs kept no candidates.
+std::vector<ParetoShape> pareto_shapes(const ReportContents& report, const std::string& agent);
+
 TextTable race_course_table(const ReportContents& report);
 TextTable cheaper_choice_table(const ReportContents& report);
 TextTable pareto_table(const ReportContents& report);
