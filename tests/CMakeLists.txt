@@ -56,7 +56,8 @@ target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 nasdqn_add_suite(learning LABELS slow)
 # distill_pairs runs as two ctest entries, each distilling from half of the
 # teachers (NASDQN_DISTILL_SHARD=k/n), so both cores share its 729 pairs:
-# alone it was the release suite's longest test (4-8 min on the AVX2 VM).
+# as one entry it is the release suite's longest test (4-8 min on a 2-core
+# AMD EPYC, AVX2).
 nasdqn_add_suite(distill_pairs LABELS slow)
 add_test(NAME distill_pairs_odd COMMAND test_distill_pairs)
 set_tests_properties(distill_pairs PROPERTIES TIMEOUT 1200 ENVIRONMENT "NASDQN_DISTILL_SHARD=0/2")
@@ -83,15 +84,15 @@ if(TARGET nasdqn_app_core)
   add_subdirectory(app)
 endif()
 
-# The C interface, compiled as C99 (issue #8).
+# The C interface, compiled as C99.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/c_api/CMakeLists.txt)
   add_subdirectory(c_api)
 endif()
 
-# Cross-target and flag-audit checks (issue #6).
+# Cross-target and flag-audit checks.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cross/CMakeLists.txt)
   add_subdirectory(cross)
 endif()
 
-# The checkpoint loader's fuzz regressions (issue #5); tools/fuzz fuzzes.
+# The checkpoint loader's fuzz regressions; tools/fuzz fuzzes.
 add_subdirectory(fuzz)

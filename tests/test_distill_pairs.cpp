@@ -2,7 +2,7 @@
 // minute at -O3, so it runs in the gcc -O3 build only, like the learning
 // test). Each pair starts from the preserve transfer (exact pairs need no
 // step) and distils a briefly trained teacher with the default settings.
-// The targets (relative RMSE <= 1% and greedy agreement >= 99% on
+// The distillation targets (relative RMSE <= 1% and greedy agreement >= 99% on
 // the probes within the step cap) are reported pair by pair; the README
 // says which pairs miss them and why. NASDQN_DISTILL_SHARD=k/n keeps the
 // teachers s with s % n == k (ctest runs two halves side by side); unset,

@@ -1,7 +1,7 @@
 // The learner learns (label: slow). The fixed 3x64 agent with the paper's
 // defaults must push its 50-episode mean return above 150 within 400
 // episodes. For calibration, a PyTorch implementation of the same
-// configuration crossed 150 at episode ~176 (issue #2).
+// configuration crossed 150 at episode ~176.
 #include <doctest/doctest.h>
 
 #include <vector>

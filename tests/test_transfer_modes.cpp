@@ -82,7 +82,7 @@ TEST_CASE("preserve: every widening and ReLU-deepening pair computes the trained
         differing_bits += bits(q_new[k]) != bits(q_old[k]) ? 1u : 0u;
       }
       CHECK(max_q > 0.0f);
-      CHECK(max_dq <= 1e-5f * max_q);  // the issue's bound
+      CHECK(max_dq <= 1e-5f * max_q);  // the required bound
       CHECK(differing_bits == 0u);     // and what the construction promises: the same bits
       for (std::uint32_t p = 0; p < kProbes; ++p) {
         CHECK(argmax_action(&q_new[p * kActionCount]) == argmax_action(&q_old[p * kActionCount]));

@@ -37,9 +37,9 @@ endif()
 # The crash suite's long form kills at every file call of its runs instead
 # of a spread of them (test_crash_resume.cpp); optional: label "long".
 # Under -O0 and the sanitizers the default form kills at a quarter of the
-# spread (the named cases kept): on the 2-core AVX2 VM the full spread took
-# 17 min of a clang -O0 build, the light one 3 min (tools/test now runs it
-# in the ASan build; clang -O0 runs it with --full).
+# spread (the named cases kept): on a 2-core AMD EPYC (AVX2) the full
+# spread took 17 min of a clang -O0 build, the light one 3 min (tools/test
+# runs it in the ASan build; clang -O0 runs it with --full).
 if(TARGET app_test_crash_resume)
   if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
     set_tests_properties(app_test_crash_resume PROPERTIES ENVIRONMENT "NASDQN_CRASH_SWEEP=light")

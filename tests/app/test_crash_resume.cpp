@@ -1,5 +1,5 @@
-// Issue #14's property, checked at every point it names rather than at two
-// hand-picked ones: after SIGKILL (or a simulated power cut) at any instant
+// The crash property, checked at points spread over the whole run rather
+// than at two hand-picked ones: after SIGKILL (or a simulated power cut) at any instant
 // of `nasdqn run` or `nasdqn train`, `--resume` finishes the runs and every
 // file of the result (CSVs, decisions, run.json, checkpoints, policies,
 // report, figures) is byte-identical to an uninterrupted run's. The frozen
@@ -7,8 +7,9 @@
 //
 // The kills are placed through the fault hook (kill@N: SIGKILL at the N-th
 // file call, half of the bytes of a write first), spread over the whole
-// run, plus the cases issue #14 names, plus wall-clock SIGKILLs from
-// outside. NASDQN_CRASH_SWEEP=all (ctest app_test_crash_resume_long) kills
+// run, plus named cases (before the first architecture update, inside a
+// checkpoint's, an episode row's and report.html's write), plus wall-clock
+// SIGKILLs from outside. NASDQN_CRASH_SWEEP=all (ctest app_test_crash_resume_long) kills
 // at every single call instead of a spread; NASDQN_CRASH_SWEEP=light (set by
 // CMake for -O0 and sanitizer builds, where each of the hundred processes
 // takes seconds) kills at a quarter of the spread, the named cases kept.
@@ -118,7 +119,7 @@ TEST_CASE("kill -9 at any file call of `nasdqn run`, then --resume: byte-identic
 
   SUBCASE("the named cases leave what they should before the resume") {
     // Before the first architecture update: the decisions file has only
-    // its header (issue #14's report: it was empty and resume refused).
+    // its header (an empty one would make the resume refuse the run).
     const std::string out = "named";
     REQUIRE(run_cli(command + " --out " + out, dir,
                     frozen_env("NASDQN_TEST_IO_FAULT=kill@" + std::to_string(named.before_first_update)))
@@ -174,9 +175,9 @@ TEST_CASE("kill -9 at any file call of `nasdqn train` (the shared directory's co
 }
 
 TEST_CASE("wall-clock SIGKILLs from outside, then --resume: byte-identical") {
-  // Issue #14's report: train --agent small ... --checkpoint-every 20,
+  // The case guarded: train --agent small ... --checkpoint-every 20,
   // killed at ~0.7 s and ~1.5 s (episodes ~90 and ~135, before the first
-  // architecture update at 200), refused to resume.
+  // architecture update at 200), must still resume.
   const std::string dir = fast_scratch_dir("crash_clock");
   const std::string command =
       "train --agent small --seed 1 --episodes 300 --checkpoint-every 20 --set env.horizon=60 "

@@ -1,4 +1,4 @@
-// Issue #14 part 2: an injected ENOSPC or EIO at any file call of a short
+// An injected ENOSPC or EIO at any file call of a short
 // run (NASDQN_TEST_IO_FAULT=enospc@N / eio@N, every N the run makes) either
 //   - stops it with one line that names the operation, the file and the
 //     error, a non-zero exit, and a state that `--resume` (fault cleared)
@@ -176,7 +176,7 @@ TEST_CASE("ENOSPC and EIO at every file call of a resume") {
 TEST_CASE("a real file-size limit (ulimit -f) mid-checkpoint: a clean error, no temporary, exact resume") {
   // Not injected: the kernel refuses the write past the limit (EFBIG; the
   // app ignores SIGXFSZ, which would otherwise kill it mid-write and leave
-  // the temporary behind, as issue #14 found).
+  // the temporary behind).
   const std::string dir = fast_scratch_dir("io_fsize");
   const std::string command = std::string("train --agent nas --seed 1 ") + crash_run_options();
   REQUIRE(run_cli(command + " --out ref", dir, frozen_env()).exit_code == 0);

@@ -1,7 +1,7 @@
-// Issue #14 part 4: many `nasdqn train` jobs started at the same instant
-// into one directory (the README's cluster mode) all succeed, and a second
-// job for a run that is already running refuses instead of interleaving
-// rows, without a killed holder ever blocking the run for good.
+// Many `nasdqn train` jobs started at the same instant into one directory
+// (the README's cluster mode) all succeed, and a second job for a run that
+// is already running refuses instead of interleaving rows, without a killed
+// holder ever blocking the run for good.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,8 +37,8 @@ std::string gated_jobs(const std::string& dir, unsigned jobs) {
 
 TEST_CASE("eight train jobs started at one instant into one directory all finish") {
   constexpr unsigned kJobs = 8;
-  // Rounds: the race this guards against (issue #14: one of eight failed
-  // renaming a shared config.json.tmp) does not fire every time.
+  // Rounds: the race this guards against (one of eight jobs failing to
+  // rename a shared config.json.tmp) does not fire every time.
   for (int round = 0; round < 3; ++round) {
     CAPTURE(round);
     const std::string dir = scratch_dir("many_writers");

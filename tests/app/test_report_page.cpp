@@ -1,4 +1,4 @@
-// The page a person reads (issue #13 part 5): the result first, then the
+// The page a person reads: the result first, then the
 // claims as a verdict table with the rules folded, the parameters last and
 // folded, floats as a person writes them.
 #include <doctest/doctest.h>

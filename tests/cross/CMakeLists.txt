@@ -1,4 +1,4 @@
-# Cross-target and flag-audit checks (issue #6), in every host build.
+# Cross-target and flag-audit checks, in every host build.
 # The cross-target runs themselves live in tools/crosscheck and
 # platform/cortex-m; these tests only need the build's own database.
 

@@ -1,4 +1,4 @@
-// `nasdqn study`: a grid of scenario x agent x seed (issue #13) through the
+// `nasdqn study`: a grid of scenario x agent x seed through the
 // same runs as `nasdqn run`, one run directory per scenario, all runs on one
 // scheduler (longest first across the whole grid), then the reports.
 #include <cstdio>

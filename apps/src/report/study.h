@@ -1,4 +1,4 @@
-// The disk side of a study's report (issue #13): reads the scenario
+// The disk side of a study's report: reads the scenario
 // directories `nasdqn study` wrote (each keeps its own full report): the
 // runs under DIR/<scenario>/runs/ with the runs the summary.json beside
 // them keeps (new agents' runs beside committed summaries, combine.h), or

@@ -1,4 +1,4 @@
-// What the report of a study (nasdqn study, issue #13) shows, assembled once
+// What the report of a study (nasdqn study) shows, assembled once
 // from its scenario directories: each scenario's own report contents, the
 // pendulum's optimal, zero-torque and random-action returns for that
 // scenario as the yardstick, the agent pairs that matter, and the paper's

@@ -1,4 +1,4 @@
-// The text of a study's report (issue #13), from its assembled contents
+// The text of a study's report, from its assembled contents
 // only: study.md, study.csv, study.html and the performance profiles
 // (study.h reads the scenarios and writes the files). Per scenario: the
 // yardstick (optimal, zero-torque and random-action returns), a headline

@@ -60,8 +60,9 @@ struct RunResult {
   double rss_mib_end = -1;
 };
 
-// Where run.json's first private-memory sample is taken (issue #7: "no
-// growth between 200 and 2000 episodes"); run.json names it.
+// Where run.json's first private-memory sample is taken: from here to the
+// end of the run (2000 episodes in the reference runs) the memory must not
+// grow; run.json names it.
 constexpr std::uint32_t kRssEarlyEpisode = 200;
 
 // Runs `spec` to the end (or until a stop is requested), writing the

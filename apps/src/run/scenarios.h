@@ -1,4 +1,4 @@
-// Named initial-state distributions of the pendulum (issue #13): the task a
+// Named initial-state distributions of the pendulum: the task a
 // study runs its agents on. Each is a set of env.* values applied on top of
 // the configuration; everything else (plant, horizon, rewards) stays as
 // configured.

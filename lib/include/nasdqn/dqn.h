@@ -17,7 +17,7 @@
 
 namespace nasdqn {
 
-// Every learner hyperparameter with the paper's / issue's default.
+// Every learner hyperparameter, with the paper's default where it gives one.
 struct DqnConfig {
   float gamma = 0.99f;                  // discount, [0, 1]
   std::uint32_t batch_size = 64;        // N, 1..4096
