@@ -1,7 +1,20 @@
 cmake_minimum_required(VERSION 3.21)
 project(nasdqn VERSION 0.1.0 DESCRIPTION "Deterministic NAS-DQN for embedded controllers" LANGUAGES CXX)
 
-option(NASDQN_BUILD_TESTS "Build the doctest suites" ${PROJECT_IS_TOP_LEVEL})
+# The doctest suites. AUTO, the default at top level, builds them when
+# doctest is found and otherwise says so in one line, so that the library
+# and the app build on a machine without it. ON requires doctest: a build
+# meant to test (CMakePresets.json, so tools/test; tools/crosscheck,
+# tools/regen-golden) must fail at configure rather than pass by testing
+# nothing. OFF skips them, and is the default as a subproject.
+if(PROJECT_IS_TOP_LEVEL)
+  set(nasdqn_tests_default AUTO)
+else()
+  set(nasdqn_tests_default OFF)
+endif()
+set(NASDQN_BUILD_TESTS ${nasdqn_tests_default} CACHE STRING
+    "Build the doctest suites: AUTO (when doctest is found), ON (doctest required) or OFF")
+set_property(CACHE NASDQN_BUILD_TESTS PROPERTY STRINGS AUTO ON OFF)
 option(NASDQN_BUILD_APPS "Build the host app" ${PROJECT_IS_TOP_LEVEL})
 option(NASDQN_NATIVE "Compile for the build machine's CPU (-march=native); results do not change" OFF)
 option(NASDQN_WERROR "Treat warnings as errors" OFF)
@@ -27,7 +40,23 @@ if(NASDQN_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
 endif()
 
-if(NASDQN_BUILD_TESTS)
+string(TOUPPER "${NASDQN_BUILD_TESTS}" nasdqn_tests_mode)
+if(nasdqn_tests_mode STREQUAL "AUTO")
+  find_package(doctest QUIET)
+  if(doctest_FOUND)
+    set(nasdqn_tests ON)
+  else()
+    set(nasdqn_tests OFF)
+    message(STATUS "nasdqn: doctest not found, the test suites are skipped "
+                   "(install doctest-dev, or run tools/test, which installs it)")
+  endif()
+elseif(NASDQN_BUILD_TESTS)
+  find_package(doctest REQUIRED)
+  set(nasdqn_tests ON)
+else()
+  set(nasdqn_tests OFF)
+endif()
+if(nasdqn_tests)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,4 +1,4 @@
-find_package(doctest REQUIRED)
+# doctest::doctest comes from the top level's find_package (NASDQN_BUILD_TESTS).
 
 # Test code compares against double-precision references on purpose, so the
 # suites drop -Wconversion/-Wdouble-promotion; lib/ and apps/ keep them.
