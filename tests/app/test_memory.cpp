@@ -44,8 +44,10 @@ void check_flat(const std::string& args, const std::string& stem) {
   CHECK(at == 200.0);
   CHECK(early > 0.0);
   // Anonymous pages counted exactly (smaps_rollup). Measured: no page of
-  // growth; two 4 KiB pages are allowed for the C library's bookkeeping.
-  CHECK(end - early <= 8.0 / 1024.0);
+  // growth; two 4 KiB pages are allowed for the C library's bookkeeping,
+  // plus the rounding of run.json's MiB to 3 decimals (each sample off by
+  // up to 0.0005 MiB).
+  CHECK(end - early <= 8.0 / 1024.0 + 0.001);
 }
 
 }  // namespace
