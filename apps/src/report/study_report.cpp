@@ -119,19 +119,15 @@ const char* const kProfileNote =
     "A performance profile: for each x, the fraction of the agent's runs whose final mean (last 100 "
     "episodes) reaches x; a curve further right and up is better everywhere (Agarwal et al. 2021).";
 
-// The tables of race_tables.h that have rows, each under its note.
-struct CandidateTables {
-  std::vector<std::pair<const char*, TextTable>> tables;
-};
-CandidateTables candidate_tables(const ScenarioResult& s) {
-  CandidateTables c;
-  const std::pair<const char*, TextTable> all[] = {{kRaceCourseNote, race_course_table(s.report)},
-                                                   {kCheaperChoiceNote, cheaper_choice_table(s.report)},
-                                                   {kParetoNote, pareto_table(s.report)}};
-  for (const auto& t : all) {
-    if (!t.second.rows.empty()) c.tables.push_back(t);
+// The tables of race_tables.h that have rows, each with its note.
+std::vector<std::pair<const char*, TextTable>> candidate_tables(const ScenarioResult& s) {
+  std::vector<std::pair<const char*, TextTable>> out;
+  for (auto& t : {std::make_pair(kRaceCourseNote, race_course_table(s.report)),
+                  std::make_pair(kCheaperChoiceNote, cheaper_choice_table(s.report)),
+                  std::make_pair(kParetoNote, pareto_table(s.report))}) {
+    if (!t.second.rows.empty()) out.push_back(t);
   }
-  return c;
+  return out;
 }
 
 }  // namespace
@@ -146,7 +142,7 @@ std::string study_markdown(const StudyContents& study) {
            cost_plane_caption(cost_plane_of(s.report, s.yardstick)) + "\n\n";
     out += std::string(kPairsNote) + "\n\n" +
            (s.pairs.empty() ? std::string(kNoPairs) + "\n" : as_markdown(pairs_table(s))) + "\n";
-    for (const auto& t : candidate_tables(s).tables) {
+    for (const auto& t : candidate_tables(s)) {
       out += std::string(t.first) + "\n\n" + md_table(t.second.header, t.second.rows) + "\n";
     }
     out += "The paper's claims, per transfer mode:\n\n" + as_markdown(claims_table(s)) + "\n";
@@ -246,9 +242,9 @@ std::string study_html(const StudyContents& study, const std::vector<std::string
            html_escape(cost_plane_caption(cost_plane_of(s.report, s.yardstick))) + "</figcaption></figure>\n";
     out += "<h3>Which agent beats which</h3>\n<p>" + html_escape(kPairsNote) + "</p>\n" +
            (s.pairs.empty() ? "<p>" + html_escape(kNoPairs) + "</p>\n" : as_html(pairs_table(s)));
-    const CandidateTables candidates = candidate_tables(s);
-    if (!candidates.tables.empty()) out += "<h3>Choosing among candidates</h3>\n";
-    for (const auto& t : candidates.tables) {
+    const auto candidates = candidate_tables(s);
+    if (!candidates.empty()) out += "<h3>Choosing among candidates</h3>\n";
+    for (const auto& t : candidates) {
       out += "<p>" + html_escape(t.first) + "</p>\n" + html_table(t.second.header, t.second.rows);
     }
     out += "<h3>The paper's claims, per transfer mode</h3>\n" + as_html(claims_table(s));

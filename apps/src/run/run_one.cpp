@@ -173,6 +173,10 @@ std::string run_json(const RunSpec& spec, const nasdqn::Trainer& t, const RunRes
     }
     json += kept_json(*policies);
   }
+  if (nasdqn::trainer_diverged(t)) {
+    json += ", \"diverged\": true, \"diverged_episode\": " + std::to_string(t.divergence.episode) +
+            ", \"diverged_what\": \"" + nasdqn::divergence_kind_text(t.divergence.kind) + "\"";
+  }
   return json + "}\n";
 }
 
@@ -461,10 +465,7 @@ std::string divergence_line(const RunSpec& spec, const nasdqn::Trainer& t) {
 RunResult stop_diverged(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
                         nasdqn_host::OutputFile* episodes, nasdqn_host::OutputFile* decisions, RunResult result) {
   std::string error;
-  std::string json = run_json(spec, t, result, nullptr);
-  json.erase(json.size() - 2);  // "}\n"
-  json += ", \"diverged\": true, \"diverged_episode\": " + std::to_string(t.divergence.episode) +
-          ", \"diverged_what\": \"" + nasdqn::divergence_kind_text(t.divergence.kind) + "\"}\n";
+  const std::string json = run_json(spec, t, result, nullptr);
   if (!sync_rows(episodes, decisions, &error) || !episodes->close(&error) || !decisions->close(&error) ||
       !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem), json, &error)) {
     result.error = error;
