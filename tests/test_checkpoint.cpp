@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -233,4 +234,36 @@ TEST_CASE("a checkpoint whose PRNG state is all zero is refused (its draws would
   CHECK(s.code == StatusCode::kCorruptData);
   CHECK(std::string(s.message).find("PRNG") != std::string::npos);
   CHECK(save(*t) == before);
+}
+
+TEST_CASE("a checkpoint holding a non-finite weight or transition is refused, and the trainer is left as it was") {
+  // checkpoint_save writes no diverged trainer; a NaN or Inf in a valid
+  // frame is a damaged or edited file, refused before anything is applied.
+  for (const AgentKind agent : {AgentKind::kNasDqn, AgentKind::kRace}) {
+    CAPTURE(static_cast<int>(agent));
+    TrainerBox t(tiny(agent));
+    for (int s = 0; s < 15; ++s) trainer_step(*t, nullptr);
+    REQUIRE(t->replay.size > 0u);
+    const std::vector<std::uint8_t> before = save(*t);
+
+    float& weight = t->online.params[3];
+    const float kept_weight = weight;
+    weight = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<std::uint8_t> bad_weight = save(*t);
+    weight = kept_weight;
+    Status s = checkpoint_load(*t, bad_weight.data(), bad_weight.size());
+    CHECK(s.code == StatusCode::kCorruptData);
+    CHECK(std::string(s.message).find("non-finite network parameter") != std::string::npos);
+    CHECK(save(*t) == before);
+
+    float& reward = t->replay.slots[0].reward;
+    const float kept_reward = reward;
+    reward = std::numeric_limits<float>::infinity();
+    const std::vector<std::uint8_t> bad_reward = save(*t);
+    reward = kept_reward;
+    s = checkpoint_load(*t, bad_reward.data(), bad_reward.size());
+    CHECK(s.code == StatusCode::kCorruptData);
+    CHECK(std::string(s.message).find("non-finite transition") != std::string::npos);
+    CHECK(save(*t) == before);
+  }
 }

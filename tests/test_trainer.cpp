@@ -218,6 +218,33 @@ TEST_CASE("divergence: the first non-finite TD error stops the trainer where it 
   }
 }
 
+TEST_CASE("divergence: loading the last finite checkpoint brings the same trainer back") {
+  // The way back in-process: the checkpoint saved before the divergence,
+  // loaded into the diverged trainer, clears the divergence and replays
+  // the same run (which, deterministic, diverges again at the same step).
+  TrainerBox box(diverging(3));
+  trainer_run_episode(*box, nullptr);
+  REQUIRE_FALSE(trainer_diverged(*box));
+  std::vector<std::uint8_t> good(checkpoint_size(*box));
+  std::size_t written = 0;
+  REQUIRE(checkpoint_save(*box, good.data(), good.size(), &written).ok());
+  const std::uint64_t saved_steps = box->total_steps;
+  trainer_run(*box, nullptr);
+  REQUIRE(trainer_diverged(*box));
+  const Divergence first = box->divergence;
+
+  REQUIRE(checkpoint_load(*box, good.data(), written).ok());
+  CHECK_FALSE(trainer_diverged(*box));
+  CHECK(box->divergence.kind == DivergenceKind::kNone);
+  CHECK(box->total_steps == saved_steps);
+  trainer_step(*box, nullptr);
+  CHECK(box->total_steps == saved_steps + 1u);
+  trainer_run(*box, nullptr);
+  REQUIRE(trainer_diverged(*box));
+  CHECK(box->divergence.kind == first.kind);
+  CHECK(box->divergence.total_step == first.total_step);
+}
+
 TEST_CASE("divergence: a parameter gone non-finite is found by the scan at the episode's end") {
   // Before learning starts no TD error is computed; a corrupted weight is
   // then caught at the end of the episode, and that episode still reported.

@@ -544,8 +544,18 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   const std::size_t kept_count = kept_param_count(staged);
   const bool race = staged.config.agent == AgentKind::kRace;
   const std::size_t own_count = race ? race_param_count(staged) : 2u * param_count(arch);
-  if (!io.r.skip((own_count + previous_count + kept_count) * 4u)) {
+  // checkpoint_save never writes a diverged trainer, so a non-finite weight
+  // or transition value is corruption (or a hand-edited file); accepting it
+  // would only make the first step report a divergence that was loaded.
+  const std::size_t weight_count = own_count + previous_count + kept_count;
+  if (!io.r.skip(weight_count * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
+  }
+  {
+    ByteReader scan{payload.data, payload.size, weights_at, false};
+    for (std::size_t k = 0; k < weight_count; ++k) {
+      if (!is_finite(scan.f32())) return make_error(StatusCode::kCorruptData, "checkpoint holds a non-finite network parameter");
+    }
   }
   const std::size_t replay_at_pos = io.r.pos;
   for (std::uint32_t i = 0; i < dims.replay_size; ++i) {
@@ -555,6 +565,9 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
     if (tr.action >= kActionCount || tr.done > 1u) {
       return make_error(StatusCode::kCorruptData, "checkpoint replay holds an invalid transition");
     }
+    bool finite = is_finite(tr.reward);
+    for (std::size_t k = 0; k < kObservationSize; ++k) finite = finite && is_finite(tr.state[k]) && is_finite(tr.next_state[k]);
+    if (!finite) return make_error(StatusCode::kCorruptData, "checkpoint replay holds a non-finite transition");
   }
   if (io.r.pos != io.r.size) return make_error(StatusCode::kCorruptData, "checkpoint has trailing bytes");
 
@@ -589,6 +602,10 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   for (std::uint32_t i = 0; i < dims.replay_size; ++i) io_transition(ring, staged.replay.slots[i]);
   staged.replay.size = dims.replay_size;
   staged.replay.head = dims.replay_size == staged.replay.capacity ? 0u : dims.replay_size;
+  // Every checkpoint is of a finite trainer, so loading one into a trainer
+  // that diverged since (the way back to its last good state) clears the
+  // divergence with the rest of the state.
+  staged.divergence = Divergence{};
   trainer = staged;
   return ok_status();
 }

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <vector>
 
 #include "nasdqn/checkpoint.h"
@@ -54,11 +55,16 @@ void try_load(const std::vector<std::uint8_t>& input) {
   (void)nasdqn::checkpoint_read_config(input.data(), input.size(), &config);
   Box& b = box();
   if (nasdqn::checkpoint_load(b.trainer, input.data(), input.size()).ok()) {
-    // An accepted state must be usable: step it and save it again.
+    // An accepted state must be usable: step it and save it again. Finite
+    // but huge weights may diverge within the three steps; then, and only
+    // then, the save is refused.
     for (int k = 0; k < 3; ++k) nasdqn::trainer_step(b.trainer, nullptr);
     std::vector<std::uint8_t> again(nasdqn::checkpoint_size(b.trainer));
     std::size_t written = 0;
-    if (!nasdqn::checkpoint_save(b.trainer, again.data(), again.size(), &written).ok()) std::abort();
+    const nasdqn::Status saved = nasdqn::checkpoint_save(b.trainer, again.data(), again.size(), &written);
+    const bool refused_as_diverged =
+        nasdqn::trainer_diverged(b.trainer) && saved.code == nasdqn::StatusCode::kFailedPrecondition;
+    if (!saved.ok() && !refused_as_diverged) std::abort();
   }
 }
 }  // namespace
@@ -86,6 +92,22 @@ bool write_checkpoint_seeds(const std::string& out_dir, int* count) {
     std::free(fresh.storage);
     if (!ok) return false;
     std::ofstream(out_dir + "/seed-" + std::to_string(steps), std::ios::binary)
+        .write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(written));
+    ++*count;
+  }
+  // Two states no finite run saves: a NaN weight (the loader refuses it)
+  // and finite weights so large that the next updates overflow (loaded,
+  // then diverged, then not saved again).
+  for (const float weight : {std::numeric_limits<float>::quiet_NaN(), 1e30f}) {
+    Box fresh;
+    for (std::uint32_t k = 0; k < 40; ++k) nasdqn::trainer_step(fresh.trainer, nullptr);
+    const std::size_t n = nasdqn::param_count(fresh.trainer.online.arch);
+    for (std::size_t k = 0; k < n; ++k) fresh.trainer.online.params[k] = weight;
+    std::size_t written = 0;
+    const bool ok = nasdqn::checkpoint_save(fresh.trainer, buf.data(), buf.size(), &written).ok();
+    std::free(fresh.storage);
+    if (!ok) return false;
+    std::ofstream(out_dir + (weight == weight ? "/seed-huge-weights" : "/seed-nan-weights"), std::ios::binary)
         .write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(written));
     ++*count;
   }
