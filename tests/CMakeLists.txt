@@ -44,6 +44,12 @@ nasdqn_add_suite(race)
 nasdqn_add_suite(names)
 nasdqn_add_suite(algorithm1)
 nasdqn_add_suite(checkpoint)
+# Outside Release builds (-O0, the sanitizers, the emulated cross targets)
+# the checkpoint suite's resume and bit-flip sweeps run in their light form
+# (test_checkpoint.cpp says what it keeps); the Release build runs them whole.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_tests_properties(checkpoint PROPERTIES ENVIRONMENT "NASDQN_CHECKPOINT_SWEEP=light")
+endif()
 nasdqn_add_suite(policy)
 nasdqn_add_suite(observation_check)
 nasdqn_add_suite(example_policy)
@@ -54,14 +60,20 @@ add_executable(golden_print golden_print.cpp support/golden_text.cpp)
 target_link_libraries(golden_print PRIVATE nasdqn::nasdqn)
 target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 nasdqn_add_suite(learning LABELS slow)
-# distill_pairs runs as two ctest entries, each distilling from half of the
-# teachers (NASDQN_DISTILL_SHARD=k/n), so both cores share its 729 pairs:
-# as one entry it is the release suite's longest test (4-8 min on a 2-core
-# AMD EPYC, AVX2).
+# distill_pairs runs as four ctest entries, each distilling from a quarter
+# of the teachers (NASDQN_DISTILL_SHARD=k/4: teachers s with s % 4 == k).
+# The default run keeps quarter 0: 7 teachers that between them have every
+# depth, width and activation of the space, each to all 27 students (189 of
+# the 729 pairs); the other three quarters are label "long"
+# (tools/test --full runs all 729). All of them take 4-8 min of CPU on a
+# 2-core AMD EPYC (AVX2).
 nasdqn_add_suite(distill_pairs LABELS slow)
-add_test(NAME distill_pairs_odd COMMAND test_distill_pairs)
-set_tests_properties(distill_pairs PROPERTIES TIMEOUT 1200 ENVIRONMENT "NASDQN_DISTILL_SHARD=0/2")
-set_tests_properties(distill_pairs_odd PROPERTIES TIMEOUT 1200 LABELS "unit;slow" ENVIRONMENT "NASDQN_DISTILL_SHARD=1/2")
+set_tests_properties(distill_pairs PROPERTIES TIMEOUT 1200 ENVIRONMENT "NASDQN_DISTILL_SHARD=0/4")
+foreach(quarter 1 2 3)
+  add_test(NAME distill_pairs_${quarter} COMMAND test_distill_pairs)
+  set_tests_properties(distill_pairs_${quarter} PROPERTIES TIMEOUT 1200 LABELS "unit;slow;long"
+                       ENVIRONMENT "NASDQN_DISTILL_SHARD=${quarter}/4")
+endforeach()
 set_tests_properties(learning PROPERTIES TIMEOUT 1200)
 
 # No allocation after init: global operator new/delete replaced and the C

@@ -3,6 +3,7 @@
 // trainer.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -70,6 +71,16 @@ TrainerConfig tiny(AgentKind agent) {
   c.race.eval_episodes = 3;
   return c;
 }
+
+// NASDQN_CHECKPOINT_SWEEP=light (tests/CMakeLists.txt sets it outside
+// Release builds: -O0, the sanitizers and the emulated cross targets, where
+// the full sweeps take most of the suite's minutes) resumes at two of the
+// five points and flips one bit of every byte instead of all eight; the
+// Release build runs them whole.
+bool light_sweep() {
+  const char* v = std::getenv("NASDQN_CHECKPOINT_SWEEP");
+  return v != nullptr && std::string(v) == "light";
+}
 }  // namespace
 
 TEST_CASE("resume equivalence: K steps + save + load into a fresh trainer + N-K steps == N steps straight") {
@@ -87,6 +98,7 @@ TEST_CASE("resume equivalence: K steps + save + load into a fresh trainer + N-K 
     // and one step before the end.
     const std::uint64_t ks[] = {17, 3 * 40, 3 * 40 + 1, 8 * 40 + 13, total - 1};
     for (std::uint64_t k : ks) {
+      if (light_sweep() && k != 3 * 40 && k != 8 * 40 + 13) continue;
       CAPTURE(agent);
       CAPTURE(k);
       TrainerBox first(c);
@@ -144,8 +156,10 @@ TEST_CASE("every strict prefix and every single-bit flip is refused, and the tra
 
     std::size_t accepted_flips = 0;
     std::vector<std::uint8_t> bad = good;
+    const bool light = light_sweep();
     for (std::size_t byte = 0; byte < good.size(); ++byte) {
       for (int bit = 0; bit < 8; ++bit) {
+        if (light && bit != static_cast<int>(byte % 8u)) continue;
         bad[byte] = static_cast<std::uint8_t>(good[byte] ^ (1u << bit));
         accepted_flips += checkpoint_load(*target, bad.data(), bad.size()).ok() ? 1u : 0u;
         bad[byte] = good[byte];

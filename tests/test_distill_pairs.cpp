@@ -5,7 +5,8 @@
 // The distillation targets (relative RMSE <= 1% and greedy agreement >= 99% on
 // the probes within the step cap) are reported pair by pair; the README
 // says which pairs miss them and why. NASDQN_DISTILL_SHARD=k/n keeps the
-// teachers s with s % n == k (ctest runs two halves side by side); unset,
+// teachers s with s % n == k (ctest runs quarter 0 by default and all four
+// quarters with tools/test --full; tests/CMakeLists.txt says why); unset,
 // every pair.
 #include <doctest/doctest.h>
 
