@@ -122,8 +122,8 @@ TEST_CASE("cost table: runs with a known network, mean MACs per action, shapes w
   CHECK(cost_table_header().size() == rows[0].size());
 }
 
-TEST_CASE("the M4F instruction table is the one the README gives for tools/act-cost") {
-  const std::string all = slurp(std::string(NASDQN_SOURCE_DIR) + "/README.md");
+TEST_CASE("the M4F instruction table is the one platform/cortex-m/README.md gives for tools/act-cost") {
+  const std::string all = slurp(std::string(NASDQN_SOURCE_DIR) + "/platform/cortex-m/README.md");
   const std::size_t table = all.find("| M4F instructions, -Os | M4F instructions, -O3 |");
   REQUIRE(table != std::string::npos);
   const std::string readme = all.substr(table);
