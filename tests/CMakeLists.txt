@@ -108,3 +108,11 @@ endif()
 
 # The checkpoint loader's fuzz regressions; tools/fuzz fuzzes.
 add_subdirectory(fuzz)
+
+# The documentation's links resolve and its measured figures equal the files
+# and tools that measure them (tools/check-docs says how they are marked).
+if(TARGET nasdqn_cli)
+  add_test(NAME docs_check
+    COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check-docs --nasdqn $<TARGET_FILE:nasdqn_cli>)
+  set_tests_properties(docs_check PROPERTIES LABELS "unit")
+endif()
