@@ -23,7 +23,7 @@ namespace {
 // for kTileRows x kTileVecs multiply-adds, so more rows per loaded vector
 // means fewer loads per flop, up to what the register file holds. With the
 // 32 registers of AVX-512, 8 x 2 (16 accumulators) was the fastest of
-// {4, 6, 8, 10, 12, 14, 16} x {1, 2, 3, 4} on the development machine
+// {4, 6, 8, 10, 12, 14, 16} x {1, 2, 3, 4} on a 2-core AMD EPYC with AVX-512
 // (forward 128x128 batch 64: 4 x 2 reached 99 GFLOP/s, 8 x 2 165); with the
 // 16 registers of SSE2/AVX, 4 x 2 (8 accumulators) stays the choice: 6 x 2
 // and 8 x 1 were slower there. The tile never changes a result, only which

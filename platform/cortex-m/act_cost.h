@@ -1,4 +1,5 @@
-// The workload of the act-cost measurement (README, "Cost of one action"),
+// The workload of the act-cost measurement (platform/cortex-m/README.md,
+// "Cost of one action"),
 // shared by the firmware that counts its instructions
 // (platform/cortex-m/fw_act_cost.cpp), the host test that checks the
 // firmware computed the host's Q-values (tests/test_act_cost.cpp) and
@@ -29,7 +30,8 @@
 namespace act_cost {
 
 constexpr int kShapeCount = 9;
-// In the order of `nasdqn bench --act` and of the README table.
+// In the order of `nasdqn bench --act` and of the table in
+// platform/cortex-m/README.md.
 constexpr nasdqn::ArchConfig kShapes[kShapeCount] = {
     {2, 32, nasdqn::Activation::kRelu},  {2, 64, nasdqn::Activation::kRelu},  {2, 128, nasdqn::Activation::kRelu},
     {3, 32, nasdqn::Activation::kRelu},  {3, 64, nasdqn::Activation::kRelu},  {3, 128, nasdqn::Activation::kRelu},

@@ -1,8 +1,8 @@
 // Test and measurement image: the executed-instruction cost of one
 // nasdqn::policy_act call for the 9 ReLU shapes of `nasdqn bench --act`
 // (the workload is act_cost.h, shared with the host test), the M4F columns
-// of the README's "Cost of one action", and of one policy_act_checked call
-// (the observation check's cost is the difference).
+// of "Cost of one action" in platform/cortex-m/README.md, and of one
+// policy_act_checked call (the observation check's cost is the difference).
 //
 // qemu-system-arm models no cycles and its DWT cycle counter reads 0, so
 // the image counts instructions instead: under `-icount shift=0` every

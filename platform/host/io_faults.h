@@ -15,7 +15,7 @@
 //   powercut@N   like kill@N, but first every file written through
 //                OutputFile loses what was not fsynced: what a power cut
 //                does to the page cache (renames and directory entries are
-//                not rolled back; see README "What survives what")
+//                not rolled back; see apps/README.md, "What survives what")
 // Unset or empty: no hook, no counting cost beyond one relaxed atomic add.
 // A malformed value stops the program at its first file call with a
 // message, so that a typo cannot turn a fault test into a plain run.

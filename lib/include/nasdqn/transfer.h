@@ -48,8 +48,8 @@ constexpr int kTransferModeCount = 4;
 
 // Every parameter of the transfer, with its default and unit. The
 // distillation defaults come from a small sweep on one NAS-DQN run (seed 1,
-// its switches at episodes 400 and 600; README "Switches that keep what was
-// learned" has the numbers): plain SGD left the relative RMSE at 0.10-0.38
+// its switches at episodes 400 and 600; lib/README.md, "Distillation", has
+// the numbers): plain SGD left the relative RMSE at 0.10-0.38
 // after 2000 steps, Adam reached 0.4-1.4% in every setting, and step 3e-3
 // with advantage weight 30 gave the best greedy agreement.
 struct TransferConfig {
