@@ -6,8 +6,11 @@ add_library(nasdqn STATIC
   src/check_rollouts.cpp
   src/checkpoint.cpp
   src/controller.cpp
-  src/dmath.cpp
+  src/dmath_exp_log.cpp
   src/dmath_lanes.cpp
+  src/dmath_sqrt.cpp
+  src/dmath_tanh.cpp
+  src/dmath_trig.cpp
   src/distill.cpp
   src/deploy.cpp
   src/dqn.cpp

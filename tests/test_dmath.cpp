@@ -145,8 +145,8 @@ bool same_bits(float a, float b) { return bits_of(a) == bits_of(b); }
 // a*b + c with a = b = 1 + 2^-12, c = -(1 + 2^-11): the exact product is
 // 1 + 2^-11 + 2^-24, which rounds (a tie, to even) to 1 + 2^-11, so the
 // unfused result is exactly 0. A fused multiply-add keeps the 2^-24 and
-// returns 2^-24 instead. This TU is compiled with -ffp-contract=off (as is
-// dmath.cpp); if that flag is lost, the compiler may fuse this expression.
+// returns 2^-24 instead. This TU is compiled with -ffp-contract=off (as are
+// lib/src/dmath_*.cpp); if that flag is lost, the compiler may fuse this expression.
 float mul_add_unfused(float a, float b, float c) { return a * b + c; }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The arithmetic cores of dmath, written once for a scalar float and for a
-// vector of floats (simd::Vec): dmath.cpp runs them on one value, the
+// vector of floats (simd::Vec): the scalar functions (dmath_exp_log.cpp,
+// dmath_tanh.cpp, dmath_trig.cpp) run them on one value, the
 // lane-parallel tanh (dmath_lanes.cpp) on a vector of them. A template is
 // the same expression tree whatever T is, and vector-extension arithmetic is
 // element-wise IEEE arithmetic, so every lane computes the bits the scalar

@@ -2,7 +2,7 @@
 // (series, compensated quotient, the special cases) and keeps the one the
 // scalar function would have taken, so each lane's bits are the scalar
 // function's. The float arithmetic is dmath_core.h's, shared with
-// dmath.cpp; only the branches become selections and the integer steps of
+// dmath_tanh.cpp and dmath_exp_log.cpp; only the branches become selections and the integer steps of
 // expm1 (k, 2^k) become integer lanes. Why it is worth it: the scalar tanh
 // costs ~16 ns per value on the development machine, which made a tanh
 // network several times slower to train than the same ReLU network.

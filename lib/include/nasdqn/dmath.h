@@ -6,7 +6,7 @@
 // manipulation, evaluated in an order fixed by the source; compiled with
 // -ffp-contract=off (no fused multiply-add) the result is the same bit
 // pattern on every conforming target. The definitions live in
-// lib/src/dmath.cpp so a user's compile flags can never change them.
+// lib/src/dmath_*.cpp so a user's compile flags can never change them.
 //
 // Accuracy (asserted by tests/test_dmath.cpp against libm in double):
 // see the table in that file; every function is within a few ulp over its

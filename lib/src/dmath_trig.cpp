@@ -1,117 +1,30 @@
-// Deterministic float transcendentals (see lib/include/nasdqn/dmath.h).
-//
-// Rules this file follows, and why:
-//  * Only IEEE-754 binary32 +, -, *, / (plus std::sqrt(float) in
-//    dmath::sqrt), integer arithmetic and bit copies. Each of those is exactly
-//    specified, so the result depends only on the order of operations.
-//  * That order is fixed by the source: every polynomial is written out in
-//    Horner form with explicit parentheses, and the file must be compiled
-//    with -ffp-contract=off so no a*b+c is fused into an FMA (an FMA rounds
-//    once instead of twice and would change the bits on FMA-capable targets).
-//    -ffast-math (which licenses reassociation) is rejected below.
-//  * No double: the Cortex-M4F FPU is single precision only.
-//  * Float -> int conversions only happen on values already known to be
-//    small integers (x86 and ARM disagree on out-of-range / NaN inputs).
-//  * Rounding to the nearest integer uses the "add and subtract 1.5 * 2^23"
-//    trick: for |v| < 2^22, v + 1.5*2^23 lies in [2^23, 2^24) where the float
-//    spacing is exactly 1, so the addition rounds v to an integer (ties to
-//    even, the IEEE default mode) and the subtraction is exact. The compiler
-//    may not fold (v + M) - M into v without -ffast-math.
-//  * Every NaN result is the canonical quiet NaN 0x7FC00000 (also for NaN
-//    inputs: the payload is dropped). NaNs produced by hardware arithmetic
-//    are not portable: x86 generates 0xFFC00000, ARM 0x7FC00000, and payload
-//    propagation rules differ, so no NaN is ever created by arithmetic here.
-//  * Subnormals are produced and consumed (exp/expm1 results below 2^-126,
-//    log of subnormal inputs). A target that runs its FPU in flush-to-zero
-//    mode will differ from the others in exactly those cases.
-//
-// Polynomial coefficients are Taylor coefficients (1/n!, 2/(2n+1)) rounded
-// to nearest float, with enough terms that truncation is far below half an
-// ulp on the reduced interval; measured errors are in tests/test_dmath.cpp.
+// sin and cos: the argument reduced by pi/2 (Cody-Waite up to 2^17,
+// Payne-Hanek beyond, both exact enough that the reduced argument is good
+// to a few ulp even next to a multiple of pi/2) and the two polynomials on
+// the reduced argument. One file because the two functions are the same
+// reduction and polynomials taken in a different quadrant order; the
+// pendulum calls both every step. Rules: dmath_scalar.h.
 
 #include "nasdqn/dmath.h"
 
-#include "dmath_core.h"
-
-#include <cfloat>
-#include <cmath>  // std::sqrt(float) only
 #include <cstdint>
-#include <cstring>
 
-#if defined(__FAST_MATH__)
-#error "dmath.cpp must not be compiled with -ffast-math (it relies on exact IEEE semantics)"
-#endif
-#if defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD == 1 || FLT_EVAL_METHOD == 2)
-#error "dmath.cpp needs float expressions evaluated in float (FLT_EVAL_METHOD 0), e.g. SSE not x87"
-#endif
-#if defined(__clang__)
-// Belt and braces: the build passes -ffp-contract=off; this also keeps clang
-// from contracting under its default -ffp-contract=on (clang's =fast ignores
-// pragmas). GCC has no such pragma and relies on the command-line flag.
-#pragma clang fp contract(off)
-#endif
+#include "dmath_core.h"
+#include "dmath_scalar.h"
 
 namespace nasdqn {
 namespace dmath {
 namespace {
 
-using core::expm1_poly;
-using core::kInvLn2;
-using core::kLn2Hi;
-using core::kLn2Lo;
 using core::round_small;
 using core::two_prod_err;
 using core::two_sum;
-
-// ---------------------------------------------------------------------------
-// Bit helpers.
-
-inline std::uint32_t to_bits(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-inline float from_bits(std::uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-constexpr std::uint32_t kSignMask = 0x80000000u;
-constexpr std::uint32_t kAbsMask = 0x7FFFFFFFu;
-constexpr std::uint32_t kInfBits = 0x7F800000u;
-constexpr std::uint32_t kQuietNanBits = 0x7FC00000u;
-
-inline float quiet_nan() { return from_bits(kQuietNanBits); }
-inline float pos_inf() { return from_bits(kInfBits); }
-inline float neg_inf() { return from_bits(kInfBits | kSignMask); }
-inline bool is_nan_bits(std::uint32_t u) { return (u & kAbsMask) > kInfBits; }
-
-// 2^n for n in [-126, 127], built from the exponent field (always exact).
-inline float pow2i(int n) {
-  return from_bits(static_cast<std::uint32_t>(n + 127) << 23);
-}
-
-// ---------------------------------------------------------------------------
-// exp / expm1 core.
-
-// Range reduction shared by exp and expm1: x = k*ln2 + (r + rc), |r| <~ ln2/2,
-// rc the rounding error of r. Requires |x| <= 104 so |k| <= 151.
-inline void exp_reduce(float x, int& k, float& r, float& rc) {
-  float kf;
-  core::exp_reduce(x, kf, r, rc);
-  k = static_cast<int>(kf);  // exact: kf is an integer in [-151, 129]
-}
-
-// y * 2^k for k in [-150, 128], y in [0.5, 2]. Two exact-range steps so
-// neither power of two leaves the normal range: y * 2^k1 stays normal, and
-// only the second multiplication rounds (once) into the subnormal range or
-// overflows to +Inf.
-inline float scale_pow2(float y, int k) {
-  const int k1 = k / 2;  // truncates toward zero; |k1|, |k - k1| <= 75
-  return (y * pow2i(k1)) * pow2i(k - k1);
-}
+using scalar::kAbsMask;
+using scalar::kInfBits;
+using scalar::kSignMask;
+using scalar::pow2i;
+using scalar::quiet_nan;
+using scalar::to_bits;
 
 // ---------------------------------------------------------------------------
 // sin / cos core.
@@ -348,138 +261,6 @@ float cos(float x) {
     case 2u: return -cos_poly(red.hi, red.lo);
     default: return sin_poly(red.hi, red.lo);
   }
-}
-
-float exp(float x) {
-  const std::uint32_t ix = to_bits(x);
-  if (is_nan_bits(ix)) return quiet_nan();
-  // Beyond these the result is certainly +Inf / +0 (ln(FLT_MAX) = 88.72,
-  // ln(2^-150) = -103.97); also catches +-Inf. Between 88.72 and 89 the
-  // final scaling overflows to +Inf by itself, and between -104 and -103.97
-  // it rounds to 0 by itself.
-  if (x > 89.0f) return pos_inf();
-  if (x < -104.0f) return 0.0f;
-  int k;
-  float r, rc;
-  exp_reduce(x, k, r, rc);
-  // e^x = 2^k * (1 + (e^(r+rc) - 1)); 1 + q is the only large rounding.
-  // Results below 2^-126 are subnormal, rounded once from 1 + q (so within
-  // about one subnormal ulp).
-  const float y = 1.0f + expm1_poly(r, rc);
-  return scale_pow2(y, k);
-}
-
-float expm1(float x) {
-  const std::uint32_t ix = to_bits(x);
-  if (is_nan_bits(ix)) return quiet_nan();
-  if (x > 89.0f) return pos_inf();
-  // e^x < 2^-25 below -17.33, so e^x - 1 rounds to -1 (also catches -Inf).
-  if (x < -18.0f) return -1.0f;
-  const std::uint32_t ax = ix & kAbsMask;
-  // |x| < 2^-25: e^x - 1 = x (1 + x/2 + ...) rounds to x; returns -0 for -0.
-  if (ax < 0x33000000u) return x;
-  // |x| < 0.5: the polynomial directly, no reduction. Reducing here would
-  // mean computing 2^k(1+q) - 1 with k = +-1 and q near -0.29, which cancels.
-  if (ax < 0x3F000000u) return expm1_poly(x, 0.0f);
-  int k;
-  float r, rc;
-  exp_reduce(x, k, r, rc);  // |x| >= 0.5, so k != 0
-  const float q = expm1_poly(r, rc);
-  if (k > 24) {
-    // e^x - 1 = 2^k * (1 + (q - 2^-k)): 1 - 2^-k is no longer exact, but
-    // q - 2^-k is (nearly) exact and the single rounding of 1 + (q - 2^-k)
-    // is the only one before the exact (or overflowing) scaling. For k >= 64
-    // the 2^-k is far below the rounding error of q and is dropped (2^-k
-    // would also leave the normal range for k > 126).
-    const float qk = k < 64 ? q - pow2i(-k) : q;
-    return scale_pow2(1.0f + qk, k);
-  }
-  if (k < -24) {
-    // x in [-18, -16.98): the result is -1 + 2^k(1+q), 2^k(1+q) < 2^-24.
-    return (1.0f + q) * pow2i(k) - 1.0f;
-  }
-  // e^x - 1 = 2^k * (q + (1 - 2^-k)). For |k| <= 24, 1 - 2^-k is exact
-  // (at most 24 significant bits) and the multiplication by 2^k is exact,
-  // so the one addition is the only rounding.
-  return (q + (1.0f - pow2i(-k))) * pow2i(k);
-}
-
-// log constants: 2/(2n+1) rounded, for log(m) = 2*atanh(s) = 2s + 2s^3/3 + ...
-constexpr float kLog3 = 0.666666687f;  // 2/3
-constexpr float kLog5 = 0.400000006f;  // 2/5
-constexpr float kLog7 = 0.285714298f;  // 2/7
-constexpr float kLog9 = 0.222222224f;  // 2/9
-constexpr float kLog11 = 0.181818187f; // 2/11
-constexpr float kLog13 = 0.15384616f;  // 2/13
-
-float log(float x) {
-  std::uint32_t ix = to_bits(x);
-  if (is_nan_bits(ix)) return quiet_nan();
-  if ((ix & kAbsMask) == 0u) return neg_inf();  // log(+-0) = -Inf
-  if ((ix & kSignMask) != 0u) return quiet_nan();  // x < 0, including -Inf
-  if (ix == kInfBits) return pos_inf();
-  int e = 0;
-  if (ix < 0x00800000u) {
-    // Subnormal: scale by 2^25 (exact) so the exponent field is meaningful.
-    ix = to_bits(x * 33554432.0f);
-    e = -25;
-  }
-  e += static_cast<int>(ix >> 23) - 127;
-  std::uint32_t mbits = ix & 0x007FFFFFu;
-  // m in [sqrt(2)/2, sqrt(2)): mantissas at or above 0x3504F4 (1.41421366,
-  // the first float above sqrt(2)) are halved, so |m - 1| <= 0.415 and the
-  // series variable s below satisfies |s| <= 0.1716.
-  if (mbits >= 0x003504F4u) {
-    mbits |= 0x3F000000u;  // m/2 in [0.7071, 1)
-    e += 1;
-  } else {
-    mbits |= 0x3F800000u;  // m in [1, 1.4142)
-  }
-  const float m = from_bits(mbits);
-  // With f = m - 1 (exact, Sterbenz) and s = f/(2+f) = (m-1)/(m+1):
-  //   log m = 2 atanh s = 2s + s*T,  T = s^2 (2/3 + s^2 (2/5 + ...)),
-  // and since s(2+f) = f, 2s = f - s*f, so
-  //   log m = f - s*(f - T).
-  // The exact f carries the leading part; s (rounded twice) only enters the
-  // correction s*(f - T) ~ f^2/2, so its error is scaled down by |f|/2.
-  // Truncation after s^13 (next term 2 s^15/15 < 4e-13).
-  const float f = m - 1.0f;
-  const float s = f / (2.0f + f);
-  const float z = s * s;
-  const float t =
-      z * (kLog3 + z * (kLog5 + z * (kLog7 + z * (kLog9 + z * (kLog11 + z * kLog13)))));
-  const float ef = static_cast<float>(e);   // |e| <= 150: exact
-  const float hi = ef * kLn2Hi;             // exact (trailing zeros of kLn2Hi)
-  const float lo = ef * kLn2Lo - s * (f - t);
-  return hi + (f + lo);
-}
-
-float tanh(float x) {
-  const std::uint32_t ix = to_bits(x);
-  if (is_nan_bits(ix)) return quiet_nan();
-  const std::uint32_t sign = ix & kSignMask;
-  const std::uint32_t ax_bits = ix & kAbsMask;
-  // |x| > 9 (also +-Inf): saturate to exactly +-1. (tanh(9) = 1 - 3.05e-8,
-  // so for 9 < |x| < 9.02 this is one ulp from the rounded true value.)
-  if (ax_bits > 0x41100000u) return sign != 0u ? -1.0f : 1.0f;
-  // |x| < 2^-12: tanh x = x (1 - x^2/3 + ...) rounds to x; keeps -0.
-  if (ax_bits < 0x39800000u) return x;
-  const float ax = from_bits(ax_bits);
-  // Computed on |x| and the sign copied back, so tanh(-x) == -tanh(x) bit
-  // for bit.
-  // The series below atanh(1/2), the compensated quotient above (see
-  // dmath_core.h for both and their error budgets).
-  const float t = ax_bits < core::kTanhSeriesBelowBits ? core::tanh_series(ax)
-                                                       : core::tanh_from_expm1(expm1(2.0f * ax));
-  return from_bits(to_bits(t) | sign);
-}
-
-float sqrt(float x) {
-  const std::uint32_t ix = to_bits(x);
-  // NaN in and x < 0 give the canonical NaN, not whatever the FPU makes.
-  // -0 is not < 0: sqrt(-0) = -0 as IEEE requires.
-  if (is_nan_bits(ix) || x < 0.0f) return quiet_nan();
-  return std::sqrt(x);  // IEEE-754 requires sqrt to be correctly rounded
 }
 
 }  // namespace dmath
