@@ -6,9 +6,15 @@
 # folder (one folder per part of the app); includes name the folder, e.g.
 # "report/report.h", relative to src/. Files, directories, the clock, the
 # environment and signals are reached only through platform/host.
+#
+# The folders are layered, top first, and every include points down:
+#   cli -> run | bench -> report -> svg | optimal -> common
+# A folder includes from itself and from the layers below it, never from a
+# layer above nor from the other folder of its own layer; common/ is the
+# bottom. tools/lib/check-app-layers checks it (ctest app_layers).
 add_library(nasdqn_app_core STATIC
-  # cli/: main's commands (one cmd_*.cpp each), their argument parsing, the
-  # parameter table, live progress on stderr
+  # cli/: main's commands (one cmd_*.cpp each), their argument parsing,
+  # live progress on stderr
   src/cli/cli_common.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_evaluate.cpp
@@ -18,17 +24,21 @@ add_library(nasdqn_app_core STATIC
   src/cli/cmd_study.cpp
   src/cli/run_setup.cpp
   src/cli/cmd_tools.cpp
-  src/cli/param_table.cpp
   src/cli/progress.cpp
-  src/cli/text_parse.cpp
-  # run/: one training run and the files it writes (run_files.h), the
-  # worker-thread scheduler, the agents, policy files, the end-of-run lines
+  # run/: one training run (the loop in run_one.cpp; the files it writes in
+  # run_csv, run_json, final_policies, its checkpoint and lock in
+  # run_resume), the worker-thread scheduler, the agents, policy files, the
+  # end-of-run lines
   src/run/agents.cpp
+  src/run/final_policies.cpp
   src/run/kept_policies.cpp
   src/run/owned_trainer.cpp
   src/run/rollouts.cpp
   src/run/policy_file.cpp
+  src/run/run_csv.cpp
+  src/run/run_json.cpp
   src/run/run_one.cpp
+  src/run/run_resume.cpp
   src/run/scenarios.cpp
   src/run/scheduler.cpp
   src/run/switch_summary.cpp
@@ -57,7 +67,6 @@ add_library(nasdqn_app_core STATIC
   src/report/run_parse_csv.cpp
   src/report/run_parse_json.cpp
   src/report/run_reader.cpp
-  src/report/stats.cpp
   src/report/study.cpp
   src/report/study_contents.cpp
   src/report/study_report.cpp
@@ -78,7 +87,14 @@ add_library(nasdqn_app_core STATIC
   src/bench/bench_shapes.cpp
   src/bench/peak_flops.cpp
   # optimal/: `nasdqn optimal`, the pendulum's optimal return by DP
-  src/optimal/optimal_return.cpp)
+  src/optimal/optimal_return.cpp
+  # common/: what the layers above share: strict parsing of numbers in text,
+  # the parameter table (--set, config.json), the run files' formats
+  # (run_files.h: the run loop writes them, the report and resume read
+  # them), the statistics across seeds (the report's and the box plots')
+  src/common/param_table.cpp
+  src/common/stats.cpp
+  src/common/text_parse.cpp)
 target_include_directories(nasdqn_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nasdqn_app_core PUBLIC nasdqn::nasdqn nasdqn_host PRIVATE nasdqn_warnings)
 target_compile_features(nasdqn_app_core PUBLIC cxx_std_17)

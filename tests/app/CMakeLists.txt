@@ -15,6 +15,11 @@ foreach(src ${NASDQN_APP_SUITES})
   add_test(NAME app_${name} COMMAND app_${name})
   set_tests_properties(app_${name} PROPERTIES LABELS "unit;app")
 endforeach()
+# apps/src's folders include only downwards (apps/CMakeLists.txt gives the
+# order): one line per include that points the wrong way.
+add_test(NAME app_layers COMMAND ${PROJECT_SOURCE_DIR}/tools/lib/check-app-layers)
+set_tests_properties(app_layers PROPERTIES LABELS "unit")
+
 # 2000 episodes: seconds at -O3, minutes under -O0 or sanitizers.
 if(TARGET app_test_memory)
   set_tests_properties(app_test_memory PROPERTIES LABELS "app;slow")

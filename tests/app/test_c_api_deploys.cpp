@@ -12,7 +12,7 @@
 
 #include "cli_harness.h"
 #include "nasdqn/nasdqn.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 using namespace nasdqn_app_test;
 

@@ -11,7 +11,7 @@
 
 #include "cli_harness.h"
 #include "json_text.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 using namespace nasdqn_app_test;
 namespace fs = std::filesystem;

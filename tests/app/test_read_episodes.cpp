@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "report/run_reader.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 using namespace nasdqn_app;
 

@@ -19,7 +19,7 @@
 #include "report/json_mini.h"
 #include "report/report.h"
 #include "report/run_reader.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 using namespace nasdqn_app;
 using markup_check::check_markup;

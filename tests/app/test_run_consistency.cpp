@@ -11,7 +11,7 @@
 #include "report/json_mini.h"
 #include "report/report.h"
 #include "report/run_reader.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 #include "text_files.h"
 
 using namespace nasdqn_app;

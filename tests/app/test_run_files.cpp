@@ -7,7 +7,7 @@
 #include "report/report_agents.h"
 #include "report/report_figures.h"
 #include "report/run_reader.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 using namespace nasdqn_app;
 

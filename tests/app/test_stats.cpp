@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "report/stats.h"
+#include "common/stats.h"
 
 using namespace nasdqn_app;
 

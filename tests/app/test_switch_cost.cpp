@@ -17,7 +17,7 @@
 #include "report/report_agents.h"
 #include "report/report_summaries.h"
 #include "report/run_reader.h"
-#include "report/stats.h"
+#include "common/stats.h"
 #include "report/switch_cost.h"
 
 using namespace nasdqn_app;

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <vector>
 
-#include "cli/cli_common.h"
 #include "host/host.h"
 #include "nasdqn/policy.h"
 
@@ -56,7 +55,7 @@ ActRow time_shape(const nasdqn::ArchConfig& arch, double seconds) {
 
 }  // namespace
 
-int bench_act(double seconds, bool json, const std::vector<nasdqn::ArchConfig>& shapes) {
+void bench_act(double seconds, bool json, const std::vector<nasdqn::ArchConfig>& shapes) {
   std::vector<ActRow> rows;
   for (const nasdqn::ArchConfig& arch : shapes) rows.push_back(time_shape(arch, seconds));
   if (json) {
@@ -77,7 +76,6 @@ int bench_act(double seconds, bool json, const std::vector<nasdqn::ArchConfig>& 
                   1e9 / r.ns_per_act);
     }
   }
-  return kExitOk;
 }
 
 }  // namespace nasdqn_app

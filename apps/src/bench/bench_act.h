@@ -9,6 +9,6 @@ namespace nasdqn_app {
 
 // Times policy_act for each of `shapes` (bench_shapes.h) for `seconds`
 // each and prints a markdown table (or JSON).
-int bench_act(double seconds, bool json, const std::vector<nasdqn::ArchConfig>& shapes);
+void bench_act(double seconds, bool json, const std::vector<nasdqn::ArchConfig>& shapes);
 
 }  // namespace nasdqn_app

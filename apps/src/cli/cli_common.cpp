@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "run/agents.h"
-#include "cli/param_table.h"
-#include "cli/text_parse.h"
+#include "common/param_table.h"
+#include "common/text_parse.h"
 
 namespace nasdqn_app {
 

@@ -13,9 +13,9 @@
 #include "cli/commands.h"
 #include "host/host.h"
 #include "run/owned_trainer.h"
-#include "cli/param_table.h"
+#include "common/param_table.h"
 #include "bench/peak_flops.h"
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 
 namespace nasdqn_app {
 namespace {
@@ -147,7 +147,10 @@ int cmd_bench(int argc, char** argv, int first) {
     }
   }
   const std::vector<nasdqn::ArchConfig> shapes = bench_shapes(activation, only);
-  if (act) return bench_act(seconds, json, shapes);
+  if (act) {
+    bench_act(seconds, json, shapes);
+    return kExitOk;
+  }
   if (race_only) {
     print_race_row(bench_race(activation, seconds), json);
     return kExitOk;

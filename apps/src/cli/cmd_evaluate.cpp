@@ -6,10 +6,10 @@
 #include "cli/cli_common.h"
 #include "report/report_format.h"
 #include "cli/commands.h"
-#include "cli/param_table.h"
+#include "common/param_table.h"
 #include "run/policy_file.h"
 #include "run/rollouts.h"
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 
 namespace nasdqn_app {
 

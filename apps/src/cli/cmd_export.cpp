@@ -6,10 +6,10 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "host/host.h"
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 #include "run/kept_policies.h"
 #include "run/policy_file.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 namespace nasdqn_app {
 

@@ -9,7 +9,7 @@
 #include "cli/commands.h"
 #include "host/host.h"
 #include "optimal/optimal_return.h"
-#include "cli/param_table.h"
+#include "common/param_table.h"
 
 namespace nasdqn_app {
 namespace {

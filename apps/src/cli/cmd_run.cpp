@@ -5,15 +5,16 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "host/host.h"
-#include "cli/param_table.h"
+#include "common/param_table.h"
 #include "cli/run_setup.h"
 #include "report/report.h"
 #include "report/run_reader.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 #include "run/scheduler.h"
 #include "run/switch_summary.h"
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 
 namespace nasdqn_app {
 namespace {
@@ -70,7 +71,8 @@ int execute(const std::string& command, ExperimentOptions& o, const RunOptions& 
   }
 
   const unsigned jobs = o.jobs == 0 ? nasdqn_host::hardware_threads() : o.jobs;
-  const ScheduleResult schedule = run_all(specs, jobs);
+  ProgressBoard progress;
+  const ScheduleResult schedule = run_all(specs, jobs, &progress);
   const int outcome = report_schedule(command, schedule, o.out_dir,
                                       shared_dir ? " (and the same --agent/--seed/--set options)" : "");
   // Runs that diverged stop the exit status, not the report of the others.

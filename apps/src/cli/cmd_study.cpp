@@ -7,16 +7,17 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "cli/param_table.h"
+#include "cli/progress.h"
+#include "common/param_table.h"
 #include "cli/run_setup.h"
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 #include "host/host.h"
 #include "report/combine.h"
 #include "report/kept_summaries.h"
 #include "report/report.h"
 #include "report/run_reader.h"
 #include "report/study.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 #include "run/scenarios.h"
 
 namespace nasdqn_app {
@@ -241,7 +242,8 @@ int cmd_study(int argc, char** argv, int first) {
   }
 
   const unsigned jobs = s.base.jobs == 0 ? nasdqn_host::hardware_threads() : s.base.jobs;
-  const ScheduleResult schedule = run_all(specs, jobs);
+  ProgressBoard progress;
+  const ScheduleResult schedule = run_all(specs, jobs, &progress);
   const int outcome = report_schedule("study", schedule, s.base.out_dir, " (and the same options)");
   // Runs that diverged stop the exit status, not the reports: they say
   // which runs diverged, beside the others' numbers.

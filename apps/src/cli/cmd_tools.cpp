@@ -11,11 +11,11 @@
 #include "nasdqn/golden.h"
 #include "nasdqn/pendulum.h"
 #include "run/owned_trainer.h"
-#include "cli/param_table.h"
+#include "common/param_table.h"
 #include "report/report.h"
 #include "report/study.h"
 #include "run/scenarios.h"
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 
 namespace nasdqn_app {
 namespace {

@@ -19,12 +19,11 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
-ProgressBoard::ProgressBoard(const std::vector<RunProgress*>& runs, const std::vector<double>& costs)
-    : runs_(runs), costs_(costs) {}
-
 ProgressBoard::~ProgressBoard() { stop(); }
 
-void ProgressBoard::start() {
+void ProgressBoard::start(const std::vector<RunProgress*>& runs, const std::vector<double>& costs) {
+  runs_ = runs;
+  costs_ = costs;
   terminal_ = nasdqn_host::stderr_is_terminal();
   if (!terminal_) {
     std::string text;

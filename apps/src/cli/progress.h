@@ -12,16 +12,16 @@
 #include <vector>
 
 #include "run/run_one.h"
+#include "run/scheduler.h"
 
 namespace nasdqn_app {
 
-class ProgressBoard {
+class ProgressBoard : public ProgressDisplay {
  public:
-  // `runs` and `costs` (relative cost per run) must outlive the board.
-  ProgressBoard(const std::vector<RunProgress*>& runs, const std::vector<double>& costs);
-  ~ProgressBoard();
-  void start();
-  void stop();
+  ProgressBoard() = default;
+  ~ProgressBoard() override;
+  void start(const std::vector<RunProgress*>& runs, const std::vector<double>& costs) override;
+  void stop() override;
 
  private:
   void loop();

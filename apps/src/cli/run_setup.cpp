@@ -2,7 +2,8 @@
 
 #include <cstdio>
 
-#include "run/run_files.h"
+#include "common/run_files.h"
+#include "run/run_resume.h"
 
 namespace nasdqn_app {
 

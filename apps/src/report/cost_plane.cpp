@@ -5,7 +5,7 @@
 #include "report/m4_act_cost.h"
 #include "report/race_tables.h"
 #include "report/report_format.h"
-#include "report/stats.h"
+#include "common/stats.h"
 #include "svg/svg_scatter.h"
 
 namespace nasdqn_app {

@@ -7,7 +7,7 @@
 
 #include "report/report_format.h"
 #include "report/report_tables.h"
-#include "report/stats.h"
+#include "common/stats.h"
 
 namespace nasdqn_app {
 namespace {

@@ -1,13 +1,13 @@
 // The three files of one run against each other. Each file can be well
 // formed on its own and still disagree with the others after damage (a
 // digit changed into another valid one, a file restored from another run);
-// the run loop writes them so that they always agree (run_one.cpp: the
-// episode row is flushed before the decision that follows it, run.json
-// last).
+// the run loop writes them so that they always agree (run/run_csv.cpp
+// flushes an episode's row before the decision that follows it,
+// run/run_one.cpp writes run.json last).
 #include <cmath>
 
 #include "report/run_reader.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 namespace nasdqn_app {
 namespace {

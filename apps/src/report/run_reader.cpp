@@ -7,7 +7,7 @@
 
 #include "host/host.h"
 #include "report/text_fields.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 namespace nasdqn_app {
 namespace {

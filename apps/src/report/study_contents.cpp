@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "report/report_claims.h"
-#include "report/stats.h"
+#include "common/stats.h"
 
 namespace nasdqn_app {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "report/report_summaries.h"
 #include "report/return_metrics.h"
-#include "report/stats.h"
+#include "common/stats.h"
 
 namespace nasdqn_app {
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <mutex>
 
-#include "cli/param_table.h"
+#include "common/param_table.h"
 #include "optimal/optimal_return.h"
 #include "report/report_format.h"
 

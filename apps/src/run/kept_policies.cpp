@@ -1,12 +1,12 @@
 #include "run/kept_policies.h"
 
-#include "cli/param_table.h"
-#include "cli/text_parse.h"
+#include "common/param_table.h"
+#include "common/text_parse.h"
 #include "host/host.h"
 #include "nasdqn/deploy.h"
 #include "nasdqn/grow.h"
 #include "report/json_mini.h"
-#include "run/run_files.h"
+#include "common/run_files.h"
 
 namespace nasdqn_app {
 namespace {

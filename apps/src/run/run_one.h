@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <string>
 
-#include "host/host.h"
 #include "nasdqn/trainer.h"
 
 namespace nasdqn_app {
@@ -19,8 +18,8 @@ struct RunSpec {
   // Write DIR/checkpoints/<stem>.ckpt every this many episodes (0: only on
   // interruption). Checkpoints are written atomically.
   std::uint32_t checkpoint_every = 50;
-  // Continue from the run's checkpoint (see check_resumable) instead of
-  // starting over; a finished run is skipped.
+  // Continue from the run's checkpoint (see check_resumable,
+  // run/run_resume.h) instead of starting over; a finished run is skipped.
   bool resume = false;
 };
 
@@ -68,29 +67,5 @@ constexpr std::uint32_t kRssEarlyEpisode = 200;
 // Runs `spec` to the end (or until a stop is requested), writing the
 // episodes CSV, the decisions CSV and the run JSON (see run_files.h).
 RunResult execute_run(const RunSpec& spec, RunProgress* progress);
-
-// The files a run would write; used to refuse overwriting without --force.
-bool run_outputs_exist(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
-
-// DIR/checkpoints/<agent>-seed<K>.ckpt
-std::string checkpoint_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
-
-// DIR/checkpoints/<agent>-seed<K>.lock
-std::string run_lock_path(const std::string& out_dir, const std::string& agent, std::uint64_t seed);
-
-// Takes the run's lock, held as long as *lock is: one process at a time
-// writes a run's files. The kernel drops it when the holder dies, so a
-// killed run never blocks its resume. false with *error ("nas-seed1 is
-// being run by pid 123 on node7 (lock DIR/checkpoints/nas-seed1.lock)")
-// while another process holds it. DIR/checkpoints must exist.
-bool lock_run(const std::string& out_dir, const std::string& agent, std::uint64_t seed,
-              nasdqn_host::FileLock* lock, std::string* error);
-
-// What resuming a run would do, checked before anything is written.
-enum class ResumeKind { kFinished, kFromCheckpoint, kFromStart };
-// Validates the run's checkpoint (frame, CRC, configuration equal to the
-// spec's) without writing anything. false with *error naming the file and
-// the reason when the checkpoint is refused.
-bool check_resumable(const RunSpec& spec, ResumeKind* kind, std::string* error);
 
 }  // namespace nasdqn_app

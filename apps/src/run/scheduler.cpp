@@ -10,11 +10,10 @@
 
 #include "run/agents.h"
 #include "host/host.h"
-#include "cli/progress.h"
 
 namespace nasdqn_app {
 
-ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs) {
+ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs, ProgressDisplay* display) {
   std::vector<double> costs(specs.size());
   for (std::size_t k = 0; k < specs.size(); ++k) costs[k] = agent_cost(specs[k].config);
   std::vector<std::size_t> order(specs.size());
@@ -31,8 +30,7 @@ ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs) {
     views.push_back(progress.back().get());
   }
   const bool terminal = nasdqn_host::stderr_is_terminal();
-  ProgressBoard board(views, costs);
-  board.start();
+  display->start(views, costs);
 
   ScheduleResult result;
   std::mutex mu;
@@ -67,7 +65,7 @@ ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs) {
   std::vector<std::thread> threads;
   for (unsigned k = 0; k < n; ++k) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
-  board.stop();
+  display->stop();
   if (nasdqn_host::stop_requested()) result.interrupted = true;
   return result;
 }

@@ -18,6 +18,19 @@ struct ScheduleResult {
   std::vector<std::string> diverged;
 };
 
-ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs);
+// What shows the runs' progress while run_all executes them: run/ keeps
+// the figures (RunProgress, updated by the workers), the caller chooses
+// how to show them (cli/progress.h draws them on stderr). start comes
+// once every run has its RunProgress, stop after the last worker ended;
+// `runs` and `costs` (relative cost per run), both in the order of
+// `specs`, stay valid until stop returns.
+class ProgressDisplay {
+ public:
+  virtual ~ProgressDisplay() = default;
+  virtual void start(const std::vector<RunProgress*>& runs, const std::vector<double>& costs) = 0;
+  virtual void stop() = 0;
+};
+
+ScheduleResult run_all(const std::vector<RunSpec>& specs, unsigned jobs, ProgressDisplay* display);
 
 }  // namespace nasdqn_app

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "report/stats.h"
+#include "common/stats.h"
 
 namespace nasdqn_app {
 namespace {

@@ -1,8 +1,8 @@
-#include "cli/param_table.h"
+#include "common/param_table.h"
 
 #include <algorithm>
 
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 
 namespace nasdqn_app {
 namespace {

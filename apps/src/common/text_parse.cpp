@@ -1,4 +1,4 @@
-#include "cli/text_parse.h"
+#include "common/text_parse.h"
 
 #include <cerrno>
 #include <cstdio>
