@@ -1,9 +1,9 @@
-// Distillation on all 729 ordered pairs of the paper's space (slow: about a
-// minute at -O3, so it runs in the gcc -O3 build only, like the learning
+// Distillation on all 729 ordered pairs of the paper's space (slow: minutes
+// of CPU at -O3, so it runs in the gcc -O3 build only, like the learning
 // test). Each pair starts from the preserve transfer (exact pairs need no
 // step) and distils a briefly trained teacher with the default settings.
 // The distillation targets (relative RMSE <= 1% and greedy agreement >= 99% on
-// the probes within the step cap) are reported pair by pair; the README
+// the probes within the step cap) are reported pair by pair; lib/README.md
 // says which pairs miss them and why. NASDQN_DISTILL_SHARD=k/n keeps the
 // teachers s with s % n == k (ctest runs quarter 0 by default and all four
 // quarters with tools/test --full; tests/CMakeLists.txt says why); unset,

@@ -4,7 +4,7 @@
 // function's. The float arithmetic is dmath_core.h's, shared with
 // dmath_tanh.cpp and dmath_exp_log.cpp; only the branches become selections and the integer steps of
 // expm1 (k, 2^k) become integer lanes. Why it is worth it: the scalar tanh
-// costs ~16 ns per value on the development machine, which made a tanh
+// costs ~16 ns per value on a 2-core AMD EPYC with AVX-512, which made a tanh
 // network several times slower to train than the same ReLU network.
 #include "dmath_lanes.h"
 

@@ -1,5 +1,5 @@
 // Many `nasdqn train` jobs started at the same instant into one directory
-// (the README's cluster mode) all succeed, and a second job for a run that
+// (the cluster mode of apps/README.md) all succeed, and a second job for a run that
 // is already running refuses instead of interleaving rows, without a killed
 // holder ever blocking the run for good.
 #include <signal.h>

@@ -1,6 +1,6 @@
 // The network shapes both benchmarks time (`nasdqn bench`, `--act`): the
 // paper's L in {2,3,4} x U in {32,64,128}, with one activation, in the order
-// of the README tables.
+// of the tables in apps/reference-run/README.md and platform/cortex-m/README.md.
 #pragma once
 
 #include <string>

@@ -41,7 +41,8 @@ const char* const kRunHelp =
     "  --resume        continue the unfinished runs in --out DIR from their checkpoints,\n"
     "                  with the parameters stored in DIR/config.json (other options, if\n"
     "                  given, must equal them); finished runs are left alone. Safe after\n"
-    "                  any stop, kill -9 and power loss included (README: What survives what)\n"
+    "                  any stop, kill -9 and power loss included (apps/README.md,\n"
+    "                  \"What survives what\")\n"
     "Writes DIR/config.json, DIR/runs/*, DIR/summary.{csv,md,json}, DIR/figures/*.svg,\n"
     "DIR/report.html.\n";
 

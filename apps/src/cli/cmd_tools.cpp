@@ -103,7 +103,7 @@ int cmd_selftest(int argc, char** argv, int first) {
     std::fputs(
         "usage: nasdqn selftest\n"
         "\n"
-        "Runs the fixed golden scenario (all five agent kinds, short runs with switches)\n"
+        "Runs the fixed golden scenario (every agent kind, short runs with switches)\n"
         "and prints `golden: <16 hex digits>`; exit 0 when it equals the value stored in\n"
         "tests/golden/golden_scenario.txt at build time, 1 otherwise.\n",
         stdout);

@@ -3,7 +3,8 @@
 // executed instructions per policy_act call under qemu-system-arm -icount,
 // arm-none-eabi-gcc 12.2.1, -Os (the firmware's default) and -O3. The
 // numbers are tools/act-cost's output, as in platform/cortex-m's table;
-// tests/app/test_cost_plane.cpp checks this table against the README's.
+// tests/app/test_cost_plane.cpp checks this table against the one in
+// platform/cortex-m/README.md.
 // The multiply-accumulates (nasdqn::arch_macs) stay the compiler-independent
 // figure; these are what one compiler makes of them on one core.
 #pragma once
