@@ -1,10 +1,13 @@
 #include "report/kept_summaries.h"
 
+#include <cmath>
 #include <set>
 #include <utility>
 
 #include "host/host.h"
 #include "report/json_mini.h"
+#include "report/report_format.h"
+#include "report/summary_parse.h"
 
 namespace nasdqn_app {
 namespace {
@@ -95,6 +98,45 @@ bool read_summary_config(const std::string& dir, ConfigMembers* config, std::str
     return false;
   }
   *config = std::move(summary.config);
+  return true;
+}
+
+bool report_from_summary_json(const std::string& dir, ConfigMembers params, ReportOptions options, ReportContents* out,
+                              std::string* error) {
+  const std::string path = dir + "/summary.json";
+  std::string text, why;
+  if (nasdqn_host::read_file(path, &text, &why) != nasdqn_host::ReadResult::kRead) {
+    *error = "no runs in " + dir + "/runs/ and no readable " + path + (why.empty() ? "" : ": " + why);
+    return false;
+  }
+  SummaryRuns summary;
+  if (!parse_summary_runs(text, &summary, &why)) {
+    *error = path + ": " + why;
+    return false;
+  }
+  if (summary.runs.empty()) {
+    *error = path + " holds no runs";
+    return false;
+  }
+  const double rule = options.metrics.threshold;
+  if (!(std::fabs(summary.metrics.threshold - rule) <= 1e-9 * std::fabs(rule))) {
+    *error = path + " judged episodes to threshold at " + fmt_num(summary.metrics.threshold) + ", this nasdqn at " +
+             fmt_num(rule) + "; rebuild it from its runs (nasdqn report " + dir + ")";
+    return false;
+  }
+  options.metrics = summary.metrics;
+  options.bootstrap.resamples = summary.bootstrap.resamples;
+  options.bootstrap.confidence = summary.bootstrap.confidence;
+  *out = report_from_metrics(std::move(summary.runs), std::move(params), options);
+  return true;
+}
+
+bool run_files_present(const std::string& dir, bool* any, std::string* error) {
+  *any = false;
+  if (!nasdqn_host::path_exists(dir + "/runs")) return true;
+  std::vector<std::string> files;
+  if (!nasdqn_host::list_files(dir + "/runs", &files, error)) return false;
+  *any = !files.empty();
   return true;
 }
 

@@ -28,4 +28,17 @@ bool assemble_with_kept_summaries(const std::string& dir, std::vector<RunData> r
 // study`). false with *error when the file cannot be read or parsed.
 bool read_summary_config(const std::string& dir, ConfigMembers* config, std::string* error);
 
+// The report of dir/summary.json alone, for a folder whose run files are
+// not kept (a study's scenario, the committed reference run): the per-run
+// metrics as its report computed them, judged with the windows and the
+// bootstrap it was built with. That threshold must be the one `options`
+// has (the yardstick rule today), or a report would mix two definitions
+// of episodes to threshold. false with *error naming the file otherwise.
+bool report_from_summary_json(const std::string& dir, ConfigMembers params, ReportOptions options, ReportContents* out,
+                              std::string* error);
+
+// Whether dir/runs/ holds any file (an empty or absent runs/ holds none);
+// false with *error when runs/ exists but cannot be listed.
+bool run_files_present(const std::string& dir, bool* any, std::string* error);
+
 }  // namespace nasdqn_app

@@ -17,8 +17,13 @@ namespace {
 bool write_file(const std::string& path, const std::string& text, std::string* error) {
   std::string why;
   if (nasdqn_host::write_file_atomic(path, text, &why)) return true;
-  if (error != nullptr) *error = why;
+  *error = why;
   return false;
+}
+
+// Joined as std::filesystem's operator/ would (no doubled separator).
+std::string joined(const std::string& dir, const char* file) {
+  return dir.empty() || dir.back() == '/' ? dir + file : dir + "/" + file;
 }
 
 }  // namespace
@@ -26,13 +31,20 @@ bool write_file(const std::string& path, const std::string& text, std::string* e
 bool build_report(const std::string& dir, std::string* error) { return build_report(dir, ReportOptions{}, error); }
 
 bool build_report(const std::string& dir, const ReportOptions& options, std::string* error) {
+  std::string local_error;
+  if (error == nullptr) error = &local_error;
+  // A folder of summaries alone (its run files not kept, as in the
+  // committed reference runs) is reported from its summary.json.
+  bool run_files = false;
+  if (!run_files_present(dir, &run_files, error)) return false;
+  const bool from_summary = !run_files && nasdqn_host::path_exists(joined(dir, "summary.json"));
   std::vector<RunData> runs;
-  if (!read_runs(dir, &runs, error)) return false;
-  if (runs.empty()) {
-    if (error != nullptr) {
+  if (!from_summary) {
+    if (!read_runs(dir, &runs, error)) return false;
+    if (runs.empty()) {
       *error = "no runs in " + dir + "/runs/ (expected files named <agent>-seed<K>.csv, -decisions.csv or -run.json)";
+      return false;
     }
-    return false;
   }
   std::vector<std::pair<std::string, std::string>> params;
   std::string config_error;
@@ -43,24 +55,30 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   // follows from its optimal return (yardstick.h).
   ReportOptions adapted = options;
   if (config_ok && !is_paper_pendulum(params)) adapt_threshold(params, yardstick_of(params), &adapted);
-  // With the runs a summary.json beside them keeps (combine.h), so the
-  // summary.json written below holds every agent.
+  // Runs join the runs a summary.json beside them keeps (combine.h), so
+  // the summary.json written below holds every agent.
   ReportContents report;
-  std::string combine_error;
-  if (!assemble_with_kept_summaries(dir, std::move(runs), std::move(params), adapted, &report, &combine_error)) {
-    if (error != nullptr) *error = combine_error;
-    return false;
+  const bool assembled =
+      from_summary ? report_from_summary_json(dir, std::move(params), adapted, &report, error)
+                   : assemble_with_kept_summaries(dir, std::move(runs), std::move(params), adapted, &report, error);
+  if (!assembled) return false;
+  // A report of summaries alone shows the configuration they were made
+  // with (the agents and seeds of every run), not config.json's, which
+  // names only the runs made there last.
+  if (from_summary) {
+    ConfigMembers recorded;
+    if (!read_summary_config(dir, &recorded, error)) return false;
+    if (!recorded.empty()) report.params = std::move(recorded);
   }
   // config.json's warnings first: they concern every run.
   if (!config_ok) config_warnings.insert(config_warnings.begin(), config_error + "; parameters not shown");
   report.warnings.insert(report.warnings.begin(), config_warnings.begin(), config_warnings.end());
   const std::vector<Figure> figures = build_figures(report);
 
-  // Joined as std::filesystem's operator/ would (no doubled separator).
-  const std::string root = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  const std::string root = joined(dir, "");
   std::string why;
   if (!nasdqn_host::make_dirs(root + "figures", &why)) {
-    if (error != nullptr) *error = why;
+    *error = why;
     return false;
   }
   if (!write_file(root + "summary.csv", summary_csv(report), error)) return false;

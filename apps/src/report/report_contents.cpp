@@ -135,7 +135,8 @@ std::vector<std::string> method_notes(const ReportOptions& o) {
       "final_mean; ties count 1/2.",
       "train_seconds and switch_seconds come from each run's run.json and are empty when that file is missing. Wall "
       "times depend on the machine and its load; compare them only between runs made together.",
-      "greedy_mean (and greedy_std per run) is the final online network of a finished run acting greedily "
+      "greedy_mean (and greedy_std per run) is the network a finished run deploys (the one trained in its last "
+      "interval, or for grow and race the one its deploy rule picks; the run's policy file) acting greedily "
       "(epsilon = 0) for 100 episodes of the run's pendulum, whose initial states come from the library's "
       "evaluation stream of the fixed seed 1: every run faces the same 100 states, none of them a training "
       "state. It is recorded in run.json when the run finishes (nasdqn evaluate --policy gives the same numbers) "

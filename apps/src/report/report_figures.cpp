@@ -305,13 +305,17 @@ std::vector<std::string> paper_arch_names() {
 }
 
 std::vector<Figure> build_figures(const ReportContents& report) {
+  // The learning curves and the architecture frequency are drawn from the
+  // run files; a report of summaries alone has none and leaves both out
+  // rather than draw empty axes (a folder's earlier ones stay as they were).
+  const bool run_files = !report.runs.empty();
   std::vector<Figure> figures;
-  figures.push_back(learning_curves(report));
+  if (run_files) figures.push_back(learning_curves(report));
   figures.push_back(final_performance(report));
   figures.push_back(episodes_to_threshold_figure(report));
   figures.push_back(stability(report));
   figures.push_back(compute_cost(report));
-  figures.push_back(architecture_frequency(report));
+  if (run_files) figures.push_back(architecture_frequency(report));
   figures.push_back(switch_dip(report));
   // The run report solves no DP for its pendulum's optimum, so the plane
   // shows the return itself (the study's shows % of optimal).

@@ -15,52 +15,6 @@
 namespace nasdqn_app {
 namespace {
 
-// The report contents from the scenario's summary.json: the per-run
-// metrics as its report computed them, judged with the windows and the
-// threshold it was built with. That threshold must be the one the
-// yardstick rule gives today, or the study would mix two definitions of
-// episodes to threshold.
-bool contents_from_summary(const std::string& scenario_dir, ConfigParams params, ReportOptions options,
-                           ReportContents* out, std::string* error) {
-  const std::string path = scenario_dir + "/summary.json";
-  std::string text, why;
-  if (nasdqn_host::read_file(path, &text, &why) != nasdqn_host::ReadResult::kRead) {
-    *error = "no runs in " + scenario_dir + "/runs/ and no readable " + path + (why.empty() ? "" : ": " + why);
-    return false;
-  }
-  SummaryRuns summary;
-  if (!parse_summary_runs(text, &summary, &why)) {
-    *error = path + ": " + why;
-    return false;
-  }
-  if (summary.runs.empty()) {
-    *error = path + " holds no runs";
-    return false;
-  }
-  const double rule = options.metrics.threshold;
-  if (!(std::fabs(summary.metrics.threshold - rule) <= 1e-9 * std::fabs(rule))) {
-    *error = path + " judged episodes to threshold at " + fmt_num(summary.metrics.threshold) + ", this nasdqn at " +
-             fmt_num(rule) + "; rebuild it from its runs (nasdqn report " + scenario_dir + ")";
-    return false;
-  }
-  options.metrics = summary.metrics;
-  options.bootstrap.resamples = summary.bootstrap.resamples;
-  options.bootstrap.confidence = summary.bootstrap.confidence;
-  *out = report_from_metrics(std::move(summary.runs), std::move(params), options);
-  return true;
-}
-
-// Run files under scenario_dir/runs/ (an empty or absent runs/ has none);
-// false with *error when runs/ exists but cannot be listed.
-bool has_run_files(const std::string& scenario_dir, bool* any, std::string* error) {
-  *any = false;
-  if (!nasdqn_host::path_exists(scenario_dir + "/runs")) return true;
-  std::vector<std::string> files;
-  if (!nasdqn_host::list_files(scenario_dir + "/runs", &files, error)) return false;
-  *any = !files.empty();
-  return true;
-}
-
 bool read_scenario(const std::string& dir, const std::string& name, ScenarioResult* out, std::string* error) {
   const std::string scenario_dir = dir + "/" + name;
   ConfigParams params;
@@ -74,7 +28,7 @@ bool read_scenario(const std::string& dir, const std::string& name, ScenarioResu
   adapt_threshold(params, yardstick, &options);
   ReportContents report;
   bool runs_here = false;
-  if (!has_run_files(scenario_dir, &runs_here, error)) return false;
+  if (!run_files_present(scenario_dir, &runs_here, error)) return false;
   if (runs_here) {
     std::vector<RunData> runs;
     if (!read_runs(scenario_dir, &runs, error)) return false;
@@ -86,7 +40,7 @@ bool read_scenario(const std::string& dir, const std::string& name, ScenarioResu
     if (!assemble_with_kept_summaries(scenario_dir, std::move(runs), std::move(params), options, &report, error)) {
       return false;
     }
-  } else if (!contents_from_summary(scenario_dir, std::move(params), options, &report, error)) {
+  } else if (!report_from_summary_json(scenario_dir, std::move(params), options, &report, error)) {
     return false;
   }
   *out = scenario_result_of(name, std::move(report), yardstick);
@@ -103,7 +57,7 @@ bool study_scenario_present(const std::string& dir, const std::string& name) {
   // that its error is reported.
   bool runs_here = false;
   std::string ignored;
-  if (!has_run_files(scenario_dir, &runs_here, &ignored)) return true;
+  if (!run_files_present(scenario_dir, &runs_here, &ignored)) return true;
   return runs_here || nasdqn_host::path_exists(scenario_dir + "/summary.json");
 }
 
