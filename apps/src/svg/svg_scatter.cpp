@@ -12,21 +12,21 @@ const char* const kMuted = "#666666";
 
 bool plottable(double x, double y) { return x > 0.0 && std::isfinite(x) && std::isfinite(y); }
 
-void draw_note(SvgDoc& doc, const ScatterChart& chart) {
+void draw_note(SvgDoc& doc, const ScatterChart& chart, const PlotFrame& frame) {
   if (chart.note.empty()) return;
   TextStyle t;
   t.anchor = TextAnchor::kMiddle;
   t.colour = kMuted;
-  svg_text(doc, {chart.frame.width / 2.0, 46.0}, chart.note, t);
+  svg_text(doc, {frame.width / 2.0, 46.0}, chart.note, t);
 }
+
+// The narrowest plot a log axis of a few decades keeps readable: a legend
+// of long entries widens the figure rather than squeezing the plot.
+constexpr double kMinPlotWidth = 480.0;
 
 }  // namespace
 
 std::string render_scatter_chart(const ScatterChart& chart) {
-  SvgDoc doc;
-  doc.width = chart.frame.width;
-  doc.height = chart.frame.height;
-  doc.title = chart.frame.title;
   std::vector<LegendEntry> legend;
   for (const ScatterGroup& g : chart.groups) legend.push_back({g.label, g.colour, LegendMark::kDot});
   legend.push_back({chart.point_legend, "#aaaaaa", LegendMark::kDot});
@@ -35,7 +35,13 @@ std::string render_scatter_chart(const ScatterChart& chart) {
   for (const ReferenceLine& r : chart.references) legend.push_back({r.label, kMuted, LegendMark::kDashedLine});
   PlotFrame frame = chart.frame;
   if (!chart.note.empty()) frame.margin_top += 14.0;  // the note's line under the title
-  const PlotArea area = plot_area(frame, legend_width(legend));
+  const double legend_column = legend_width(legend);
+  frame.width = std::max(frame.width, frame.margin_left + kMinPlotWidth + frame.margin_right + legend_column);
+  SvgDoc doc;
+  doc.width = frame.width;
+  doc.height = frame.height;
+  doc.title = frame.title;
+  const PlotArea area = plot_area(frame, legend_column);
 
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   const auto add = [&](double x, double y) {
@@ -52,8 +58,8 @@ std::string render_scatter_chart(const ScatterChart& chart) {
     add(g.mean_x, g.ci_hi);
   }
   if (x_lo > x_hi) {
-    draw_frame(doc, chart.frame, area);
-    draw_note(doc, chart);
+    draw_frame(doc, frame, area);
+    draw_note(doc, chart, frame);
     draw_no_data(doc, area, chart.empty_text);
     draw_legend(doc, area, legend);
     return svg_document(doc);
@@ -94,8 +100,8 @@ std::string render_scatter_chart(const ScatterChart& chart) {
     }
     svg_circle(doc, {px, scale_px(ys, g.mean_y)}, 6.0, g.colour, StrokeStyle{kInk, 1.5, "", 1.0});
   }
-  draw_frame(doc, chart.frame, area);
-  draw_note(doc, chart);
+  draw_frame(doc, frame, area);
+  draw_note(doc, chart, frame);
   draw_legend(doc, area, legend);
   return svg_document(doc);
 }
