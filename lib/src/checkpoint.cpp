@@ -544,9 +544,11 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   const std::size_t kept_count = kept_param_count(staged);
   const bool race = staged.config.agent == AgentKind::kRace;
   const std::size_t own_count = race ? race_param_count(staged) : 2u * param_count(arch);
-  // checkpoint_save never writes a diverged trainer, so a non-finite weight
-  // or transition value is corruption (or a hand-edited file); accepting it
-  // would only make the first step report a divergence that was loaded.
+  // A non-finite weight or transition value is refused: a trainer that
+  // loaded it would only report, at its first step, a divergence that came
+  // with the file. checkpoint_save refuses a trainer once it is known to
+  // have diverged, so such a file is damaged, edited, or saved between two
+  // of the divergence scans (dqn.finite_check_every > 1).
   const std::size_t weight_count = own_count + previous_count + kept_count;
   if (!io.r.skip(weight_count * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");

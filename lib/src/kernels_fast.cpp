@@ -137,8 +137,8 @@ bool narrow(std::size_t cols, std::size_t rows) {
 // into 16x16 squares. Whole columns at a time stride 512 bytes for a
 // 128-wide matrix, so every access of a column lands in the same few
 // cache sets and stores alias later loads; a 16x16 square (1 KiB each
-// way) stays in L1 while it is turned. Measured on the development
-// machine for 128x128: 0.54 ns per float for whole rows of 4x4 blocks,
+// way) stays in L1 while it is turned. Measured on a 2-core AMD EPYC
+// with AVX-512 for 128x128: 0.54 ns per float for whole rows of 4x4 blocks,
 // 0.09 ns in squares.
 void transpose(const float* __restrict src, std::size_t rows, std::size_t cols, float* __restrict dst) {
   constexpr std::size_t kSquare = 16;

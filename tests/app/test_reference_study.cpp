@@ -64,7 +64,15 @@ TEST_CASE("reference run: nasdqn report rebuilds its summaries and report from s
   }
   // The files the report writes are taken away first, so that each one
   // compared below was written by this rebuild.
-  const char* written[] = {"summary.csv", "summary.md", "summary.json", "report.html", "figures/final_performance.svg",
+  const char* written[] = {"summary.csv",
+                           "summary.md",
+                           "summary.json",
+                           "report.html",
+                           "figures/final_performance.svg",
+                           "figures/episodes_to_threshold.svg",
+                           "figures/stability.svg",
+                           "figures/compute_cost.svg",
+                           "figures/switch_dip.svg",
                            "figures/cost_plane.svg"};
   for (const char* name : written) fs::remove(dir + "/ref/" + name);
   fs::copy_file(reference / "summary.json", dir + "/ref/summary.json");

@@ -95,9 +95,9 @@ bool write_checkpoint_seeds(const std::string& out_dir, int* count) {
         .write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(written));
     ++*count;
   }
-  // Two states no finite run saves: a NaN weight (the loader refuses it)
-  // and finite weights so large that the next updates overflow (loaded,
-  // then diverged, then not saved again).
+  // Two extreme states: a NaN weight (the loader refuses it) and finite
+  // weights so large that the next updates may overflow (loaded; if the
+  // trainer then diverges, its save is refused, which the target accepts).
   for (const float weight : {std::numeric_limits<float>::quiet_NaN(), 1e30f}) {
     Box fresh;
     for (std::uint32_t k = 0; k < 40; ++k) nasdqn::trainer_step(fresh.trainer, nullptr);

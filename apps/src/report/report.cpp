@@ -65,13 +65,19 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   // A report of summaries alone shows the configuration they were made
   // with (the agents and seeds of every run), not config.json's, which
   // names only the runs made there last.
+  bool params_shown = config_ok;
   if (from_summary) {
     ConfigMembers recorded;
     if (!read_summary_config(dir, &recorded, error)) return false;
-    if (!recorded.empty()) report.params = std::move(recorded);
+    if (!recorded.empty()) {
+      report.params = std::move(recorded);
+      params_shown = true;
+    }
   }
   // config.json's warnings first: they concern every run.
-  if (!config_ok) config_warnings.insert(config_warnings.begin(), config_error + "; parameters not shown");
+  if (!config_ok) {
+    config_warnings.insert(config_warnings.begin(), config_error + (params_shown ? "" : "; parameters not shown"));
+  }
   report.warnings.insert(report.warnings.begin(), config_warnings.begin(), config_warnings.end());
   const std::vector<Figure> figures = build_figures(report);
 

@@ -227,7 +227,7 @@ std::string cost_plane_svg(const ScenarioResult& s) {
 std::string study_html(const StudyContents& study, const std::vector<std::string>& profile_svgs) {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>nasdqn study</title>\n"
-      "<style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em}"
+      "<style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em}svg{max-width:100%;height:auto}"
       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:left}"
       "th{background:#f4f4f4}</style></head><body>\n<h1>Study report</h1>\n";
   for (std::size_t k = 0; k < study.scenarios.size(); ++k) {
