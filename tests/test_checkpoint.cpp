@@ -270,6 +270,17 @@ TEST_CASE("a checkpoint holding a non-finite weight or transition is refused, an
     CHECK(std::string(s.message).find("non-finite network parameter") != std::string::npos);
     CHECK(save(*t) == before);
 
+    // The acting target network's last parameter: for nas the last float
+    // of the weights block (online, then target), for race inside it.
+    float& last = t->target.params[param_count(t->target.arch) - 1];
+    const float kept_last = last;
+    last = -std::numeric_limits<float>::infinity();
+    const std::vector<std::uint8_t> bad_last = save(*t);
+    last = kept_last;
+    s = checkpoint_load(*t, bad_last.data(), bad_last.size());
+    CHECK(s.code == StatusCode::kCorruptData);
+    CHECK(save(*t) == before);
+
     float& reward = t->replay.slots[0].reward;
     const float kept_reward = reward;
     reward = std::numeric_limits<float>::infinity();
