@@ -4,6 +4,7 @@
 #include <set>
 #include <utility>
 
+#include "common/path_join.h"
 #include "host/host.h"
 #include "report/json_mini.h"
 #include "report/report_format.h"
@@ -11,10 +12,6 @@
 
 namespace nasdqn_app {
 namespace {
-
-std::string joined_path(const std::string& dir, const char* file) {
-  return dir.empty() || dir.back() == '/' ? dir + file : dir + "/" + file;
-}
 
 // Whether any run of the file would be kept, from its agents alone: a
 // summary.json that keeps nothing (a run directory's own previous report,
@@ -85,35 +82,38 @@ bool assemble_with_kept_summaries(const std::string& dir, std::vector<RunData> r
   return true;
 }
 
-bool read_summary_config(const std::string& dir, ConfigMembers* config, std::string* error) {
+namespace {
+
+// dir/summary.json read and parsed; false with *error naming the file
+// (`unreadable` + its path when it cannot be read).
+bool read_summary(const std::string& dir, const std::string& unreadable, SummaryRuns* out, std::string* error) {
   const std::string path = joined_path(dir, "summary.json");
   std::string text, why;
   if (nasdqn_host::read_file(path, &text, &why) != nasdqn_host::ReadResult::kRead) {
-    *error = "cannot read " + path + (why.empty() ? "" : ": " + why);
+    *error = unreadable + path + (why.empty() ? "" : ": " + why);
     return false;
   }
-  SummaryRuns summary;
-  if (!parse_summary_runs(text, &summary, &why)) {
+  if (!parse_summary_runs(text, out, &why)) {
     *error = path + ": " + why;
     return false;
   }
+  return true;
+}
+
+}  // namespace
+
+bool read_summary_config(const std::string& dir, ConfigMembers* config, std::string* error) {
+  SummaryRuns summary;
+  if (!read_summary(dir, "cannot read ", &summary, error)) return false;
   *config = std::move(summary.config);
   return true;
 }
 
 bool report_from_summary_json(const std::string& dir, ConfigMembers params, ReportOptions options, ReportContents* out,
                               std::string* error) {
-  const std::string path = dir + "/summary.json";
-  std::string text, why;
-  if (nasdqn_host::read_file(path, &text, &why) != nasdqn_host::ReadResult::kRead) {
-    *error = "no runs in " + dir + "/runs/ and no readable " + path + (why.empty() ? "" : ": " + why);
-    return false;
-  }
   SummaryRuns summary;
-  if (!parse_summary_runs(text, &summary, &why)) {
-    *error = path + ": " + why;
-    return false;
-  }
+  if (!read_summary(dir, "no runs in " + dir + "/runs/ and no readable ", &summary, error)) return false;
+  const std::string path = joined_path(dir, "summary.json");
   if (summary.runs.empty()) {
     *error = path + " holds no runs";
     return false;
@@ -127,6 +127,10 @@ bool report_from_summary_json(const std::string& dir, ConfigMembers params, Repo
   options.metrics = summary.metrics;
   options.bootstrap.resamples = summary.bootstrap.resamples;
   options.bootstrap.confidence = summary.bootstrap.confidence;
+  // The configuration the summaries were made with (the agents and seeds
+  // of every run), not config.json's, which names only the runs made there
+  // last; config.json's only where the summary records none.
+  if (!summary.config.empty()) params = std::move(summary.config);
   *out = report_from_metrics(std::move(summary.runs), std::move(params), options);
   return true;
 }

@@ -1,5 +1,6 @@
 #include "report/report.h"
 
+#include "common/path_join.h"
 #include "host/host.h"
 #include "report/report_figures.h"
 #include "report/report_html.h"
@@ -21,11 +22,6 @@ bool write_file(const std::string& path, const std::string& text, std::string* e
   return false;
 }
 
-// Joined as std::filesystem's operator/ would (no doubled separator).
-std::string joined(const std::string& dir, const char* file) {
-  return dir.empty() || dir.back() == '/' ? dir + file : dir + "/" + file;
-}
-
 }  // namespace
 
 bool build_report(const std::string& dir, std::string* error) { return build_report(dir, ReportOptions{}, error); }
@@ -37,7 +33,7 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   // committed reference runs) is reported from its summary.json.
   bool run_files = false;
   if (!run_files_present(dir, &run_files, error)) return false;
-  const bool from_summary = !run_files && nasdqn_host::path_exists(joined(dir, "summary.json"));
+  const bool from_summary = !run_files && nasdqn_host::path_exists(joined_path(dir, "summary.json"));
   std::vector<RunData> runs;
   if (!from_summary) {
     if (!read_runs(dir, &runs, error)) return false;
@@ -62,18 +58,8 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
       from_summary ? report_from_summary_json(dir, std::move(params), adapted, &report, error)
                    : assemble_with_kept_summaries(dir, std::move(runs), std::move(params), adapted, &report, error);
   if (!assembled) return false;
-  // A report of summaries alone shows the configuration they were made
-  // with (the agents and seeds of every run), not config.json's, which
-  // names only the runs made there last.
-  bool params_shown = config_ok;
-  if (from_summary) {
-    ConfigMembers recorded;
-    if (!read_summary_config(dir, &recorded, error)) return false;
-    if (!recorded.empty()) {
-      report.params = std::move(recorded);
-      params_shown = true;
-    }
-  }
+  // A report of summaries alone shows the configuration recorded in them.
+  const bool params_shown = config_ok || (from_summary && !report.params.empty());
   // config.json's warnings first: they concern every run.
   if (!config_ok) {
     config_warnings.insert(config_warnings.begin(), config_error + (params_shown ? "" : "; parameters not shown"));
@@ -81,7 +67,7 @@ bool build_report(const std::string& dir, const ReportOptions& options, std::str
   report.warnings.insert(report.warnings.begin(), config_warnings.begin(), config_warnings.end());
   const std::vector<Figure> figures = build_figures(report);
 
-  const std::string root = joined(dir, "");
+  const std::string root = joined_path(dir, "");
   std::string why;
   if (!nasdqn_host::make_dirs(root + "figures", &why)) {
     *error = why;

@@ -7,6 +7,7 @@
 
 #include "host/host.h"
 #include "report/text_fields.h"
+#include "common/path_join.h"
 #include "common/run_files.h"
 
 namespace nasdqn_app {
@@ -78,7 +79,7 @@ RunData read_run(const std::string& dir, const std::string& agent, unsigned seed
 
 bool read_runs(const std::string& dir, std::vector<RunData>* runs, std::string* error) {
   // Joined as std::filesystem's operator/ would, for the same error text.
-  const std::string runs_dir = dir.empty() || dir.back() == '/' ? dir + "runs" : dir + "/runs";
+  const std::string runs_dir = joined_path(dir, "runs");
   std::vector<std::string> names;
   std::string why;
   if (!nasdqn_host::list_files(runs_dir, &names, &why)) {
