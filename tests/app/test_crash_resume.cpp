@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "crash_harness.h"
+#include "json_text.h"
 
 namespace fs = std::filesystem;
 using namespace nasdqn_app_test;
@@ -172,6 +173,38 @@ TEST_CASE("kill -9 at any file call of `nasdqn train` (the shared directory's co
   const DirSnapshot want = snapshot(dir + "/ref");
   // train --resume takes the same options as the run it continues.
   for (unsigned long n : kill_points(total, spread_of(16), {})) kill_and_resume(dir, command, command + " --resume", "kill", n, want);
+}
+
+TEST_CASE("after a kill -9, run.json holds the seconds up to the last checkpoint, and --resume adds to them") {
+  // A run killed without warning resumes from its last checkpoint; its
+  // train_seconds must count the time of the work that checkpoint keeps,
+  // not start again from zero (a study's training-time column would then
+  // undercount every run that was ever killed). The clock runs here.
+  const std::string dir = fast_scratch_dir("crash_seconds");
+  const std::string command = std::string("train --agent small --seed 1 ") + crash_run_options();
+  const Outcome ref = run_cli(command + " --out ref", dir, "NASDQN_TEST_IO_FAULT=trace");
+  REQUIRE(ref.exit_code == 0);
+  // The call after the third run.json written during the run: checkpoints
+  // at episodes 2, 4 and 6 are behind it.
+  unsigned long after_third = 0;
+  unsigned renames = 0;
+  for (const TracedCall& c : traced_calls(ref)) {
+    if (c.op == "rename" && ends_with(c.path, "/runs/small-seed1-run.json") && ++renames == 3) after_third = c.n + 1;
+  }
+  REQUIRE(after_third > 0);
+  REQUIRE(run_cli(command + " --out cut", dir, "NASDQN_TEST_IO_FAULT=kill@" + std::to_string(after_third)).exit_code ==
+          kKilledStatus);
+  const std::string json = dir + "/cut/runs/small-seed1-run.json";
+  REQUIRE(fs::exists(json));
+  CHECK(json_text(json, "finished") == "false");
+  CHECK(json_text(json, "episodes_done") == "6");
+  const double before = std::stod(json_text(json, "train_seconds"));
+  CHECK(before > 0.0);
+  const Outcome resumed = run_cli(command + " --resume --out cut", dir);
+  CAPTURE(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(json_text(json, "finished") == "true");
+  CHECK(std::stod(json_text(json, "train_seconds")) > before);
 }
 
 TEST_CASE("wall-clock SIGKILLs from outside, then --resume: byte-identical") {

@@ -53,9 +53,11 @@
 //    "train_seconds": 812.5, "switch_seconds": 0.0123, "switches": 7,
 //    "total_steps": 400000, "total_updates": 399001,
 //    "greedy_mean": 187.25, "greedy_std": 3.5}
-//   train_seconds: wall time of the training loop; switch_seconds: the part
-//   spent in architecture updates (controller, build, transfer,
-//   distillation, prune). greedy_mean and
+//   train_seconds: wall time of the training loop, summed over the
+//   invocations of a resumed run (after a SIGKILL, up to the checkpoint it
+//   resumed from: run.json is rewritten after every checkpoint);
+//   switch_seconds: the part spent in architecture updates (controller,
+//   build, transfer, distillation, prune). greedy_mean and
 //   greedy_std (%.9g; finished runs only): the final policy's greedy
 //   evaluation, nasdqn::policy_evaluate over nasdqn::kEvaluationEpisodes
 //   (100) episodes of the run's own pendulum configuration, initial states

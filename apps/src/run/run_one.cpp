@@ -165,7 +165,17 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     const std::uint32_t episode = trainer.episodes_done;
     if (episode == sigint_test_episode()) nasdqn_host::raise_interrupt();
     if (spec.checkpoint_every > 0 && episode % spec.checkpoint_every == 0 && !nasdqn::trainer_finished(trainer)) {
-      if (!sync_rows(&episodes, &decisions, &error) || !save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error)) {
+      // run.json follows every checkpoint with the seconds spent up to it,
+      // so that a run killed without warning (SIGKILL, power loss) resumes
+      // with the time of the work it keeps, not from zero. A kill between
+      // the two writes loses at most one checkpoint interval's seconds.
+      result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
+      result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
+      result.switches = trainer.switches;
+      result.episodes_done = trainer.episodes_done;
+      if (!sync_rows(&episodes, &decisions, &error) || !save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
+          !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
+                                          run_json(spec, trainer, result, nullptr), &error)) {
         result.error = error;
         return result;
       }
