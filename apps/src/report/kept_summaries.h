@@ -31,10 +31,11 @@ bool read_summary_config(const std::string& dir, ConfigMembers* config, std::str
 // The report of dir/summary.json alone, for a folder whose run files are
 // not kept (a study's scenario, the committed reference run): the per-run
 // metrics as its report computed them, judged with the windows and the
-// bootstrap it was built with, and shown with the configuration it records
-// (`params`, from config.json, where it records none). That threshold must be the one `options`
-// has (the yardstick rule today), or a report would mix two definitions
-// of episodes to threshold. false with *error naming the file otherwise.
+// bootstrap it was built with, and shown with the configuration it
+// records (`params`, from config.json, where it records none). That
+// threshold must be the one `options` has (the yardstick rule today), or a
+// report would mix two definitions of episodes to threshold. false with
+// *error naming the file otherwise.
 bool report_from_summary_json(const std::string& dir, ConfigMembers params, ReportOptions options, ReportContents* out,
                               std::string* error);
 

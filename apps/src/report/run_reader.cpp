@@ -5,10 +5,10 @@
 
 #include <map>
 
-#include "host/host.h"
-#include "report/text_fields.h"
 #include "common/path_join.h"
 #include "common/run_files.h"
+#include "host/host.h"
+#include "report/text_fields.h"
 
 namespace nasdqn_app {
 namespace {
@@ -78,7 +78,6 @@ RunData read_run(const std::string& dir, const std::string& agent, unsigned seed
 }
 
 bool read_runs(const std::string& dir, std::vector<RunData>* runs, std::string* error) {
-  // Joined as std::filesystem's operator/ would, for the same error text.
   const std::string runs_dir = joined_path(dir, "runs");
   std::vector<std::string> names;
   std::string why;

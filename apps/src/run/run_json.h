@@ -1,8 +1,8 @@
 // DIR/runs/<stem>-run.json (format in common/run_files.h): written after
 // every periodic checkpoint and at the end of every invocation of a run,
 // finished, interrupted or diverged, and read back on resume for what
-// resume needs (whether the run finished, the seconds spent so far). The report has its own, complete reader
-// (report/run_parse_json.cpp).
+// resume needs (whether the run finished, the seconds spent so far). The
+// report has its own, complete reader (report/run_parse_json.cpp).
 #pragma once
 
 #include <string>

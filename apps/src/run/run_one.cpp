@@ -145,6 +145,14 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   }
   const double started = nasdqn_host::monotonic_seconds();
   rs.episode_started = started;
+  // What run.json says of the run so far: its seconds (those of earlier
+  // invocations included), its switches and episodes.
+  const auto account = [&] {
+    result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
+    result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
+    result.switches = trainer.switches;
+    result.episodes_done = trainer.episodes_done;
+  };
   // Step by step so that a stop request is honoured within one step.
   while (!nasdqn::trainer_finished(trainer)) {
     if (nasdqn_host::stop_requested()) {
@@ -169,10 +177,7 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
       // so that a run killed without warning (SIGKILL, power loss) resumes
       // with the time of the work it keeps, not from zero. A kill between
       // the two writes loses at most one checkpoint interval's seconds.
-      result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
-      result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
-      result.switches = trainer.switches;
-      result.episodes_done = trainer.episodes_done;
+      account();
       if (!sync_rows(&episodes, &decisions, &error) || !save_checkpoint(ckpt, trainer, &checkpoint_buffer, &error) ||
           !nasdqn_host::write_file_atomic(run_json_path(spec.out_dir, stem),
                                           run_json(spec, trainer, result, nullptr), &error)) {
@@ -182,11 +187,8 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     }
     if (episode == kRssEarlyEpisode) result.rss_mib_early = nasdqn_host::current_private_rss_mib();
   }
-  result.train_seconds = previous_seconds + (nasdqn_host::monotonic_seconds() - started);
+  account();
   result.rss_mib_end = nasdqn_host::current_private_rss_mib();
-  result.switch_seconds = previous_switch_seconds + rs.switch_seconds;
-  result.switches = trainer.switches;
-  result.episodes_done = trainer.episodes_done;
   // The final state is checkpointed too: an interrupted run resumes from
   // here, a finished one keeps its final networks on disk.
   FinalPolicies policies;
