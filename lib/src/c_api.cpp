@@ -437,6 +437,36 @@ int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended) {
   return events.diverged ? NASDQN_DIVERGED : NASDQN_OK;
 }
 
+int nasdqn_trainer_act(nasdqn_trainer* trainer, const float* observation, uint32_t observation_size,
+                       uint32_t* action) {
+  if (action != nullptr) *action = NASDQN_SAFE_ACTION;
+  if (trainer == nullptr || action == nullptr) return kNull;
+  nasdqn::Trainer& t = trainer->trainer;
+  if (nasdqn::trainer_diverged(t)) return NASDQN_DIVERGED;
+  std::uint32_t chosen = 0;
+  const Status s = nasdqn::trainer_act(t, observation, observation_size, &chosen);
+  if (s.ok()) *action = chosen;
+  return code(s);
+}
+
+int nasdqn_trainer_tell(nasdqn_trainer* trainer, float reward, const float* next_observation,
+                        uint32_t observation_size, int terminated, int truncated, int* episode_ended) {
+  if (episode_ended != nullptr) *episode_ended = 0;
+  if (trainer == nullptr) return kNull;
+  if ((terminated != 0 && terminated != 1) || (truncated != 0 && truncated != 1)) return kNull;
+  nasdqn::Trainer& t = trainer->trainer;
+  if (nasdqn::trainer_diverged(t)) return NASDQN_DIVERGED;
+  nasdqn::StepEvents events;
+  const Status s = nasdqn::trainer_tell(t, reward, next_observation, observation_size, terminated == 1,
+                                        truncated == 1, nullptr, &events);
+  if (!s.ok()) return code(s);
+  if (events.episode_ended) {
+    trainer->last_return = t.episode_return;
+    if (episode_ended != nullptr) *episode_ended = 1;
+  }
+  return events.diverged ? NASDQN_DIVERGED : NASDQN_OK;
+}
+
 int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out) {
   if (trainer == nullptr || out == nullptr) return kNull;
   const nasdqn::Trainer& t = trainer->trainer;

@@ -452,6 +452,12 @@ Status checkpoint_save(const Trainer& t, std::uint8_t* out, std::size_t capacity
     return make_error(StatusCode::kFailedPrecondition,
                       "the trainer diverged (a non-finite value in its state); not saving it over a finite checkpoint");
   }
+  // Between an act and its tell the trainer holds an action whose result
+  // only the caller's plant knows; a checkpoint is a state between steps.
+  if (t.awaiting_tell) {
+    return make_error(StatusCode::kFailedPrecondition,
+                      "an action awaits its trainer_tell; save before trainer_act or after trainer_tell");
+  }
   const std::size_t total = checkpoint_size(t);
   if (out == nullptr || capacity < total) {
     return make_error(StatusCode::kBufferTooSmall, "checkpoint buffer is smaller than checkpoint_size()");

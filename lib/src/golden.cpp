@@ -119,10 +119,38 @@ void on_decision(void* context, const DecisionRecord& r) {
   if (r.switched) s.result->switches += 1u;
   hash_decision(s.decisions, r);
 }
+
+// The caller's side of act / tell: the pendulum as an integrator's plant,
+// reset from its own copy of the environment stream and stepped with the
+// checked call.
+Status run_act_tell(Trainer& trainer, const TrainerSink* sink) {
+  const PendulumConfig& env = trainer.config.env;
+  Rng env_rng = rng_for_stream(trainer.config.seed, RngStream::kEnvironment);
+  PendulumState plant;
+  float observation[kObservationSize] = {};
+  bool in_episode = false;
+  while (!trainer_finished(trainer) && !trainer_diverged(trainer)) {
+    if (!in_episode) {
+      plant = pendulum_reset(env, env_rng);
+      pendulum_observe(plant, observation);
+      in_episode = true;
+    }
+    std::uint32_t action = 0;
+    NASDQN_RETURN_IF_ERROR(trainer_act(trainer, observation, kObservationSize, &action));
+    PendulumStep out;
+    NASDQN_RETURN_IF_ERROR(pendulum_step(env, &plant, action, &out));
+    StepEvents events;
+    NASDQN_RETURN_IF_ERROR(
+        trainer_tell(trainer, out.reward, out.observation, kObservationSize, false, out.done, sink, &events));
+    for (int d = 0; d < kObservationSize; ++d) observation[d] = out.observation[d];
+    if (events.episode_ended) in_episode = false;
+  }
+  return ok_status();
+}
 }  // namespace
 
 Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t storage_bytes,
-                         GoldenAgentResult* out) {
+                         GoldenAgentResult* out, GoldenDriver driver) {
   Trainer trainer;
   NASDQN_RETURN_IF_ERROR(trainer_init(&trainer, config, storage, storage_bytes));
   *out = GoldenAgentResult{};
@@ -131,7 +159,11 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
   sink.context = &gs;
   sink.on_episode = on_episode;
   sink.on_decision = on_decision;
-  trainer_run(trainer, &sink);
+  if (driver == GoldenDriver::kActTell) {
+    NASDQN_RETURN_IF_ERROR(run_act_tell(trainer, &sink));
+  } else {
+    trainer_run(trainer, &sink);
+  }
 
   Hasher weights;
   hash_mlp(weights, trainer.online);
@@ -148,11 +180,11 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
 }
 
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
-                        GoldenAgentResult* out) {
+                        GoldenAgentResult* out, GoldenDriver driver) {
   if (agent_index >= kGoldenAgentCount) {
     return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..8");
   }
-  return golden_run_config(golden_config(agent_index), storage, storage_bytes, out);
+  return golden_run_config(golden_config(agent_index), storage, storage_bytes, out, driver);
 }
 
 std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count) {

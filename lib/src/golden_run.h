@@ -16,7 +16,7 @@ namespace nasdqn {
 // and target networks. Episode returns and architectures are kept for the
 // first kGoldenEpisodes episodes. The Trainer lives on the caller's stack.
 Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t storage_bytes,
-                         GoldenAgentResult* out);
+                         GoldenAgentResult* out, GoldenDriver driver = GoldenDriver::kStep);
 
 // The agents in golden.h's order: nas, random, the fixed small/medium/large
 // architectures given, then nas-fp, then grow climbing from `small`, then

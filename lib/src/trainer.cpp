@@ -151,10 +151,14 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   fp.total = arena.used;
 }
 
-// Lines 6-7: reset the environment and G at the start of an episode.
-void begin_episode(Trainer& t) {
+// Line 6 for the built-in plant: s_0 from the trainer's own pendulum.
+void reset_plant(Trainer& t) {
   t.env = pendulum_reset(t.config.env, t.env_rng);
   pendulum_observe(t.env, t.observation);
+}
+
+// Line 7: G = 0 (and the episode's diagnostics) when an episode starts.
+void start_episode(Trainer& t) {
   t.episode_return = 0.0f;
   t.episode_updates = 0;
   t.episode_loss_sum = 0.0f;
@@ -174,26 +178,39 @@ void mark_diverged(Trainer& t, DivergenceKind kind) {
   t.divergence.total_step = t.total_steps;
 }
 
-// Lines 9-14: act epsilon-greedily on Q_w(s_t, .), execute, store the
-// transition, then one Double-DQN minibatch update once D holds
-// learning_starts, and the periodic target sync. Returns whether the
-// episode ended with this step.
-bool act_and_learn(Trainer& t) {
-  const TrainerConfig& cfg = t.config;
+// Line 9: act epsilon-greedily on Q_w(s_t, .); the action waits for its
+// tell.
+std::uint32_t act(Trainer& t, const float* observation) {
+  if (t.episode_step == 0u) start_episode(t);
+  if (observation != t.observation) {
+    for (int d = 0; d < kObservationSize; ++d) t.observation[d] = observation[d];
+  }
   const std::uint32_t action = dqn_select_action(t.online, t.observation, t.epsilon, t.explore_rng,
                                                  t.work.scratch_a, t.work.scratch_b, t.work.q);
-  const PendulumStep out = pendulum_step_unchecked(cfg.env, &t.env, action);
+  t.pending_action = static_cast<std::uint8_t>(action);
+  t.awaiting_tell = true;
+  return action;
+}
+
+// Lines 11-14: store the transition, then one Double-DQN minibatch update
+// once D holds learning_starts, and the periodic target sync. A terminated
+// transition never bootstraps, a truncated one unless
+// dqn.bootstrap_on_time_limit.
+void store_and_learn(Trainer& t, float reward, const float* next_observation, bool terminated,
+                     bool truncated) {
+  const TrainerConfig& cfg = t.config;
   Transition tr;
   for (int d = 0; d < kObservationSize; ++d) {
     tr.state[d] = t.observation[d];
-    tr.next_state[d] = out.observation[d];
+    tr.next_state[d] = next_observation[d];
   }
-  tr.reward = out.reward;
-  tr.action = static_cast<std::uint8_t>(action);
-  tr.done = (out.done && !cfg.dqn.bootstrap_on_time_limit) ? 1u : 0u;
+  tr.reward = reward;
+  tr.action = t.pending_action;
+  tr.done = (terminated || (truncated && !cfg.dqn.bootstrap_on_time_limit)) ? 1u : 0u;
   replay_push(t.replay, tr);
-  for (int d = 0; d < kObservationSize; ++d) t.observation[d] = out.observation[d];
-  t.episode_return = t.episode_return + out.reward;
+  t.awaiting_tell = false;
+  for (int d = 0; d < kObservationSize; ++d) t.observation[d] = next_observation[d];
+  t.episode_return = t.episode_return + reward;
   t.episode_step += 1u;
   t.total_steps += 1u;
   const bool race = cfg.agent == AgentKind::kRace;
@@ -217,7 +234,6 @@ bool act_and_learn(Trainer& t) {
       copy_params(t.online.params, t.target.params, param_count(t.online.arch));
     }
   }
-  return out.done;
 }
 
 // Lines 15-17: report the episode, decay epsilon-greedy's epsilon (once per
@@ -392,16 +408,17 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
 
 bool trainer_finished(const Trainer& t) { return t.episodes_done >= t.config.total_episodes; }
 
-StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
+namespace {
+// Lines 11-31 once the plant has answered the pending action.
+StepEvents tell(Trainer& t, float reward, const float* next_observation, bool terminated, bool truncated,
+                const TrainerSink* sink) {
   StepEvents events;
-  if (trainer_finished(t) || trainer_diverged(t)) return events;
-  if (t.episode_step == 0u) begin_episode(t);     // lines 6-7
-  const bool done = act_and_learn(t);              // lines 9-14
+  store_and_learn(t, reward, next_observation, terminated, truncated);  // lines 11-14
   if (trainer_diverged(t)) {
     events.diverged = true;
     return events;
   }
-  if (!done) return events;
+  if (!terminated && !truncated) return events;
   events.episode_ended = true;
   end_episode(t, sink);                            // lines 15-17
   // The scan at every episode end, whatever dqn.finite_check_every says
@@ -418,14 +435,82 @@ StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
   return events;
 }
 
+bool values_finite(const float* v, std::uint32_t n) {
+  for (std::uint32_t k = 0; k < n; ++k) {
+    if (!is_finite(v[k])) return false;
+  }
+  return true;
+}
+
+// What refuses an act or a tell before anything changes.
+Status check_running(const Trainer& t) {
+  if (t.online.params == nullptr) {
+    return make_error(StatusCode::kFailedPrecondition, "trainer is not initialised (call trainer_init first)");
+  }
+  if (trainer_diverged(t)) {
+    return make_error(StatusCode::kFailedPrecondition, "the trainer diverged (a non-finite value); it acts no more");
+  }
+  if (trainer_finished(t)) {
+    return make_error(StatusCode::kFailedPrecondition, "the run has done all its episodes");
+  }
+  return ok_status();
+}
+
+Status check_observation(const float* observation, std::uint32_t size) {
+  if (observation == nullptr) return make_error(StatusCode::kInvalidArgument, "observation is null");
+  if (size != static_cast<std::uint32_t>(kObservationSize)) {
+    return make_error(StatusCode::kInvalidArgument, "observation size is not the plant's observation size");
+  }
+  if (!values_finite(observation, size)) {
+    return make_error(StatusCode::kNonFinite, "observation holds a NaN or Inf");
+  }
+  return ok_status();
+}
+}  // namespace
+
+Status trainer_act(Trainer& t, const float* observation, std::uint32_t observation_size, std::uint32_t* action) {
+  if (action == nullptr) return make_error(StatusCode::kInvalidArgument, "action is null");
+  NASDQN_RETURN_IF_ERROR(check_running(t));
+  if (t.awaiting_tell) {
+    return make_error(StatusCode::kFailedPrecondition, "trainer_act called twice: the last action awaits its trainer_tell");
+  }
+  NASDQN_RETURN_IF_ERROR(check_observation(observation, observation_size));
+  *action = act(t, observation);
+  return ok_status();
+}
+
+Status trainer_tell(Trainer& t, float reward, const float* next_observation, std::uint32_t observation_size,
+                    bool terminated, bool truncated, const TrainerSink* sink, StepEvents* events) {
+  if (events != nullptr) *events = StepEvents{};
+  NASDQN_RETURN_IF_ERROR(check_running(t));
+  if (!t.awaiting_tell) {
+    return make_error(StatusCode::kFailedPrecondition, "trainer_tell without a trainer_act: no action awaits its result");
+  }
+  NASDQN_RETURN_IF_ERROR(check_observation(next_observation, observation_size));
+  if (!is_finite(reward)) return make_error(StatusCode::kNonFinite, "reward is a NaN or Inf");
+  const StepEvents happened = tell(t, reward, next_observation, terminated, truncated, sink);
+  if (events != nullptr) *events = happened;
+  return ok_status();
+}
+
+StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
+  if (trainer_finished(t) || trainer_diverged(t) || t.awaiting_tell) return StepEvents{};
+  if (t.episode_step == 0u) reset_plant(t);                               // line 6
+  const std::uint32_t action = act(t, t.observation);                     // lines 7-9
+  const PendulumStep out = pendulum_step_unchecked(t.config.env, &t.env, action);  // line 10
+  return tell(t, out.reward, out.observation, false, out.done, sink);     // lines 11-31
+}
+
 void trainer_run_episode(Trainer& t, const TrainerSink* sink) {
   if (trainer_finished(t) || trainer_diverged(t)) return;
+  if (t.awaiting_tell) return;
   do {
     trainer_step(t, sink);
   } while (t.episode_step != 0u && !trainer_diverged(t));
 }
 
 void trainer_run(Trainer& t, const TrainerSink* sink) {
+  if (t.awaiting_tell) return;
   while (!trainer_finished(t) && !trainer_diverged(t)) trainer_step(t, sink);
 }
 

@@ -22,7 +22,9 @@
 
 #include "nasdqn/crc32.h"
 #include "nasdqn/nasdqn.h"
+#include "nasdqn/pendulum.h"
 #include "nasdqn/policy.h"
+#include "nasdqn/rng.h"
 
 namespace {
 
@@ -962,4 +964,87 @@ TEST_CASE("trainer step, progress, q_values and policy_blob: NULL, after the end
     CHECK(nasdqn_policy_act(policy, o, &action, q_policy) == NASDQN_OK);
     for (int j = 0; j < 3; ++j) CHECK(bits(q_trainer[j]) == bits(q_policy[j]));
   }
+}
+
+TEST_CASE("trainer act and tell: the caller's pendulum gives step's bits; hostile calls refused, nothing changed") {
+  const nasdqn_trainer_config c = tiny_config();
+  std::size_t need = 0;
+  REQUIRE(nasdqn_trainer_storage_bytes(&c, &need) == NASDQN_OK);
+  std::vector<unsigned char> stepped_storage(need), told_storage(need);
+  nasdqn_trainer* stepped = nullptr;
+  nasdqn_trainer* told = nullptr;
+  REQUIRE(nasdqn_trainer_init(stepped_storage.data(), need, &c, &stepped) == NASDQN_OK);
+  REQUIRE(nasdqn_trainer_init(told_storage.data(), need, &c, &told) == NASDQN_OK);
+  CHECK(train_to_end(stepped) == 24);
+
+  // The plant on the caller's side: the C configuration's pendulum (the
+  // paper's physics, its horizon), reset from the seed's environment stream.
+  nasdqn::PendulumConfig env;
+  env.horizon = c.horizon;
+  nasdqn::Rng env_rng = nasdqn::rng_for_stream(c.seed, nasdqn::RngStream::kEnvironment);
+  const float nan_obs[3] = {1.0f, std::numeric_limits<float>::quiet_NaN(), 0.0f};
+  std::uint32_t action = 7;
+  int ended = 1;
+  CHECK(nasdqn_trainer_act(nullptr, nan_obs, 3, &action) == NASDQN_INVALID_ARGUMENT);
+  CHECK(action == NASDQN_SAFE_ACTION);
+  CHECK(nasdqn_trainer_tell(nullptr, 0.0f, nan_obs, 3, 0, 0, &ended) == NASDQN_INVALID_ARGUMENT);
+  CHECK(ended == 0);
+  int steps = 0, episodes = 0;
+  while (true) {
+    nasdqn::PendulumState plant = nasdqn::pendulum_reset(env, env_rng);
+    float obs[3];
+    nasdqn::pendulum_observe(plant, obs);
+    for (bool episode_over = false; !episode_over;) {
+      // Refused before the act: a tell, a NaN, a wrong size, no action out.
+      CHECK(nasdqn_trainer_tell(told, 0.0f, obs, 3, 0, 0, &ended) == NASDQN_FAILED_PRECONDITION);
+      action = 7;
+      CHECK(nasdqn_trainer_act(told, nan_obs, 3, &action) == NASDQN_NON_FINITE);
+      CHECK(action == NASDQN_SAFE_ACTION);
+      CHECK(nasdqn_trainer_act(told, obs, 2, &action) == NASDQN_INVALID_ARGUMENT);
+      CHECK(nasdqn_trainer_act(told, obs, 3, nullptr) == NASDQN_INVALID_ARGUMENT);
+      CHECK(nasdqn_trainer_act(told, nullptr, 3, &action) == NASDQN_INVALID_ARGUMENT);
+      REQUIRE(nasdqn_trainer_act(told, obs, 3, &action) == NASDQN_OK);
+      std::uint32_t again = 7;
+      CHECK(nasdqn_trainer_act(told, obs, 3, &again) == NASDQN_FAILED_PRECONDITION);
+      CHECK(again == NASDQN_SAFE_ACTION);
+      nasdqn::PendulumStep out;
+      REQUIRE(nasdqn::pendulum_step(env, &plant, action, &out).ok());
+      // Refused before the tell: NaN, Inf, wrong sizes, flags other than 0/1.
+      CHECK(nasdqn_trainer_tell(told, out.reward, nan_obs, 3, 0, 0, &ended) == NASDQN_NON_FINITE);
+      CHECK(nasdqn_trainer_tell(told, std::numeric_limits<float>::infinity(), out.observation, 3, 0, 0, &ended) ==
+            NASDQN_NON_FINITE);
+      CHECK(nasdqn_trainer_tell(told, out.reward, out.observation, 4, 0, 0, &ended) == NASDQN_INVALID_ARGUMENT);
+      CHECK(nasdqn_trainer_tell(told, out.reward, nullptr, 3, 0, 0, &ended) == NASDQN_INVALID_ARGUMENT);
+      CHECK(nasdqn_trainer_tell(told, out.reward, out.observation, 3, 2, 0, &ended) == NASDQN_INVALID_ARGUMENT);
+      CHECK(nasdqn_trainer_tell(told, out.reward, out.observation, 3, 0, -1, &ended) == NASDQN_INVALID_ARGUMENT);
+      CHECK(ended == 0);
+      REQUIRE(nasdqn_trainer_tell(told, out.reward, out.observation, 3, 0, out.done ? 1 : 0, &ended) == NASDQN_OK);
+      ++steps;
+      episode_over = ended == 1;
+      std::memcpy(obs, out.observation, sizeof obs);
+    }
+    ++episodes;
+    nasdqn_trainer_progress p;
+    REQUIRE(nasdqn_trainer_progress_get(told, &p) == NASDQN_OK);
+    if (p.finished) break;
+  }
+  CHECK(steps == 24);
+  CHECK(episodes == 2);
+  const float obs[3] = {1.0f, 0.0f, 0.0f};
+  CHECK(nasdqn_trainer_act(told, obs, 3, &action) == NASDQN_FAILED_PRECONDITION);
+
+  nasdqn_trainer_progress a, b;
+  REQUIRE(nasdqn_trainer_progress_get(stepped, &a) == NASDQN_OK);
+  REQUIRE(nasdqn_trainer_progress_get(told, &b) == NASDQN_OK);
+  CHECK(bits(a.last_return) == bits(b.last_return));
+  CHECK(a.total_steps == b.total_steps);
+  CHECK(a.switches == b.switches);
+  std::size_t size_a = 0, size_b = 0;
+  REQUIRE(nasdqn_trainer_policy_blob(stepped, nullptr, 0, &size_a) == NASDQN_BUFFER_TOO_SMALL);
+  REQUIRE(nasdqn_trainer_policy_blob(told, nullptr, 0, &size_b) == NASDQN_BUFFER_TOO_SMALL);
+  REQUIRE(size_a == size_b);
+  std::vector<std::uint8_t> blob_a(size_a), blob_b(size_b);
+  REQUIRE(nasdqn_trainer_policy_blob(stepped, blob_a.data(), size_a, &size_a) == NASDQN_OK);
+  REQUIRE(nasdqn_trainer_policy_blob(told, blob_b.data(), size_b, &size_b) == NASDQN_OK);
+  CHECK(blob_a == blob_b);
 }

@@ -51,12 +51,21 @@ struct GoldenAgentResult {
   std::uint64_t hash = 0;            // the three above combined
 };
 
+// How a golden run drives the trainer: trainer_step on the built-in plant,
+// or trainer_act / trainer_tell with the pendulum stepped outside the
+// trainer as a caller's plant would be (its own reset stream, drawn from the
+// environment stream of the same seed). Both give the same bits.
+enum class GoldenDriver : std::uint8_t {
+  kStep = 0,
+  kActTell = 1,
+};
+
 // Bytes of storage that golden_run_agent needs for any agent index.
 std::size_t golden_storage_bytes();
 
 // Runs one agent of the scenario in `storage` (64-byte aligned).
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
-                        GoldenAgentResult* out);
+                        GoldenAgentResult* out, GoldenDriver driver = GoldenDriver::kStep);
 
 // The scenario's single hash over the results of all agents in order.
 std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count);

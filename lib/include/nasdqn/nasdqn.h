@@ -282,6 +282,31 @@ int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_traine
  * DIVERGED. */
 int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended);
 
+/* The learner asked and told, for a plant the caller steps (a rig behind
+ * its sensors, a simulator of its own): nasdqn_trainer_act answers the
+ * epsilon-greedy action for an observation of `observation_size` floats
+ * (the plant's observation size: 3 for the pendulum), and
+ * nasdqn_trainer_tell hands the trainer what the plant did with it: the
+ * reward, the next observation, whether the episode ended in a terminal
+ * state (terminated, no bootstrap) or was cut by a time limit (truncated).
+ * The tell stores the transition, runs the minibatch update and, when the
+ * episode ended, the interval bookkeeping and the architecture update
+ * (nasdqn::trainer_act / trainer_tell). One act, then one tell; a run is
+ * driven either this way or by nasdqn_trainer_step, not both.
+ * nasdqn_trainer_act writes NASDQN_SAFE_ACTION to *action (when not NULL)
+ * on every failure. terminated and truncated must be 0 or 1. Every refused
+ * call leaves the trainer as it was. *episode_ended as for
+ * nasdqn_trainer_step.
+ * Status: OK; INVALID_ARGUMENT (a NULL pointer, a wrong observation size,
+ * a flag other than 0 or 1); NON_FINITE (a NaN or Inf reward or
+ * observation value); FAILED_PRECONDITION (a tell without an act, an act
+ * awaiting its tell, all episodes done); DIVERGED (from the tell whose
+ * update met the first NaN or Inf, and on every call after it). */
+int nasdqn_trainer_act(nasdqn_trainer* trainer, const float* observation, uint32_t observation_size,
+                       uint32_t* action);
+int nasdqn_trainer_tell(nasdqn_trainer* trainer, float reward, const float* next_observation,
+                        uint32_t observation_size, int terminated, int truncated, int* episode_ended);
+
 typedef struct nasdqn_trainer_progress {
   uint32_t episodes_done;   /* completed episodes */
   uint32_t total_episodes;

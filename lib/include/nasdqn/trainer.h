@@ -4,9 +4,16 @@
 // Two phases. trainer_storage_bytes() says how many bytes a configuration
 // needs; trainer_init() validates every value, carves that block into the
 // networks pool, replay ring and scratch buffers, and returns a Status. After
-// that, trainer_step() cannot fail and never allocates: it runs one
-// environment step (with its minibatch update), and at the end of an episode
-// the interval bookkeeping and, every M episodes, the architecture update.
+// that nothing allocates.
+//
+// The learner is asked and told: trainer_act() answers an action for an
+// observation, trainer_tell() hands it what the plant did (reward, next
+// observation, terminated, truncated); the tell stores the transition, runs
+// the minibatch update and, at the end of an episode, the interval
+// bookkeeping and, every M episodes, the architecture update. A controller
+// whose plant is a real rig calls these two. trainer_step() is the driver for
+// the built-in plant: it steps the trainer's own pendulum between the act and
+// the tell, and cannot fail.
 #pragma once
 
 #include <cstddef>
@@ -177,7 +184,11 @@ struct Trainer {
   // trained in the last interval (configuration previous_index) is then the
   // idle slot's online network. See trainer_trained_network().
   bool deploy_previous = false;
+  // Between a trainer_act and its trainer_tell: the action the tell's
+  // transition records (beside deploy_previous, in what was padding).
+  bool awaiting_tell = false;
   std::uint16_t previous_index = 0;
+  std::uint8_t pending_action = 0;
 };
 
 // Carves `storage` (at least trainer_storage_bytes, kStorageAlignment-aligned)
@@ -191,7 +202,8 @@ bool trainer_finished(const Trainer& trainer);
 // where); the trainer steps no further.
 inline bool trainer_diverged(const Trainer& t) { return t.divergence.kind != DivergenceKind::kNone; }
 
-// What one trainer_step did, so a caller need not compare counters.
+// What one trainer_step or trainer_tell did, so a caller need not compare
+// counters.
 struct StepEvents {
   bool episode_ended = false;         // the step ended an episode (lines 15-17 ran)
   bool architecture_updated = false;  // and closed an interval: lines 19-31 ran
@@ -199,8 +211,36 @@ struct StepEvents {
   bool diverged = false;              // the step saw the first non-finite value (trainer_diverged)
 };
 
-// One environment step of Algorithm 1 (with episode end and architecture
-// update when they fall due). A no-op once finished or diverged. The TD
+// Line 9 of Algorithm 1: the epsilon-greedy action for `observation`
+// (observation_size floats, the plant's observation size) from the network
+// being trained. The first act of an episode starts it (G = 0); within an
+// episode `observation` is the next_observation of the last tell. Refused,
+// with the trainer unchanged: a null pointer or an uninitialised trainer
+// (kInvalidArgument / kFailedPrecondition), a finished or diverged run, an
+// act that already awaits its tell (kFailedPrecondition), a wrong size
+// (kInvalidArgument) and a NaN or Inf value (kNonFinite).
+Status trainer_act(Trainer& trainer, const float* observation, std::uint32_t observation_size,
+                   std::uint32_t* action);
+
+// Lines 10-31: what the plant did with the action of the last trainer_act.
+// `terminated`: the episode ended in a terminal state (its target does not
+// bootstrap); `truncated`: it was cut by a time limit (it bootstraps when
+// dqn.bootstrap_on_time_limit, Pardo et al. 2018; the paper's default treats
+// it as terminal). Either ends the episode: the sink gets its record, the
+// interval closes and the architecture update runs when they fall due, as
+// in trainer_step, and *events (may be null) says what happened. Refused,
+// with the trainer unchanged: a tell without an act (kFailedPrecondition),
+// a null pointer or a wrong size (kInvalidArgument), a NaN or Inf reward or
+// observation value (kNonFinite).
+Status trainer_tell(Trainer& trainer, float reward, const float* next_observation,
+                    std::uint32_t observation_size, bool terminated, bool truncated,
+                    const TrainerSink* sink, StepEvents* events);
+
+// One environment step of Algorithm 1 on the built-in plant: a reset when
+// an episode starts, trainer_act on its observation, one plant step,
+// trainer_tell of the result. A no-op once finished or diverged, and while
+// an act of the caller's awaits its tell (a run is driven either by
+// trainer_step or by trainer_act / trainer_tell on the caller's plant). The TD
 // errors of every update are checked, the learning networks' parameters
 // every dqn.finite_check_every updates and at every episode end; on the
 // first non-finite value the step reports `diverged` and does nothing
