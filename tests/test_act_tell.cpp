@@ -197,7 +197,7 @@ TEST_CASE("refused calls interleaved into an act / tell run lose nothing: the go
   CHECK(std::string(after.message).find("all its episodes") != std::string::npos);
 }
 
-TEST_CASE("terminated never bootstraps; truncated bootstraps only with dqn.bootstrap_on_time_limit") {
+TEST_CASE("the replay keeps terminated and truncated apart; only truncated bootstraps, with the option") {
   for (const bool bootstrap : {false, true}) {
     CAPTURE(bootstrap);
     TrainerConfig c = small_config();
@@ -207,12 +207,12 @@ TEST_CASE("terminated never bootstraps; truncated bootstraps only with dqn.boots
     const float obs[kObservationSize] = {1.0f, 0.0f, 0.0f};
     struct End {
       bool terminated, truncated;
-      std::uint8_t done;
+      TransitionEnd stored;
     };
-    const End ends[] = {{false, false, 0u},
-                        {true, false, 1u},
-                        {false, true, static_cast<std::uint8_t>(bootstrap ? 0u : 1u)},
-                        {true, true, 1u}};
+    const End ends[] = {{false, false, TransitionEnd::kContinues},
+                        {true, false, TransitionEnd::kTerminated},
+                        {false, true, TransitionEnd::kTruncated},
+                        {true, true, TransitionEnd::kTerminated}};
     std::uint32_t episodes = 0;
     for (const End& e : ends) {
       CAPTURE(e.terminated);
@@ -222,7 +222,9 @@ TEST_CASE("terminated never bootstraps; truncated bootstraps only with dqn.boots
       REQUIRE(trainer_act(t, obs, kObservationSize, &action).ok());
       StepEvents events;
       REQUIRE(trainer_tell(t, 1.0f, obs, kObservationSize, e.terminated, e.truncated, nullptr, &events).ok());
-      CHECK(replay_at(t.replay, t.replay.size - 1u).done == e.done);
+      const Transition& last = replay_at(t.replay, t.replay.size - 1u);
+      CHECK(last.end == e.stored);
+      CHECK(transition_bootstraps(last.end, bootstrap) == (!e.terminated && (!e.truncated || bootstrap)));
       CHECK(events.episode_ended == (e.terminated || e.truncated));
       if (events.episode_ended) {
         episodes += 1u;

@@ -292,3 +292,27 @@ TEST_CASE("a checkpoint holding a non-finite weight or transition is refused, an
     CHECK(save(*t) == before);
   }
 }
+
+TEST_CASE("a transition's end survives a checkpoint (continues, terminated, truncated); any other value is refused") {
+  TrainerBox t(tiny(AgentKind::kNasDqn));
+  for (int s = 0; s < 15; ++s) trainer_step(*t, nullptr);
+  REQUIRE(t->replay.size >= 3u);
+  t->replay.slots[0].end = TransitionEnd::kTerminated;
+  t->replay.slots[1].end = TransitionEnd::kTruncated;
+  t->replay.slots[2].end = TransitionEnd::kContinues;
+  const std::vector<std::uint8_t> edited = save(*t);
+  TrainerBox u(tiny(AgentKind::kNasDqn));
+  REQUIRE(checkpoint_load(*u, edited.data(), edited.size()).ok());
+  CHECK(u->replay.slots[0].end == TransitionEnd::kTerminated);
+  CHECK(u->replay.slots[1].end == TransitionEnd::kTruncated);
+  CHECK(u->replay.slots[2].end == TransitionEnd::kContinues);
+  CHECK(save(*u) == edited);
+
+  const std::vector<std::uint8_t> before = save(*u);
+  t->replay.slots[1].end = static_cast<TransitionEnd>(kTransitionEndCount);
+  const std::vector<std::uint8_t> bad = save(*t);
+  const Status s = checkpoint_load(*u, bad.data(), bad.size());
+  CHECK(s.code == StatusCode::kCorruptData);
+  CHECK(std::string(s.message).find("invalid transition") != std::string::npos);
+  CHECK(save(*u) == before);
+}

@@ -47,7 +47,7 @@ struct Work {
   }
 };
 
-float run_one(float reward, std::uint8_t done, std::uint8_t action, float q_online_s) {
+float run_one(float reward, TransitionEnd end, std::uint8_t action, float q_online_s, bool bootstrap_on_time_limit = false) {
   ConstNet online(q_online_s, 50.0f, 2.0f);  // argmax over s' is action 1
   ConstNet target(10.0f, 20.0f, 30.0f);     // target value of action 1 is 20
   std::vector<Transition> slots(1);
@@ -56,9 +56,10 @@ float run_one(float reward, std::uint8_t done, std::uint8_t action, float q_onli
   Transition t{};
   t.reward = reward;
   t.action = action;
-  t.done = done;
+  t.end = end;
   replay_push(replay, t);
   DqnConfig c;
+  c.bootstrap_on_time_limit = bootstrap_on_time_limit;
   c.batch_size = 2;  // the same transition twice (sampling with replacement)
   c.learning_rate = 0.5f;
   Work w(c.batch_size);
@@ -75,19 +76,25 @@ float run_one(float reward, std::uint8_t done, std::uint8_t action, float q_onli
 TEST_CASE("Double DQN target: online picks a', target evaluates it; residual clipped to 1") {
   // y = 1 + 0.99 * 20 = 20.8 >> Q = 0: the residual clips to +1, the gradient
   // is -1 per sample, averaged: -1; the bias rises by lr * 1.
-  CHECK(run_one(1.0f, 0, 0, 0.0f) == doctest::Approx(0.5f));
+  CHECK(run_one(1.0f, TransitionEnd::kContinues, 0, 0.0f) == doctest::Approx(0.5f));
 }
 
 TEST_CASE("inside the Huber band the gradient is the residual itself") {
   // Q(s, a=0) = 20.5 and y = 20.8: residual 0.3, bias += 0.5 * 0.3.
   const float q = 20.5f;
   const float y = 1.0f + 0.99f * 20.0f;
-  CHECK(run_one(1.0f, 0, 0, q) == doctest::Approx(q + 0.5f * (y - q)).epsilon(1e-6));
+  CHECK(run_one(1.0f, TransitionEnd::kContinues, 0, q) == doctest::Approx(q + 0.5f * (y - q)).epsilon(1e-6));
 }
 
-TEST_CASE("terminal transitions use y = r") {
-  // done: y = r = 0.25, Q = 0.5 (action 0 bias), residual -0.25.
-  CHECK(run_one(0.25f, 1, 0, 0.5f) == doctest::Approx(0.5f - 0.5f * 0.25f).epsilon(1e-6));
+TEST_CASE("terminal transitions use y = r; truncated ones too unless time limits bootstrap") {
+  // No bootstrap: y = r = 0.25, Q = 0.5 (action 0 bias), residual -0.25.
+  const float no_bootstrap = 0.5f - 0.5f * 0.25f;
+  CHECK(run_one(0.25f, TransitionEnd::kTerminated, 0, 0.5f) == doctest::Approx(no_bootstrap).epsilon(1e-6));
+  CHECK(run_one(0.25f, TransitionEnd::kTerminated, 0, 0.5f, true) == doctest::Approx(no_bootstrap).epsilon(1e-6));
+  CHECK(run_one(0.25f, TransitionEnd::kTruncated, 0, 0.5f) == doctest::Approx(no_bootstrap).epsilon(1e-6));
+  // Bootstrapping through the time limit: y = 0.25 + 0.99 * 20, residual
+  // clipped to +1, so the bias rises by lr.
+  CHECK(run_one(0.25f, TransitionEnd::kTruncated, 0, 0.5f, true) == doctest::Approx(1.0f));
 }
 
 TEST_CASE("epsilon-greedy: epsilon 1 explores uniformly, epsilon 0 is greedy") {

@@ -155,17 +155,20 @@ TEST_CASE("same seed, same run; the environment stream is shared across agent ki
   CHECK(p->env_rng.s[3] == q->env_rng.s[3]);
 }
 
-TEST_CASE("time-limit bootstrapping is a parameter: the last transition's done flag") {
+TEST_CASE("the pendulum's horizon is a time limit: its last transition is truncated, whatever bootstraps") {
   TrainerConfig c = golden_config(2);
   c.total_episodes = 1;
-  TrainerBox terminal(c);
-  trainer_run(*terminal, nullptr);
-  CHECK(replay_at(terminal->replay, terminal->replay.size - 1).done == 1u);
-  CHECK(replay_at(terminal->replay, 0).done == 0u);
-  c.dqn.bootstrap_on_time_limit = true;
-  TrainerBox truncating(c);
-  trainer_run(*truncating, nullptr);
-  CHECK(replay_at(truncating->replay, truncating->replay.size - 1).done == 0u);
+  for (const bool bootstrap : {false, true}) {
+    c.dqn.bootstrap_on_time_limit = bootstrap;
+    TrainerBox run(c);
+    trainer_run(*run, nullptr);
+    CHECK(replay_at(run->replay, run->replay.size - 1).end == TransitionEnd::kTruncated);
+    CHECK(replay_at(run->replay, 0).end == TransitionEnd::kContinues);
+  }
+  CHECK_FALSE(transition_bootstraps(TransitionEnd::kTruncated, false));
+  CHECK(transition_bootstraps(TransitionEnd::kTruncated, true));
+  CHECK_FALSE(transition_bootstraps(TransitionEnd::kTerminated, true));
+  CHECK(transition_bootstraps(TransitionEnd::kContinues, false));
 }
 
 namespace {

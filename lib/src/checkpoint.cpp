@@ -214,7 +214,12 @@ void io_transition(IO& io, Transition& tr) {
   for (float& v : tr.next_state) io.f32(v);
   io.f32(tr.reward);
   io.u8(tr.action);
-  io.u8(tr.done);
+  // 0 continues, 1 terminated, 2 truncated. Files written before the
+  // distinction was kept hold 1 for "no bootstrap", which reads as
+  // terminated: the learner does with them exactly what it did.
+  std::uint8_t end = static_cast<std::uint8_t>(tr.end);
+  io.u8(end);
+  tr.end = static_cast<TransitionEnd>(end);
 }
 
 // Stored dimensions: redundant with the configuration, but they let a loader
@@ -570,7 +575,7 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
     Transition tr;
     io_transition(io, tr);
     if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint replay contents are truncated");
-    if (tr.action >= kActionCount || tr.done > 1u) {
+    if (tr.action >= kActionCount || static_cast<std::uint8_t>(tr.end) >= kTransitionEndCount) {
       return make_error(StatusCode::kCorruptData, "checkpoint replay holds an invalid transition");
     }
     bool finite = is_finite(tr.reward);

@@ -51,7 +51,7 @@ void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng,
     }
     ws.rewards[k] = t.reward;
     ws.actions[k] = t.action;
-    ws.dones[k] = t.done;
+    ws.dones[k] = transition_bootstraps(t.end, c.bootstrap_on_time_limit) ? 0u : 1u;
   }
 }
 

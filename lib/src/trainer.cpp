@@ -192,10 +192,9 @@ std::uint32_t act(Trainer& t, const float* observation) {
   return action;
 }
 
-// Lines 11-14: store the transition, then one Double-DQN minibatch update
-// once D holds learning_starts, and the periodic target sync. A terminated
-// transition never bootstraps, a truncated one unless
-// dqn.bootstrap_on_time_limit.
+// Lines 11-14: store the transition (with how its episode went on), then
+// one Double-DQN minibatch update once D holds learning_starts, and the
+// periodic target sync.
 void store_and_learn(Trainer& t, float reward, const float* next_observation, bool terminated,
                      bool truncated) {
   const TrainerConfig& cfg = t.config;
@@ -206,7 +205,7 @@ void store_and_learn(Trainer& t, float reward, const float* next_observation, bo
   }
   tr.reward = reward;
   tr.action = t.pending_action;
-  tr.done = (terminated || (truncated && !cfg.dqn.bootstrap_on_time_limit)) ? 1u : 0u;
+  tr.end = terminated ? TransitionEnd::kTerminated : (truncated ? TransitionEnd::kTruncated : TransitionEnd::kContinues);
   replay_push(t.replay, tr);
   t.awaiting_tell = false;
   for (int d = 0; d < kObservationSize; ++d) t.observation[d] = next_observation[d];

@@ -56,7 +56,7 @@ void fill_replay(nasdqn::ReplayBuffer& replay, nasdqn::Rng& rng) {
     for (int d = 0; d < nasdqn::kObservationSize; ++d) tr.next_state[d] = out.observation[d];
     tr.reward = out.reward;
     tr.action = static_cast<std::uint8_t>(action);
-    tr.done = out.done ? 1u : 0u;
+    tr.end = out.done ? nasdqn::TransitionEnd::kTruncated : nasdqn::TransitionEnd::kContinues;
     nasdqn::replay_push(replay, tr);
     if (out.done) s = nasdqn::pendulum_reset(env, rng);
   }

@@ -53,7 +53,7 @@ struct DqnWorkspace {
   float* next_states = nullptr;   // batch * 3
   float* rewards = nullptr;       // batch
   std::uint8_t* actions = nullptr;// batch
-  std::uint8_t* dones = nullptr;  // batch
+  std::uint8_t* dones = nullptr;  // batch, 1: no bootstrap (transition_bootstraps)
   float* hidden[kMaxHiddenLayers] = {};  // batch * max_units each
   float* scratch_a = nullptr;     // batch * max_units
   float* scratch_b = nullptr;     // batch * max_units

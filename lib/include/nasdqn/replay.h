@@ -13,13 +13,31 @@
 
 namespace nasdqn {
 
+// How the episode went on after a transition. The replay keeps the
+// distinction and the learner decides from it (transition_bootstraps): a
+// terminal state has no future to bootstrap from, a time limit cut one that
+// had (Pardo et al. 2018, "Time Limits in Reinforcement Learning").
+enum class TransitionEnd : std::uint8_t {
+  kContinues = 0,   // the episode went on
+  kTerminated = 1,  // it ended in a terminal state
+  kTruncated = 2,   // a time limit cut it
+};
+constexpr std::uint8_t kTransitionEndCount = 3;
+
 struct Transition {
   float state[kObservationSize];
   float next_state[kObservationSize];
   float reward;
   std::uint8_t action;
-  std::uint8_t done;  // 1 when the target must not bootstrap from next_state
+  TransitionEnd end;
 };
+
+// Whether the target bootstraps from next_state: always when the episode
+// went on, never after a terminal state, after a time limit only when
+// `bootstrap_on_time_limit` (dqn.bootstrap_on_time_limit).
+constexpr bool transition_bootstraps(TransitionEnd end, bool bootstrap_on_time_limit) {
+  return end == TransitionEnd::kContinues || (end == TransitionEnd::kTruncated && bootstrap_on_time_limit);
+}
 
 struct ReplayBuffer {
   Transition* slots = nullptr;
