@@ -23,6 +23,8 @@ add_library(nasdqn STATIC
   src/kernels_ref.cpp
   src/mcu_profile.cpp
   src/mlp.cpp
+  src/plant_pendulum.cpp
+  src/plant_table.cpp
   src/pendulum.cpp
   src/policy.cpp
   src/race.cpp

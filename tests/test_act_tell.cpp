@@ -169,7 +169,7 @@ TEST_CASE("refused calls interleaved into an act / tell run lose nothing: the go
   std::uint32_t refusals = 0;
   while (!trainer_finished(t)) {
     if (!in_episode) {
-      plant = pendulum_reset(config.env, env_rng);
+      plant = pendulum_reset(config.plant.pendulum, env_rng);
       pendulum_observe(plant, obs);
       in_episode = true;
     }
@@ -178,14 +178,14 @@ TEST_CASE("refused calls interleaved into an act / tell run lose nothing: the go
     refusals += trainer_act(t, bad, kObservationSize, &action).ok() ? 0u : 1u;
     REQUIRE(trainer_act(t, obs, kObservationSize, &action).ok());
     PendulumStep out;
-    REQUIRE(pendulum_step(config.env, &plant, action, &out).ok());
+    REQUIRE(pendulum_step(config.plant.pendulum, &plant, action, &out).ok());
     refusals += trainer_tell(t, out.reward, bad, kObservationSize, false, out.done, nullptr, nullptr).ok() ? 0u : 1u;
     StepEvents events;
     REQUIRE(trainer_tell(t, out.reward, out.observation, kObservationSize, false, out.done, nullptr, &events).ok());
     std::memcpy(obs, out.observation, sizeof obs);
     if (events.episode_ended) in_episode = false;
   }
-  CHECK(refusals == 3u * config.total_episodes * config.env.horizon);
+  CHECK(refusals == 3u * config.total_episodes * config.plant.pendulum.horizon);
   Hasher weights;
   hash_mlp(weights, t.online);
   hash_mlp(weights, t.target);

@@ -59,7 +59,7 @@ TrainerConfig tiny(AgentKind agent) {
   constexpr std::uint16_t kUnits[] = {3, 5};
   constexpr Activation kActs[] = {Activation::kRelu, Activation::kTanh};
   c.space = cartesian_search_space(kLayers, 2, kUnits, 2, kActs, 2);
-  c.env.horizon = 10;
+  c.plant.pendulum.horizon = 10;
   c.dqn.replay_capacity = 24;
   c.dqn.learning_starts = 8;
   c.dqn.batch_size = 4;
@@ -86,7 +86,7 @@ bool light_sweep() {
 TEST_CASE("resume equivalence: K steps + save + load into a fresh trainer + N-K steps == N steps straight") {
   for (std::uint32_t agent = 0; agent < kGoldenAgentCount; ++agent) {
     const TrainerConfig c = golden_config(agent);
-    const std::uint64_t total = static_cast<std::uint64_t>(c.total_episodes) * c.env.horizon;
+    const std::uint64_t total = static_cast<std::uint64_t>(c.total_episodes) * c.plant.pendulum.horizon;
 
     TrainerBox straight(c);
     Recorder ref;

@@ -69,7 +69,7 @@ TEST_CASE("example policy: 10 greedy episodes, seed 1, give the stored mean-retu
   const PendulumConfig plant;
   Rng rng = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
   ReturnStats stats;
-  REQUIRE(policy_evaluate(policy, plant, rng, 10, &stats).ok());
+  REQUIRE(policy_evaluate(policy, pendulum_plant(plant), rng, 10, &stats).ok());
   REQUIRE(stats.count == 10u);
 
   // The firmware's loop (fw_controller.cpp, apps/controller_example.cpp).

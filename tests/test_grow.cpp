@@ -213,13 +213,13 @@ TEST_CASE("at the ceiling a plateau does not grow; after a growth that did not h
 TEST_CASE("the check's start states come from the grow-evaluation stream, not the report's") {
   TrainerBox box(golden_config(kGrowGolden));
   Rng grow_rng = rng_for_stream(box->config.seed, RngStream::kGrowEvaluation);
-  const PendulumState first = pendulum_reset(box->config.env, grow_rng);
+  const PendulumState first = pendulum_reset(box->config.plant.pendulum, grow_rng);
   CHECK(box->grow.eval_starts[0] == first.theta);
   CHECK(box->grow.eval_starts[1] == first.omega);
   Rng report_rng = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
-  const PendulumState report_first = pendulum_reset(box->config.env, report_rng);
+  const PendulumState report_first = pendulum_reset(box->config.plant.pendulum, report_rng);
   CHECK(box->grow.eval_starts[0] != report_first.theta);
-  CHECK(box->grow.bound == static_cast<float>(box->config.env.horizon));
+  CHECK(box->grow.bound == static_cast<float>(box->config.plant.pendulum.horizon));
   CHECK(box->grow.random_return < box->grow.bound);
 }
 

@@ -34,7 +34,7 @@ TrainerConfig short_fixed(const ArchConfig& arch) {
   c.seed = 11;
   c.total_episodes = 3;
   c.interval_episodes = 3;
-  c.env.horizon = 20;
+  c.plant.pendulum.horizon = 20;
   c.dqn.replay_capacity = 64;
   c.dqn.learning_starts = 16;
   c.dqn.batch_size = 8;
@@ -278,7 +278,7 @@ TEST_CASE("policy_evaluate equals a rollout loop written out here, bit for bit")
   const std::uint32_t episodes = 12;
   Rng rng = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
   ReturnStats stats;
-  REQUIRE(policy_evaluate(pb.policy, env, rng, episodes, &stats).ok());
+  REQUIRE(policy_evaluate(pb.policy, pendulum_plant(env), rng, episodes, &stats).ok());
 
   // The same thing by hand: the trainer's Q-values, checked pendulum steps,
   // Welford's update written out.
@@ -327,17 +327,18 @@ TEST_CASE("policy_evaluate equals a rollout loop written out here, bit for bit")
 
   // policy_rollout is one episode of it.
   Rng again = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
-  CHECK(bits(policy_rollout(pb.policy, env, pendulum_reset(env, again))) == bits(returns[0]));
+  CHECK(bits(policy_rollout(pb.policy, pendulum_plant(env), plant_reset(pendulum_plant(env), again))) ==
+        bits(returns[0]));
 
   // Refusals draw nothing.
   Rng untouched = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
   const Rng copy = untouched;
-  CHECK(policy_evaluate(pb.policy, env, untouched, 0, &stats).code == StatusCode::kInvalidArgument);
+  CHECK(policy_evaluate(pb.policy, pendulum_plant(env), untouched, 0, &stats).code == StatusCode::kInvalidArgument);
   PendulumConfig bad_env;
   bad_env.horizon = 0;
-  CHECK_FALSE(policy_evaluate(pb.policy, bad_env, untouched, 3, &stats).ok());
+  CHECK_FALSE(policy_evaluate(pb.policy, pendulum_plant(bad_env), untouched, 3, &stats).ok());
   Policy empty;
-  CHECK(policy_evaluate(empty, env, untouched, 3, &stats).code == StatusCode::kFailedPrecondition);
+  CHECK(policy_evaluate(empty, pendulum_plant(env), untouched, 3, &stats).code == StatusCode::kFailedPrecondition);
   CHECK(std::memcmp(untouched.s, copy.s, sizeof copy.s) == 0);
 }
 

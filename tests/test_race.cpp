@@ -143,7 +143,7 @@ TEST_CASE("one minibatch per step: until the first evaluation the incumbent trai
   sb.context = &hb;
   sa.on_episode = sb.on_episode = [](void* p, const EpisodeRecord& r) { hash_episode(*static_cast<Hasher*>(p), r); };
   // Stop one step short of the end: the final evaluation may promote.
-  const std::uint64_t steps = static_cast<std::uint64_t>(race.total_episodes) * race.env.horizon - 1u;
+  const std::uint64_t steps = static_cast<std::uint64_t>(race.total_episodes) * race.plant.pendulum.horizon - 1u;
   for (std::uint64_t k = 0; k < steps; ++k) {
     trainer_step(*a, &sa);
     trainer_step(*b, &sb);
@@ -273,11 +273,11 @@ TEST_CASE("the race starts from the smallest configuration by MACs and the grow-
   CHECK(box->current == 6u);
   CHECK(box->race.incumbent == 0u);
   Rng grow_rng = rng_for_stream(c.seed, RngStream::kGrowEvaluation);
-  const PendulumState first = pendulum_reset(c.env, grow_rng);
+  const PendulumState first = pendulum_reset(c.plant.pendulum, grow_rng);
   CHECK(box->race.eval_starts[0] == first.theta);
   CHECK(box->race.eval_starts[1] == first.omega);
   Rng report_rng = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
-  CHECK(box->race.eval_starts[0] != pendulum_reset(c.env, report_rng).theta);
+  CHECK(box->race.eval_starts[0] != pendulum_reset(c.plant.pendulum, report_rng).theta);
   // The challengers are nominated at init and distinct.
   CHECK(box->race.config[1] != box->race.config[0]);
   CHECK(box->race.config[2] != box->race.config[0]);

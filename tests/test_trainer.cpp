@@ -52,7 +52,7 @@ TEST_CASE("every invalid field is rejected at init with a message naming it") {
       {"prune NaN", [](TrainerConfig& c) { c.prune_keep_fraction = NAN; }, "prune_keep_fraction"},
       {"prune > 1", [](TrainerConfig& c) { c.prune_keep_fraction = 1.5f; }, "prune_keep_fraction"},
       {"no probes", [](TrainerConfig& c) { c.probe_states = 0; }, "probe_states"},
-      {"pendulum dt", [](TrainerConfig& c) { c.env.dt = -1.0f; }, "dt"},
+      {"pendulum dt", [](TrainerConfig& c) { c.plant.pendulum.dt = -1.0f; }, "dt"},
       {"fixed arch", [](TrainerConfig& c) { c.agent = AgentKind::kFixed; c.fixed_arch.units = 5000; }, "units"},
       {"agent kind", [](TrainerConfig& c) { c.agent = static_cast<AgentKind>(9); }, "agent"},
       {"race K over max", [](TrainerConfig& c) { c.agent = AgentKind::kRace; c.race.challengers = 5; }, "race.challengers"},

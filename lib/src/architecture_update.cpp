@@ -23,6 +23,7 @@ DistillMemory trainer_distill_memory(const Trainer& t) {
   DistillMemory mem;
   mem.adam_m = t.distill_m;
   mem.adam_v = t.distill_v;
+  mem.plant = &t.config.plant;
   mem.box.theta = t.config.probe_theta;
   mem.box.omega = t.config.probe_omega;
   return mem;

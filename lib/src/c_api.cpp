@@ -132,7 +132,7 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
   t.seed = c->seed;
   t.total_episodes = c->total_episodes;
   t.interval_episodes = c->interval_episodes;
-  t.env.horizon = c->horizon;
+  t.plant.pendulum.horizon = c->horizon;
   t.dqn.replay_capacity = c->replay_capacity;
   t.dqn.batch_size = c->batch_size;
   t.dqn.learning_starts = c->learning_starts;
@@ -180,7 +180,7 @@ int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
   out.seed = t.seed;
   out.total_episodes = t.total_episodes;
   out.interval_episodes = t.interval_episodes;
-  out.horizon = t.env.horizon;
+  out.horizon = t.plant.pendulum.horizon;
   out.replay_capacity = t.dqn.replay_capacity;
   out.batch_size = t.dqn.batch_size;
   out.learning_starts = t.dqn.learning_starts;
@@ -355,7 +355,7 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
   if (policy == nullptr || out == nullptr) return kNull;
   nasdqn::Rng rng = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
-  const Status s = nasdqn::policy_evaluate(policy->policy, nasdqn::PendulumConfig{}, rng, episodes, &stats);
+  const Status s = nasdqn::policy_evaluate(policy->policy, nasdqn::PlantConfig{}, rng, episodes, &stats);
   if (!s.ok()) return code(s);
   out->episodes = stats.count;
   out->mean = stats.mean;
@@ -489,7 +489,7 @@ int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, f
   }
   nasdqn::Trainer& t = trainer->trainer;
   // The plant the trainer learns on sets what a valid reading is.
-  const Status valid = nasdqn::observation_check(nasdqn::observation_limits_for(t.config.env), observation);
+  const Status valid = nasdqn::observation_check(nasdqn::observation_limits_for(t.config.plant.pendulum), observation);
   if (!valid.ok()) {
     refused_q(q_out);
     return code(valid);

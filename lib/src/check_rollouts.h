@@ -12,9 +12,10 @@
 
 namespace nasdqn {
 
-// Draws `count` start states (theta, omega pairs into `starts`) from the
-// grow-evaluation stream of config.seed, and returns the mean return of
-// uniformly random actions from them, drawn after them in the same stream.
+// Draws `count` start states (each the plant's state_size floats, into
+// `starts`) from the grow-evaluation stream of config.seed, and returns the
+// mean return of uniformly random actions from them, drawn after them in
+// the same stream, each episode until the plant ends it.
 float draw_check_starts(const TrainerConfig& config, std::uint32_t count, float* starts);
 
 // Greedy rollouts of `net` from the `count` start states, in order, with

@@ -67,7 +67,7 @@ void io_config(IO& io, TrainerConfig& c) {
   io.u32(c.probe_states);
   io.f32(c.probe_theta);
   io.f32(c.probe_omega);
-  PendulumConfig& e = c.env;
+  PendulumConfig& e = c.plant.pendulum;
   io.f32(e.gravity); io.f32(e.mass); io.f32(e.length); io.f32(e.dt); io.f32(e.max_speed);
   io.f32(e.max_torque); io.f32(e.torque_cost); io.u32(e.horizon); io.f32(e.init_theta); io.f32(e.init_omega);
   DqnConfig& d = c.dqn;
@@ -140,9 +140,9 @@ void io_state(IO& io, Trainer& t) {
   io_rng(io, t.init_rng);
   io_rng(io, t.controller_rng);
   io_rng(io, t.distill_rng);
-  io.f32(t.env.theta);
-  io.f32(t.env.omega);
-  io.u32(t.env.t);
+  // The built-in plant's state: state_size floats, then its step count.
+  for (std::uint32_t k = 0; k < plant_spec(t.config.plant).state_size; ++k) io.f32(t.plant.x[k]);
+  io.u32(t.plant.t);
   for (float& o : t.observation) io.f32(o);
   io.f32(t.epsilon);
   io.u32(t.episodes_done);
@@ -356,11 +356,9 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   if (s.current >= s.space.size) bad = "checkpoint current architecture is outside the search space";
   else if (!(s.controller.epsilon >= 0.0f && s.controller.epsilon <= 1.0f)) bad = "checkpoint controller epsilon is out of range";
   else if (!(s.epsilon >= 0.0f && s.epsilon <= 1.0f)) bad = "checkpoint epsilon is out of range";
-  else if (!is_finite(s.env.theta) || !is_finite(s.env.omega) || s.env.omega > c.env.max_speed ||
-           s.env.omega < -c.env.max_speed || s.env.theta > 3.2f || s.env.theta < -3.2f)
-    bad = "checkpoint pendulum state is not a valid state";
-  else if (s.episode_step >= c.env.horizon || (s.episode_step != 0u && s.env.t != s.episode_step) ||
-           s.env.t > c.env.horizon)
+  else if (!plant_check_state(c.plant, s.plant).ok())
+    bad = "checkpoint plant state is not a valid state";
+  else if (s.episode_step >= plant_spec(c.plant).horizon || (s.episode_step != 0u && s.plant.t != s.episode_step))
     bad = "checkpoint episode step is out of range";
   else if (s.episodes_done > c.total_episodes) bad = "checkpoint episode count exceeds the run's total";
   else if (s.interval_episodes >= trainer_interval_episodes(c)) bad = "checkpoint interval counter is out of range";

@@ -38,14 +38,10 @@ void adam_step(float* w, const float* g, float* m, float* v, std::size_t n, floa
 // distill_box_fraction (a fresh uniform draw, never a probe itself), else
 // a uniform replay transition's state. One draw decides, then the state's
 // own draws follow, all from `rng` in batch order.
-void draw_state(const TransferConfig& c, const ReplayBuffer& replay, const ProbeBox& box, Rng& rng,
+void draw_state(const TransferConfig& c, const ReplayBuffer& replay, const DistillMemory& mem, Rng& rng,
                 float* out) {
   if (c.distill_box_fraction > 0.0f && rng_uniform01(rng) < c.distill_box_fraction) {
-    const float theta = rng_uniform(rng, -box.theta, box.theta);
-    const float omega = rng_uniform(rng, -box.omega, box.omega);
-    out[0] = dmath::cos(theta);
-    out[1] = dmath::sin(theta);
-    out[2] = omega;
+    plant_synthetic_observation(*mem.plant, mem.box, rng, out);
     return;
   }
   const Transition& t = replay_at(replay, replay_sample_index(replay, rng));
@@ -97,7 +93,7 @@ DistillResult distill(const TransferConfig& c, const MlpView& teacher, const Mlp
   }
   float beta1_power = 1.0f, beta2_power = 1.0f;
   while (!fit_reached(c, r.fit) && r.steps < c.distill_max_steps) {
-    for (std::uint32_t k = 0; k < batch; ++k) draw_state(c, replay, mem.box, rng, ws.states + k * kObservationSize);
+    for (std::uint32_t k = 0; k < batch; ++k) draw_state(c, replay, mem, rng, ws.states + k * kObservationSize);
     // The teacher's targets go where the Double-DQN update keeps Q_target(s').
     mlp_forward(teacher, ws.states, batch, ws.scratch_a, ws.scratch_b, ws.q_next_target);
     mlp_forward_keep(student, ws.states, batch, ws.hidden, ws.q, ws.scratch_a);

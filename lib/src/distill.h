@@ -8,6 +8,7 @@
 
 #include "nasdqn/dqn.h"
 #include "nasdqn/mlp.h"
+#include "nasdqn/plant.h"
 #include "nasdqn/replay.h"
 #include "nasdqn/rng.h"
 #include "nasdqn/transfer.h"
@@ -37,18 +38,14 @@ struct ProbeSet {
   float* scratch_b = nullptr;
 };
 
-// Where distillation may also draw states: the probes' box,
-// theta ~ U(-theta, theta), omega ~ U(-omega, omega).
-struct ProbeBox {
-  float theta = 0.0f;  // rad
-  float omega = 0.0f;  // rad/s
-};
-
 // Adam's two moment buffers (max_params floats each, carved by the trainer
-// only when its transfer mode distils) and the probe box.
+// only when its transfer mode distils), and the plant and the probes' box
+// that distillation may also draw synthetic states from
+// (plant_synthetic_observation).
 struct DistillMemory {
   float* adam_m = nullptr;
   float* adam_v = nullptr;
+  const PlantConfig* plant = nullptr;
   ProbeBox box;
 };
 

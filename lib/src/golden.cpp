@@ -68,7 +68,7 @@ void apply_golden_schedule(TrainerConfig& c) {
   c.seed = 3;
   c.total_episodes = kGoldenEpisodes;
   c.interval_episodes = 3;
-  c.env.horizon = 40;
+  c.plant.pendulum.horizon = 40;
   c.dqn.learning_starts = 50;
   c.dqn.target_sync_steps = 25;
   c.dqn.epsilon_decay = 0.9f;
@@ -120,29 +120,28 @@ void on_decision(void* context, const DecisionRecord& r) {
   hash_decision(s.decisions, r);
 }
 
-// The caller's side of act / tell: the pendulum as an integrator's plant,
-// reset from its own copy of the environment stream and stepped with the
-// checked call.
+// The caller's side of act / tell: the built-in plant as an integrator's
+// plant, reset from its own copy of the environment stream.
 Status run_act_tell(Trainer& trainer, const TrainerSink* sink) {
-  const PendulumConfig& env = trainer.config.env;
+  const PlantConfig& plant = trainer.config.plant;
+  const std::uint32_t size = plant_spec(plant).observation_size;
   Rng env_rng = rng_for_stream(trainer.config.seed, RngStream::kEnvironment);
-  PendulumState plant;
-  float observation[kObservationSize] = {};
+  PlantState state;
+  float observation[kMaxObservationSize] = {};
   bool in_episode = false;
   while (!trainer_finished(trainer) && !trainer_diverged(trainer)) {
     if (!in_episode) {
-      plant = pendulum_reset(env, env_rng);
-      pendulum_observe(plant, observation);
+      state = plant_reset(plant, env_rng);
+      plant_observe(plant, state, observation);
       in_episode = true;
     }
     std::uint32_t action = 0;
-    NASDQN_RETURN_IF_ERROR(trainer_act(trainer, observation, kObservationSize, &action));
-    PendulumStep out;
-    NASDQN_RETURN_IF_ERROR(pendulum_step(env, &plant, action, &out));
+    NASDQN_RETURN_IF_ERROR(trainer_act(trainer, observation, size, &action));
+    const PlantStep out = plant_step(plant, &state, action);
     StepEvents events;
     NASDQN_RETURN_IF_ERROR(
-        trainer_tell(trainer, out.reward, out.observation, kObservationSize, false, out.done, sink, &events));
-    for (int d = 0; d < kObservationSize; ++d) observation[d] = out.observation[d];
+        trainer_tell(trainer, out.reward, out.observation, size, out.terminated, out.truncated, sink, &events));
+    for (std::uint32_t d = 0; d < size; ++d) observation[d] = out.observation[d];
     if (events.episode_ended) in_episode = false;
   }
   return ok_status();

@@ -9,9 +9,6 @@
 namespace nasdqn {
 namespace {
 
-// The pendulum's reward cos(theta) - lambda tau^2 is at most 1 per step.
-constexpr float kMaxRewardPerStep = 1.0f;
-
 // Greedy rollouts of `net` from the check's start states, in order.
 ReturnStats evaluate(Trainer& t, const MlpView& net) {
   return evaluate_from_starts(t, net, t.grow.eval_starts, t.config.grow.eval_episodes);
@@ -60,7 +57,10 @@ void grow_one_rung(Trainer& t, DecisionRecord& rec) {
 void grow_start(Trainer& t) {
   GrowState& g = t.grow;
   g.random_return = draw_check_starts(t.config, t.config.grow.eval_episodes, g.eval_starts);
-  g.bound = static_cast<float>(t.config.env.horizon) * kMaxRewardPerStep;
+  // The best return an episode can have: the horizon at the plant's
+  // largest reward per step (the pendulum's cos(theta) - lambda tau^2 <= 1).
+  const PlantSpec plant = plant_spec(t.config.plant);
+  g.bound = static_cast<float>(plant.horizon) * plant.reward_max;
 }
 
 bool grow_check(Trainer& t, DecisionRecord& rec) {

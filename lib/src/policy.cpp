@@ -260,32 +260,34 @@ float return_stats_std(const ReturnStats& s) {
   return dmath::sqrt(variance > 0.0f ? variance : 0.0f);
 }
 
-float policy_rollout(Policy& policy, const PendulumConfig& env, PendulumState state) {
+float policy_rollout(Policy& policy, const PlantConfig& plant, PlantState state) {
   state.t = 0;
-  float observation[kObservationSize];
-  pendulum_observe(state, observation);
+  const std::uint32_t size = plant_spec(plant).observation_size;
+  float observation[kMaxObservationSize];
+  plant_observe(plant, state, observation);
   float episode_return = 0.0f;
-  for (std::uint32_t t = 0; t < env.horizon; ++t) {
+  for (bool over = false; !over;) {
     const std::uint32_t action = policy_act(policy, observation);
-    const PendulumStep step = pendulum_step_unchecked(env, &state, action);
+    const PlantStep step = plant_step(plant, &state, action);
     episode_return = episode_return + step.reward;
-    for (int d = 0; d < kObservationSize; ++d) observation[d] = step.observation[d];
+    for (std::uint32_t d = 0; d < size; ++d) observation[d] = step.observation[d];
+    over = step.terminated || step.truncated;
   }
   return episode_return;
 }
 
-Status policy_evaluate(Policy& policy, const PendulumConfig& env, Rng& initial_rng, std::uint32_t episodes,
+Status policy_evaluate(Policy& policy, const PlantConfig& plant, Rng& initial_rng, std::uint32_t episodes,
                        ReturnStats* out) {
   if (out == nullptr) return make_error(StatusCode::kInvalidArgument, "evaluation output is null");
   if (policy.net.params == nullptr || policy.scratch_a == nullptr) {
     return make_error(StatusCode::kFailedPrecondition, "policy is not initialised");
   }
-  NASDQN_RETURN_IF_ERROR(pendulum_validate(env));
+  NASDQN_RETURN_IF_ERROR(plant_validate(plant));
   if (episodes == 0u) return make_error(StatusCode::kInvalidArgument, "evaluation episodes must be >= 1");
   ReturnStats stats;
   for (std::uint32_t e = 0; e < episodes; ++e) {
-    const PendulumState initial = pendulum_reset(env, initial_rng);
-    return_stats_add(stats, policy_rollout(policy, env, initial));
+    const PlantState initial = plant_reset(plant, initial_rng);
+    return_stats_add(stats, policy_rollout(policy, plant, initial));
   }
   *out = stats;
   return ok_status();

@@ -79,6 +79,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   const std::size_t width = max_units(space);
   const std::size_t batch = cfg.dqn.batch_size;
   const std::size_t probes = cfg.probe_states;
+  const std::size_t state_size = plant_spec(cfg.plant).state_size;  // grow's and race's start states
   fp.max_params = max_params;
 
   // The race keeps its candidates in its own slots instead of the pool.
@@ -134,7 +135,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
     for (std::uint16_t k = 0; k < space.size; ++k) {
       t.grow.snapshots[k] = arena_take<float>(arena, param_count(space.configs[k]));
     }
-    t.grow.eval_starts = arena_take<float>(arena, 2u * static_cast<std::size_t>(cfg.grow.eval_episodes));
+    t.grow.eval_starts = arena_take<float>(arena, state_size * static_cast<std::size_t>(cfg.grow.eval_episodes));
   }
   fp.kept = arena.used - mark;
 
@@ -144,7 +145,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
       t.race.online[k] = arena_take<float>(arena, max_params);
       t.race.target[k] = arena_take<float>(arena, max_params);
     }
-    t.race.eval_starts = arena_take<float>(arena, 2u * static_cast<std::size_t>(cfg.race.eval_episodes));
+    t.race.eval_starts = arena_take<float>(arena, state_size * static_cast<std::size_t>(cfg.race.eval_episodes));
   }
   fp.race = arena.used - mark;
 
@@ -153,8 +154,8 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
 
 // Line 6 for the built-in plant: s_0 from the trainer's own pendulum.
 void reset_plant(Trainer& t) {
-  t.env = pendulum_reset(t.config.env, t.env_rng);
-  pendulum_observe(t.env, t.observation);
+  t.plant = plant_reset(t.config.plant, t.env_rng);
+  plant_observe(t.config.plant, t.plant, t.observation);
 }
 
 // Line 7: G = 0 (and the episode's diagnostics) when an episode starts.
@@ -313,7 +314,14 @@ Status trainer_config_validate(const TrainerConfig& c) {
   }
   NASDQN_RETURN_IF_ERROR(check_non_negative(c.probe_theta, "probe_theta must be finite and >= 0"));
   NASDQN_RETURN_IF_ERROR(check_non_negative(c.probe_omega, "probe_omega must be finite and >= 0"));
-  NASDQN_RETURN_IF_ERROR(pendulum_validate(c.env));
+  NASDQN_RETURN_IF_ERROR(plant_validate(c.plant));
+  {
+    const PlantSpec plant = plant_spec(c.plant);
+    if (plant.observation_size != static_cast<std::uint32_t>(kObservationSize) ||
+        plant.action_count != static_cast<std::uint32_t>(kActionCount)) {
+      return make_error(StatusCode::kInvalidArgument, "plant sizes must be the networks' (3 observations, 3 actions)");
+    }
+  }
   NASDQN_RETURN_IF_ERROR(dqn_validate(c.dqn));
   NASDQN_RETURN_IF_ERROR(controller_config_validate(c.controller));
   NASDQN_RETURN_IF_ERROR(transfer_config_validate(c.transfer));
@@ -378,11 +386,9 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   t->controller_rng = rng_for_stream(config.seed, RngStream::kController);
   t->distill_rng = rng_for_stream(config.seed, RngStream::kDistill);
   Rng probe_rng = rng_for_stream(config.seed, RngStream::kProbe);
+  const ProbeBox box{config.probe_theta, config.probe_omega};
   for (std::uint32_t p = 0; p < config.probe_states; ++p) {
-    PendulumState s;
-    s.theta = rng_uniform(probe_rng, -config.probe_theta, config.probe_theta);
-    s.omega = rng_uniform(probe_rng, -config.probe_omega, config.probe_omega);
-    pendulum_observe(s, t->probe_x + p * kObservationSize);
+    plant_synthetic_observation(config.plant, box, probe_rng, t->probe_x + p * kObservationSize);
   }
 
   NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, controller_kind(config),
@@ -496,8 +502,8 @@ StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
   if (trainer_finished(t) || trainer_diverged(t) || t.awaiting_tell) return StepEvents{};
   if (t.episode_step == 0u) reset_plant(t);                               // line 6
   const std::uint32_t action = act(t, t.observation);                     // lines 7-9
-  const PendulumStep out = pendulum_step_unchecked(t.config.env, &t.env, action);  // line 10
-  return tell(t, out.reward, out.observation, false, out.done, sink);     // lines 11-31
+  const PlantStep out = plant_step(t.config.plant, &t.plant, action);    // line 10
+  return tell(t, out.reward, out.observation, out.terminated, out.truncated, sink);  // lines 11-31
 }
 
 void trainer_run_episode(Trainer& t, const TrainerSink* sink) {

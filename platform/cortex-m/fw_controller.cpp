@@ -125,7 +125,7 @@ int main() {
   // The library's own evaluation over the same states must agree to the bit.
   nasdqn::Rng eval_states = nasdqn::rng_for_stream(kSeed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats eval;
-  const nasdqn::Status e = nasdqn::policy_evaluate(g_policy, plant, eval_states, kEpisodes, &eval);
+  const nasdqn::Status e = nasdqn::policy_evaluate(g_policy, nasdqn::pendulum_plant(plant), eval_states, kEpisodes, &eval);
   if (!e.ok() || float_bits(eval.mean) != float_bits(stats.mean)) {
     port_write("FAIL: policy_evaluate differs from the control loop\n");
     return 1;

@@ -21,7 +21,7 @@ nasdqn::TrainerConfig fuzz_config() {
   constexpr std::uint16_t kUnits[] = {3, 5};
   constexpr nasdqn::Activation kActs[] = {nasdqn::Activation::kRelu, nasdqn::Activation::kTanh};
   c.space = nasdqn::cartesian_search_space(kLayers, 2, kUnits, 2, kActs, 2);
-  c.env.horizon = 10;
+  c.plant.pendulum.horizon = 10;
   c.dqn.replay_capacity = 24;
   c.dqn.learning_starts = 8;
   c.dqn.batch_size = 4;

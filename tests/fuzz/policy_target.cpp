@@ -26,7 +26,7 @@ void use(nasdqn::Policy& policy) {
   env.horizon = 6;
   nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
-  if (!nasdqn::policy_evaluate(policy, env, rng, 2, &stats).ok() || stats.count != 2) std::abort();
+  if (!nasdqn::policy_evaluate(policy, nasdqn::pendulum_plant(env), rng, 2, &stats).ok() || stats.count != 2) std::abort();
 }
 
 void try_load(const Bytes& blob) {

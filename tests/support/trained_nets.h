@@ -20,7 +20,7 @@ inline nasdqn::TrainerConfig short_training(const nasdqn::ArchConfig& arch, std:
   c.seed = seed;
   c.total_episodes = 6;
   c.interval_episodes = 6;
-  c.env.horizon = 40;
+  c.plant.pendulum.horizon = 40;
   c.dqn.batch_size = 8;
   c.dqn.replay_capacity = 400;
   c.dqn.learning_starts = 40;

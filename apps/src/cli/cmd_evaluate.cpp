@@ -76,11 +76,11 @@ int cmd_evaluate(int argc, char** argv, int first) {
   if (!load_policy_file(file, &policy, &error)) return usage_error("evaluate", error);
   nasdqn::Rng rng = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
-  const nasdqn::Status s = nasdqn::policy_evaluate(policy.policy, config.env, rng, episodes, &stats);
+  const nasdqn::Status s = nasdqn::policy_evaluate(policy.policy, config.plant, rng, episodes, &stats);
   if (!s.ok()) return usage_error("evaluate", s.message);
   std::vector<EpisodeOutcome> outcomes;
   if (epsilon > 0.0f || per_episode) {
-    outcomes = epsilon_rollouts(policy.policy, config.env, seed, episodes, epsilon);
+    outcomes = epsilon_rollouts(policy.policy, config.plant.pendulum, seed, episodes, epsilon);
     stats = nasdqn::ReturnStats{};
     for (const EpisodeOutcome& o : outcomes) nasdqn::return_stats_add(stats, o.episode_return);
   }
@@ -89,9 +89,9 @@ int cmd_evaluate(int argc, char** argv, int first) {
   std::printf("policy: %s (%s, %zu parameters)\n", file.c_str(), arch, nasdqn::param_count(policy.policy.net.arch));
   const std::string how = epsilon > 0.0f ? "epsilon-greedy (epsilon " + format_float(epsilon) + ")" : "greedy";
   std::printf("episodes: %u %s, seed %llu, horizon %u\n", episodes, how.c_str(), static_cast<unsigned long long>(seed),
-              config.env.horizon);
-  const std::string theta = shortest_float_text(format_float(config.env.init_theta));
-  const std::string omega = shortest_float_text(format_float(config.env.init_omega));
+              config.plant.pendulum.horizon);
+  const std::string theta = shortest_float_text(format_float(config.plant.pendulum.init_theta));
+  const std::string omega = shortest_float_text(format_float(config.plant.pendulum.init_omega));
   std::printf("start: theta0 ~ U(-%s, %s) rad, omega0 ~ U(-%s, %s) rad/s\n", theta.c_str(), theta.c_str(),
               omega.c_str(), omega.c_str());
   std::printf("mean_return: %s\n", format_float(stats.mean).c_str());

@@ -88,7 +88,7 @@ int cmd_optimal(int argc, char** argv, int first) {
       return usage_error("optimal", "unknown option '" + args.peek() + "' (see nasdqn optimal --help)");
     }
   }
-  const nasdqn::PendulumConfig& env = config.env;
+  const nasdqn::PendulumConfig& env = config.plant.pendulum;
   DpGrid grid;
   grid.theta_nodes = grid.omega_nodes = n;
   std::string error;

@@ -76,7 +76,7 @@ int cmd_simulate(int argc, char** argv, int first) {
   if (!have_theta || !have_omega || !have_actions) {
     return usage_error("simulate", "--theta0, --omega0 and --actions are required");
   }
-  nasdqn::PendulumConfig env = config.env;
+  nasdqn::PendulumConfig env = config.plant.pendulum;
   env.horizon = static_cast<std::uint32_t>(actions.size());
   nasdqn::Status s = nasdqn::pendulum_validate(env);
   if (!s.ok()) return usage_error("simulate", s.message);

@@ -17,7 +17,7 @@ nasdqn::PendulumConfig pendulum_of(const ConfigParams& params) {
   for (const auto& kv : params) {
     if (kv.first.compare(0, 4, "env.") == 0) set_param(config, kv.first, kv.second, &ignored);
   }
-  return config.env;
+  return config.plant.pendulum;
 }
 
 bool same_pendulum(const nasdqn::PendulumConfig& a, const nasdqn::PendulumConfig& b) {

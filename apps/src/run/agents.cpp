@@ -53,7 +53,7 @@ double agent_cost(const nasdqn::TrainerConfig& c) {
   }
   // A fixed per-step cost (environment, replay gather, action selection)
   // keeps tiny networks from being ranked as free.
-  return (per_step + 2000.0) * static_cast<double>(c.total_episodes) * static_cast<double>(c.env.horizon);
+  return (per_step + 2000.0) * static_cast<double>(c.total_episodes) * static_cast<double>(c.plant.pendulum.horizon);
 }
 
 std::string arch_label(const nasdqn::ArchConfig& arch) {

@@ -28,7 +28,7 @@ bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const 
                                       storage.data(), storage.size() * sizeof(float));
   }
   nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
-  if (s.ok()) s = nasdqn::policy_evaluate(policy, spec.config.env, rng, nasdqn::kEvaluationEpisodes, greedy);
+  if (s.ok()) s = nasdqn::policy_evaluate(policy, spec.config.plant, rng, nasdqn::kEvaluationEpisodes, greedy);
   if (!s.ok()) {
     *error = "final policy of " + stem + ": " + s.message;
     return false;

@@ -26,8 +26,8 @@ std::string scenario_names() {
 }
 
 void apply_scenario(const Scenario& scenario, nasdqn::TrainerConfig* config) {
-  config->env.init_theta = scenario.init_theta;
-  config->env.init_omega = scenario.init_omega;
+  config->plant.pendulum.init_theta = scenario.init_theta;
+  config->plant.pendulum.init_omega = scenario.init_omega;
 }
 
 }  // namespace nasdqn_app

@@ -32,7 +32,7 @@ const Scenario* find_scenario(const std::string& name);
 // "balance, recover, swingup"
 std::string scenario_names();
 
-// Sets config->env.init_theta and init_omega.
+// Sets config->plant.pendulum.init_theta and init_omega.
 void apply_scenario(const Scenario& scenario, nasdqn::TrainerConfig* config);
 
 }  // namespace nasdqn_app

@@ -110,7 +110,7 @@ Status grow_config_validate(const GrowConfig& config);
 
 // The agent's state, in the trainer (pointers into its storage block).
 struct GrowState {
-  float* eval_starts = nullptr;               // eval_episodes x (theta, omega)
+  float* eval_starts = nullptr;               // eval_episodes x the plant's state (pendulum: theta, omega)
   float* snapshots[kMaxLadderRungs] = {};     // each rung's best-evaluated network
   float snapshot_eval[kMaxLadderRungs] = {};  // its evaluation e (= best_r)
   bool snapshot_kept[kMaxLadderRungs] = {};   // the rung has been evaluated

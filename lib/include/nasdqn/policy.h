@@ -40,6 +40,7 @@
 #include "nasdqn/arch.h"
 #include "nasdqn/mlp.h"
 #include "nasdqn/pendulum.h"
+#include "nasdqn/plant.h"
 #include "nasdqn/rng.h"
 #include "nasdqn/status.h"
 
@@ -211,15 +212,16 @@ void return_stats_add(ReturnStats& stats, float episode_return);
 // sqrt(m2 / count) with the library's sqrt; 0 for count 0.
 float return_stats_std(const ReturnStats& stats);
 
-// One greedy episode from `initial` (its t is ignored: the episode runs the
-// full horizon): the sum of the rewards in step order, as the trainer sums G.
-float policy_rollout(Policy& policy, const PendulumConfig& env, PendulumState initial);
+// One greedy episode of the plant from `initial` (its t is ignored: the
+// episode runs until the plant terminates or its horizon truncates): the sum
+// of the rewards in step order, as the trainer sums G.
+float policy_rollout(Policy& policy, const PlantConfig& plant, PlantState initial);
 
 // `episodes` greedy rollouts (epsilon = 0): episode e starts from the e-th
-// pendulum_reset(env, initial_rng) draw. Deterministic, no allocation.
-// Fails (and draws nothing) for an invalid env, episodes == 0 or an
+// plant_reset(plant, initial_rng) draw. Deterministic, no allocation.
+// Fails (and draws nothing) for an invalid plant, episodes == 0 or an
 // uninitialised policy.
-Status policy_evaluate(Policy& policy, const PendulumConfig& env, Rng& initial_rng, std::uint32_t episodes,
+Status policy_evaluate(Policy& policy, const PlantConfig& plant, Rng& initial_rng, std::uint32_t episodes,
                        ReturnStats* out);
 
 }  // namespace nasdqn

@@ -134,7 +134,7 @@ const char* race_restart_name(RaceRestart restart);
 // The agent's state, in the trainer (pointers into its storage block).
 // Slot 0..candidates-1; the incumbent is one of them.
 struct RaceState {
-  float* eval_starts = nullptr;                   // eval_episodes x (theta, omega)
+  float* eval_starts = nullptr;                   // eval_episodes x the plant's state (pendulum: theta, omega)
   float* online[kMaxRaceCandidates] = {};         // each at the space's max params
   float* target[kMaxRaceCandidates] = {};
   std::uint16_t config[kMaxRaceCandidates] = {};  // the slot's index into the space

@@ -24,7 +24,7 @@
 #include "nasdqn/dqn.h"
 #include "nasdqn/grow.h"
 #include "nasdqn/mlp.h"
-#include "nasdqn/pendulum.h"
+#include "nasdqn/plant.h"
 #include "nasdqn/race.h"
 #include "nasdqn/records.h"
 #include "nasdqn/replay.h"
@@ -64,7 +64,9 @@ struct TrainerConfig {
   std::uint32_t probe_states = 64;         // 1..kMaxProbeStates
   float probe_theta = 0.5f;                // rad
   float probe_omega = 1.0f;                // rad/s
-  PendulumConfig env;
+  // The built-in plant trainer_step drives, and whose sizes the networks
+  // and memory take (the paper's pendulum by default).
+  PlantConfig plant;
   DqnConfig dqn;
   ControllerConfig controller;
   // What a new network starts from on a switch (nasdqn/transfer.h). The
@@ -165,7 +167,7 @@ struct Trainer {
 
   Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng, distill_rng;
 
-  PendulumState env;
+  PlantState plant;                  // the built-in plant trainer_step drives
   float observation[kObservationSize] = {};
   float epsilon = 1.0f;              // epsilon-greedy, decays per episode
   std::uint32_t episodes_done = 0;   // completed episodes
