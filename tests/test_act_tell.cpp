@@ -222,7 +222,7 @@ TEST_CASE("the replay keeps terminated and truncated apart; only truncated boots
       REQUIRE(trainer_act(t, obs, kObservationSize, &action).ok());
       StepEvents events;
       REQUIRE(trainer_tell(t, 1.0f, obs, kObservationSize, e.terminated, e.truncated, nullptr, &events).ok());
-      const Transition& last = replay_at(t.replay, t.replay.size - 1u);
+      const TransitionView last = replay_at(t.replay, t.replay.size - 1u);
       CHECK(last.end == e.stored);
       CHECK(transition_bootstraps(last.end, bootstrap) == (!e.terminated && (!e.truncated || bootstrap)));
       CHECK(events.episode_ended == (e.terminated || e.truncated));

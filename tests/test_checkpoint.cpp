@@ -281,11 +281,12 @@ TEST_CASE("a checkpoint holding a non-finite weight or transition is refused, an
     CHECK(s.code == StatusCode::kCorruptData);
     CHECK(save(*t) == before);
 
-    float& reward = t->replay.slots[0].reward;
-    const float kept_reward = reward;
-    reward = std::numeric_limits<float>::infinity();
+    const Transition kept_transition = replay_copy(t->replay, 0);
+    Transition inf_reward = kept_transition;
+    inf_reward.reward = std::numeric_limits<float>::infinity();
+    replay_overwrite(t->replay, 0, inf_reward);
     const std::vector<std::uint8_t> bad_reward = save(*t);
-    reward = kept_reward;
+    replay_overwrite(t->replay, 0, kept_transition);
     s = checkpoint_load(*t, bad_reward.data(), bad_reward.size());
     CHECK(s.code == StatusCode::kCorruptData);
     CHECK(std::string(s.message).find("non-finite transition") != std::string::npos);
@@ -293,23 +294,31 @@ TEST_CASE("a checkpoint holding a non-finite weight or transition is refused, an
   }
 }
 
+namespace {
+void set_end(ReplayBuffer& replay, std::uint32_t i, TransitionEnd end) {
+  Transition t = replay_copy(replay, i);
+  t.end = end;
+  replay_overwrite(replay, i, t);
+}
+}  // namespace
+
 TEST_CASE("a transition's end survives a checkpoint (continues, terminated, truncated); any other value is refused") {
   TrainerBox t(tiny(AgentKind::kNasDqn));
   for (int s = 0; s < 15; ++s) trainer_step(*t, nullptr);
   REQUIRE(t->replay.size >= 3u);
-  t->replay.slots[0].end = TransitionEnd::kTerminated;
-  t->replay.slots[1].end = TransitionEnd::kTruncated;
-  t->replay.slots[2].end = TransitionEnd::kContinues;
+  set_end(t->replay, 0, TransitionEnd::kTerminated);
+  set_end(t->replay, 1, TransitionEnd::kTruncated);
+  set_end(t->replay, 2, TransitionEnd::kContinues);
   const std::vector<std::uint8_t> edited = save(*t);
   TrainerBox u(tiny(AgentKind::kNasDqn));
   REQUIRE(checkpoint_load(*u, edited.data(), edited.size()).ok());
-  CHECK(u->replay.slots[0].end == TransitionEnd::kTerminated);
-  CHECK(u->replay.slots[1].end == TransitionEnd::kTruncated);
-  CHECK(u->replay.slots[2].end == TransitionEnd::kContinues);
+  CHECK(replay_at(u->replay, 0).end == TransitionEnd::kTerminated);
+  CHECK(replay_at(u->replay, 1).end == TransitionEnd::kTruncated);
+  CHECK(replay_at(u->replay, 2).end == TransitionEnd::kContinues);
   CHECK(save(*u) == edited);
 
   const std::vector<std::uint8_t> before = save(*u);
-  t->replay.slots[1].end = static_cast<TransitionEnd>(kTransitionEndCount);
+  set_end(t->replay, 1, static_cast<TransitionEnd>(kTransitionEndCount));
   const std::vector<std::uint8_t> bad = save(*t);
   const Status s = checkpoint_load(*u, bad.data(), bad.size());
   CHECK(s.code == StatusCode::kCorruptData);

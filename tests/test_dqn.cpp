@@ -50,9 +50,9 @@ struct Work {
 float run_one(float reward, TransitionEnd end, std::uint8_t action, float q_online_s, bool bootstrap_on_time_limit = false) {
   ConstNet online(q_online_s, 50.0f, 2.0f);  // argmax over s' is action 1
   ConstNet target(10.0f, 20.0f, 30.0f);     // target value of action 1 is 20
-  std::vector<Transition> slots(1);
+  std::vector<float> slots(replay_slot_words(3));
   ReplayBuffer replay;
-  REQUIRE(replay_init(&replay, slots.data(), 1).ok());
+  REQUIRE(replay_init(&replay, slots.data(), 1, 3).ok());
   Transition t{};
   t.reward = reward;
   t.action = action;

@@ -214,7 +214,7 @@ TEST_CASE("argmax breaks ties to the lowest index") {
   const float a[] = {1.0f, 1.0f, 0.0f};
   const float b[] = {0.0f, 2.0f, 2.0f};
   const float c[] = {-1.0f, -2.0f, 3.0f};
-  CHECK(argmax_action(a) == 0u);
-  CHECK(argmax_action(b) == 1u);
-  CHECK(argmax_action(c) == 2u);
+  CHECK(argmax_action(a, 3) == 0u);
+  CHECK(argmax_action(b, 3) == 1u);
+  CHECK(argmax_action(c, 3) == 2u);
 }

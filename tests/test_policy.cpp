@@ -119,7 +119,7 @@ TEST_CASE("Policy Q-values equal the trainer's online network bit for bit, all 2
         CHECK(bits(q_blob[j]) == bits(q_trainer[j]));
         CHECK(bits(q_view[j]) == bits(q_trainer[j]));
       }
-      CHECK(a_blob == argmax_action(q_trainer));
+      CHECK(a_blob == argmax_action(q_trainer, 3));
       CHECK(a_view == a_blob);
       CHECK(policy_act(from_blob.policy, &obs[i]) == a_blob);
       // The trainer's own greedy choice (epsilon 0 never explores).
@@ -295,7 +295,7 @@ TEST_CASE("policy_evaluate equals a rollout loop written out here, bit for bit")
       float q[3];
       trainer_q_values(*box, o, q);
       PendulumStep st;
-      REQUIRE(pendulum_step(env, &s, argmax_action(q), &st).ok());
+      REQUIRE(pendulum_step(env, &s, argmax_action(q, 3), &st).ok());
       g = g + st.reward;
       std::memcpy(o, st.observation, sizeof o);
     }

@@ -87,7 +87,7 @@ TEST_CASE("storage: too small, misaligned or null is refused; the reported size 
   const char* last = reinterpret_cast<const char*>(t->probe_scratch_b);
   CHECK(last >= lo);
   CHECK(last < hi);
-  CHECK(reinterpret_cast<const char*>(t->replay.slots + t->replay.capacity) <= hi);
+  CHECK(reinterpret_cast<const char*>(t->replay.words + t->replay.capacity * replay_slot_words(3)) <= hi);
 }
 
 TEST_CASE("the footprint follows the search space: paper space vs a microcontroller-sized one") {
@@ -96,7 +96,7 @@ TEST_CASE("the footprint follows the search space: paper space vs a microcontrol
   REQUIRE(trainer_footprint(paper, &fp).ok());
   CHECK(fp.max_params == 50435u);  // 4x128 is the largest configuration
   CHECK(fp.networks == 4u * ((50435u * 4u + 63u) / 64u * 64u));
-  CHECK(fp.replay == (50000u * sizeof(Transition) + 63u) / 64u * 64u);
+  CHECK(fp.replay == (50000u * replay_slot_bytes(3) + 63u) / 64u * 64u);
   CHECK(fp.total == fp.networks + fp.gradients + fp.activations + fp.replay + fp.probes);
 
   TrainerConfig mcu;

@@ -85,7 +85,7 @@ TEST_CASE("preserve: every widening and ReLU-deepening pair computes the trained
       CHECK(max_dq <= 1e-5f * max_q);  // the required bound
       CHECK(differing_bits == 0u);     // and what the construction promises: the same bits
       for (std::uint32_t p = 0; p < kProbes; ++p) {
-        CHECK(argmax_action(&q_new[p * kActionCount]) == argmax_action(&q_old[p * kActionCount]));
+        CHECK(argmax_action(&q_new[p * kActionCount], kActionCount) == argmax_action(&q_old[p * kActionCount], kActionCount));
       }
     }
   }

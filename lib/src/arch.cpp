@@ -12,6 +12,12 @@ Status arch_validate(const ArchConfig& c) {
   if (static_cast<int>(c.activation) >= kActivationCount) {
     return make_error(StatusCode::kInvalidArgument, "arch.activation is not relu, tanh or leaky_relu");
   }
+  if (c.inputs < 1u || c.inputs > kMaxObservationSize) {
+    return make_error(StatusCode::kInvalidArgument, "arch.inputs must be in 1..8 (the plant's observation size)");
+  }
+  if (c.outputs < 1u || c.outputs > kMaxActionCount) {
+    return make_error(StatusCode::kInvalidArgument, "arch.outputs must be in 1..8 (the plant's action count)");
+  }
   return ok_status();
 }
 

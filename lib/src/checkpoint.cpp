@@ -8,7 +8,10 @@ namespace {
 
 constexpr std::uint8_t kMagic[8] = {'N', 'D', 'Q', 'N', 'C', 'K', 'P', 'T'};
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8;
-constexpr std::size_t kTransitionBytes = 7 * 4 + 2;
+// A stored transition: state, next state, reward (floats), action, end.
+constexpr std::size_t transition_bytes(std::uint32_t observation_size) {
+  return (2u * static_cast<std::size_t>(observation_size) + 1u) * 4u + 2u;
+}
 
 // One description of the field order, used for both directions: WriteIO
 // emits each field, ReadIO fills it. Keeping the order in one place is what
@@ -209,9 +212,9 @@ std::size_t kept_param_count(const Trainer& t) {
 }
 
 template <typename IO>
-void io_transition(IO& io, Transition& tr) {
-  for (float& v : tr.state) io.f32(v);
-  for (float& v : tr.next_state) io.f32(v);
+void io_transition(IO& io, Transition& tr, std::uint32_t observation_size) {
+  for (std::uint32_t d = 0; d < observation_size; ++d) io.f32(tr.state[d]);
+  for (std::uint32_t d = 0; d < observation_size; ++d) io.f32(tr.next_state[d]);
   io.f32(tr.reward);
   io.u8(tr.action);
   // 0 continues, 1 terminated, 2 truncated. Files written before the
@@ -284,8 +287,8 @@ void write_payload(const Trainer& t, ByteWriter& w) {
     }
   }
   for (std::uint32_t i = 0; i < t.replay.size; ++i) {
-    Transition tr = replay_at(t.replay, i);
-    io_transition(io, tr);
+    Transition tr = replay_copy(t.replay, i);
+    io_transition(io, tr, t.replay.observation_size);
   }
   w = io.w;
 }
@@ -432,12 +435,16 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   // grow keeps one network per rung beside them.
   std::size_t kept = 0;
   if (config.agent == AgentKind::kGrow) {
-    for (std::uint16_t k = 0; k < config.grow.ladder.size; ++k) kept += param_count(config.grow.ladder.rungs[k]);
+    const PlantSpec plant = plant_spec(config.plant);
+    for (std::uint16_t k = 0; k < config.grow.ladder.size; ++k) {
+      kept += param_count(arch_for_sizes(config.grow.ladder.rungs[k], plant.observation_size, plant.action_count));
+    }
   }
   // A race stores every candidate's online and target network.
   kept += 2u * race_slots(config) * fp.max_params;
   *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u + kept * 4u +
-           static_cast<std::size_t>(config.dqn.replay_capacity) * kTransitionBytes + 4u;
+           static_cast<std::size_t>(config.dqn.replay_capacity) * transition_bytes(plant_spec(config.plant).observation_size) +
+           4u;
   return ok_status();
 }
 
@@ -571,13 +578,15 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   const std::size_t replay_at_pos = io.r.pos;
   for (std::uint32_t i = 0; i < dims.replay_size; ++i) {
     Transition tr;
-    io_transition(io, tr);
+    io_transition(io, tr, trainer.replay.observation_size);
     if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint replay contents are truncated");
-    if (tr.action >= kActionCount || static_cast<std::uint8_t>(tr.end) >= kTransitionEndCount) {
+    if (tr.action >= arch.outputs || static_cast<std::uint8_t>(tr.end) >= kTransitionEndCount) {
       return make_error(StatusCode::kCorruptData, "checkpoint replay holds an invalid transition");
     }
     bool finite = is_finite(tr.reward);
-    for (std::size_t k = 0; k < kObservationSize; ++k) finite = finite && is_finite(tr.state[k]) && is_finite(tr.next_state[k]);
+    for (std::size_t k = 0; k < trainer.replay.observation_size; ++k) {
+      finite = finite && is_finite(tr.state[k]) && is_finite(tr.next_state[k]);
+    }
     if (!finite) return make_error(StatusCode::kCorruptData, "checkpoint replay holds a non-finite transition");
   }
   if (io.r.pos != io.r.size) return make_error(StatusCode::kCorruptData, "checkpoint has trailing bytes");
@@ -610,9 +619,13 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
     for (std::size_t k = 0; k < m; ++k) staged.grow.snapshots[r][k] = w.f32();
   }
   ReadIO ring{ByteReader{payload.data, payload.size, replay_at_pos, false}};
-  for (std::uint32_t i = 0; i < dims.replay_size; ++i) io_transition(ring, staged.replay.slots[i]);
   staged.replay.size = dims.replay_size;
   staged.replay.head = dims.replay_size == staged.replay.capacity ? 0u : dims.replay_size;
+  for (std::uint32_t i = 0; i < dims.replay_size; ++i) {
+    Transition tr;
+    io_transition(ring, tr, staged.replay.observation_size);
+    replay_overwrite(staged.replay, i, tr);
+  }
   // Every checkpoint is of a finite trainer, so loading one into a trainer
   // that diverged since (the way back to its last good state) clears the
   // divergence with the rest of the state.

@@ -44,20 +44,20 @@ void draw_state(const TransferConfig& c, const ReplayBuffer& replay, const Disti
     plant_synthetic_observation(*mem.plant, mem.box, rng, out);
     return;
   }
-  const Transition& t = replay_at(replay, replay_sample_index(replay, rng));
-  for (int d = 0; d < kObservationSize; ++d) out[d] = t.state[d];
+  const TransitionView t = replay_at(replay, replay_sample_index(replay, rng));
+  for (std::uint32_t d = 0; d < replay.observation_size; ++d) out[d] = t.state[d];
 }
 
 }  // namespace
 
-ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t probes) {
+ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t probes, std::uint32_t actions) {
   ProbeFit f;
   float sum_abs = 0.0f, sum_sq = 0.0f, sum_ref = 0.0f;
   std::uint32_t agree = 0;
   for (std::uint32_t p = 0; p < probes; ++p) {
-    const float* qt = q_teacher + p * kActionCount;
-    const float* qs = q_student + p * kActionCount;
-    for (int a = 0; a < kActionCount; ++a) {
+    const float* qt = q_teacher + p * actions;
+    const float* qs = q_student + p * actions;
+    for (std::uint32_t a = 0; a < actions; ++a) {
       const float d = qs[a] - qt[a];
       const float ad = d < 0.0f ? -d : d;
       f.max_abs = ad > f.max_abs ? ad : f.max_abs;
@@ -65,9 +65,9 @@ ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t
       sum_sq = sum_sq + d * d;
       sum_ref = sum_ref + qt[a] * qt[a];
     }
-    if (argmax_action(qt) == argmax_action(qs)) agree += 1u;
+    if (argmax_action(qt, actions) == argmax_action(qs, actions)) agree += 1u;
   }
-  const float count = static_cast<float>(probes * static_cast<std::uint32_t>(kActionCount));
+  const float count = static_cast<float>(probes * actions);
   f.mean_abs = sum_abs / count;
   // A NaN anywhere makes the ratio NaN, which meets no tolerance.
   f.rel_rmse = sum_ref > 0.0f ? dmath::sqrt(sum_sq / sum_ref) : (sum_sq > 0.0f ? 1.0f : 0.0f);
@@ -77,7 +77,7 @@ ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t
 
 ProbeFit measure_probe_fit(const MlpView& student, const ProbeSet& probes) {
   mlp_forward(student, probes.x, probes.count, probes.scratch_a, probes.scratch_b, probes.q_student);
-  return probe_fit(probes.q_teacher, probes.q_student, probes.count);
+  return probe_fit(probes.q_teacher, probes.q_student, probes.count, student.arch.outputs);
 }
 
 DistillResult distill(const TransferConfig& c, const MlpView& teacher, const MlpView& student,
@@ -93,25 +93,27 @@ DistillResult distill(const TransferConfig& c, const MlpView& teacher, const Mlp
   }
   float beta1_power = 1.0f, beta2_power = 1.0f;
   while (!fit_reached(c, r.fit) && r.steps < c.distill_max_steps) {
-    for (std::uint32_t k = 0; k < batch; ++k) draw_state(c, replay, mem, rng, ws.states + k * kObservationSize);
+    const std::uint32_t inputs = student.arch.inputs;
+    for (std::uint32_t k = 0; k < batch; ++k) draw_state(c, replay, mem, rng, ws.states + k * inputs);
     // The teacher's targets go where the Double-DQN update keeps Q_target(s').
     mlp_forward(teacher, ws.states, batch, ws.scratch_a, ws.scratch_b, ws.q_next_target);
     mlp_forward_keep(student, ws.states, batch, ws.hidden, ws.q, ws.scratch_a);
-    const std::uint32_t outputs = batch * static_cast<std::uint32_t>(kActionCount);
+    const std::uint32_t actions = student.arch.outputs;
+    const std::uint32_t outputs = batch * actions;
     // dJ/dQ_a = (e_a + w (e_a - mean_b e_b)) / N with e = Q_student - Q_teacher:
     // the squared error plus w times the squared error of the advantages
     // Q_a - mean_b Q_b, which decide the greedy action but are small next
     // to the Q level and would otherwise be fitted last.
-    for (std::uint32_t k = 0; k < outputs; k += static_cast<std::uint32_t>(kActionCount)) {
-      float e[kActionCount];
+    for (std::uint32_t k = 0; k < outputs; k += actions) {
+      float e[kMaxActionCount];
       float e_sum = 0.0f;
-      for (int a = 0; a < kActionCount; ++a) {
-        e[a] = ws.q[k + static_cast<std::uint32_t>(a)] - ws.q_next_target[k + static_cast<std::uint32_t>(a)];
+      for (std::uint32_t a = 0; a < actions; ++a) {
+        e[a] = ws.q[k + a] - ws.q_next_target[k + a];
         e_sum = e_sum + e[a];
       }
-      const float e_mean = e_sum / static_cast<float>(kActionCount);
-      for (int a = 0; a < kActionCount; ++a) {
-        ws.dq[k + static_cast<std::uint32_t>(a)] = (e[a] + c.distill_advantage_weight * (e[a] - e_mean)) / batch_f;
+      const float e_mean = e_sum / static_cast<float>(actions);
+      for (std::uint32_t a = 0; a < actions; ++a) {
+        ws.dq[k + a] = (e[a] + c.distill_advantage_weight * (e[a] - e_mean)) / batch_f;
       }
     }
     mlp_backward(student, ws.states, batch, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b, ws.transpose);

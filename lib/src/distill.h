@@ -24,16 +24,16 @@ struct ProbeFit {
   float agreement = 1.0f;  // fraction of probes whose greedy actions agree
 };
 
-// q_teacher and q_student hold `probes` rows of 3 Q-values. Sums run in
-// probe order, actions inner.
-ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t probes);
+// q_teacher and q_student hold `probes` rows of `actions` Q-values. Sums
+// run in probe order, actions inner.
+ProbeFit probe_fit(const float* q_teacher, const float* q_student, std::uint32_t probes, std::uint32_t actions);
 
 // The probe states and buffers the distillation checks its progress with.
 struct ProbeSet {
-  const float* x = nullptr;        // probes * 3 observations
+  const float* x = nullptr;        // probes * observation size
   std::uint32_t count = 0;
   const float* q_teacher = nullptr;  // the teacher's Q on x, computed by the caller
-  float* q_student = nullptr;        // probes * 3, overwritten
+  float* q_student = nullptr;        // probes * action count, overwritten
   float* scratch_a = nullptr;        // probes * max_units
   float* scratch_b = nullptr;
 };

@@ -42,12 +42,13 @@ DqnLearnResult dqn_update(const DqnConfig& c, const MlpView& online, const MlpVi
 
 void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
   const std::uint32_t n = c.batch_size;
+  const std::uint32_t size = replay.observation_size;
   // Indices are drawn in batch order.
   for (std::uint32_t k = 0; k < n; ++k) {
-    const Transition& t = replay_at(replay, replay_sample_index(replay, replay_rng));
-    for (int d = 0; d < kObservationSize; ++d) {
-      ws.states[k * kObservationSize + static_cast<std::uint32_t>(d)] = t.state[d];
-      ws.next_states[k * kObservationSize + static_cast<std::uint32_t>(d)] = t.next_state[d];
+    const TransitionView t = replay_at(replay, replay_sample_index(replay, replay_rng));
+    for (std::uint32_t d = 0; d < size; ++d) {
+      ws.states[k * size + d] = t.state[d];
+      ws.next_states[k * size + d] = t.next_state[d];
     }
     ws.rewards[k] = t.reward;
     ws.actions[k] = t.action;
@@ -70,12 +71,13 @@ DqnLearnResult dqn_learn(const DqnConfig& c, const MlpView& online, const MlpVie
   DqnLearnResult result;
   float loss_sum = 0.0f;
   const float delta = c.huber_delta;
+  const std::uint32_t actions = online.arch.outputs;
   for (std::uint32_t k = 0; k < n; ++k) {
-    const float* q_next = ws.q_next_online + k * kActionCount;
-    const std::uint32_t a_star = argmax_action(q_next);
+    const float* q_next = ws.q_next_online + k * actions;
+    const std::uint32_t a_star = argmax_action(q_next, actions);
     float y = ws.rewards[k];
-    if (ws.dones[k] == 0u) y = y + c.gamma * ws.q_next_target[k * kActionCount + a_star];
-    float err = y - ws.q[k * kActionCount + ws.actions[k]];
+    if (ws.dones[k] == 0u) y = y + c.gamma * ws.q_next_target[k * actions + a_star];
+    float err = y - ws.q[k * actions + ws.actions[k]];
     // The Huber loss of the raw error (its gradient is the clipped error
     // below): 0.5 e^2 within delta, delta (|e| - 0.5 delta) beyond.
     const float abs_err = err < 0.0f ? -err : err;
@@ -83,8 +85,8 @@ DqnLearnResult dqn_learn(const DqnConfig& c, const MlpView& online, const MlpVie
     result.td_finite = result.td_finite && is_finite(err);
     err = err < -c.huber_delta ? -c.huber_delta : err;
     err = err > c.huber_delta ? c.huber_delta : err;
-    for (int a = 0; a < kActionCount; ++a) ws.dq[k * kActionCount + static_cast<std::uint32_t>(a)] = 0.0f;
-    ws.dq[k * kActionCount + ws.actions[k]] = -err / batch_f;
+    for (std::uint32_t a = 0; a < actions; ++a) ws.dq[k * actions + a] = 0.0f;
+    ws.dq[k * actions + ws.actions[k]] = -err / batch_f;
   }
 
   mlp_backward(online, ws.states, n, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b, ws.transpose);
@@ -97,9 +99,9 @@ std::uint32_t dqn_select_action(const MlpView& online, const float* observation,
                                 Rng& explore_rng, float* scratch_a, float* scratch_b,
                                 float* q_out) {
   const float u = rng_uniform01(explore_rng);
-  if (u < epsilon) return rng_below(explore_rng, static_cast<std::uint32_t>(kActionCount));
+  if (u < epsilon) return rng_below(explore_rng, online.arch.outputs);
   mlp_forward(online, observation, 1, scratch_a, scratch_b, q_out);
-  return argmax_action(q_out);
+  return argmax_action(q_out, online.arch.outputs);
 }
 
 }  // namespace nasdqn

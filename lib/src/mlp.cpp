@@ -99,9 +99,9 @@ void mlp_sgd_step(const MlpView& net, const float* grads, float learning_rate, f
   kernels::sgd_clipped(net.params, grads, param_count(net.arch), learning_rate, clip);
 }
 
-std::uint32_t argmax_action(const float* q) {
+std::uint32_t argmax_action(const float* q, std::uint32_t count) {
   std::uint32_t best = 0;
-  for (std::uint32_t k = 1; k < static_cast<std::uint32_t>(kActionCount); ++k) {
+  for (std::uint32_t k = 1; k < count; ++k) {
     if (q[k] > q[best]) best = k;
   }
   return best;

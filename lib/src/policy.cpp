@@ -85,11 +85,11 @@ Status open_blob(const std::uint8_t* data, std::size_t size, ArchConfig* arch_ou
 
 // Built from the bits, so that a refused call's Q-values are the same
 // pattern on every compiler and target.
-void write_refused_q(float* q_out) {
+void write_refused_q(float* q_out, std::uint32_t actions) {
   if (q_out == nullptr) return;
   float q;
   std::memcpy(&q, &kRefusedQBits, sizeof q);
-  for (int a = 0; a < kActionCount; ++a) q_out[a] = q;
+  for (std::uint32_t a = 0; a < actions; ++a) q_out[a] = q;
 }
 
 // observation_check's test without the reason, for the hot path. A NaN
@@ -169,14 +169,14 @@ Status policy_set_observation_limits(Policy& policy, const ObservationLimits& li
 }
 
 std::uint32_t policy_act(Policy& policy, const float* observation) {
-  float q[kActionCount];
+  float q[kMaxActionCount];
   return policy_q_values(policy, observation, q);
 }
 
 std::uint32_t policy_q_values(Policy& policy, const float* observation, float* q_out) {
   // The trainer's forward pass, batch 1 (dqn_select_action, trainer_q_values).
   mlp_forward(policy.net, observation, 1, policy.scratch_a, policy.scratch_b, q_out);
-  return argmax_action(q_out);
+  return argmax_action(q_out, policy.net.arch.outputs);
 }
 
 Status policy_act_checked(Policy& policy, const float* observation, std::uint32_t* action, float* q_out) {
@@ -190,10 +190,10 @@ Status policy_act_checked(Policy& policy, const float* observation, std::uint32_
   }
   if (!s.ok()) {
     if (action != nullptr) *action = kSafeAction;
-    write_refused_q(q_out);
+    write_refused_q(q_out, policy.net.arch.outputs);
     return s;
   }
-  float q[kActionCount];
+  float q[kMaxActionCount];
   *action = policy_q_values(policy, observation, q_out != nullptr ? q_out : q);
   return ok_status();
 }
@@ -201,6 +201,10 @@ Status policy_act_checked(Policy& policy, const float* observation, std::uint32_
 Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
   if (net.params == nullptr) return make_error(StatusCode::kInvalidArgument, "network parameters are null");
   NASDQN_RETURN_IF_ERROR(arch_validate(net.arch));
+  if (net.arch.inputs != kObservationSize || net.arch.outputs != kActionCount) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "policy blob version 1 holds networks of the pendulum's sizes (3 observations, 3 actions)");
+  }
   const std::size_t total = policy_blob_size(net.arch);
   if (out == nullptr || capacity < total) {
     return make_error(StatusCode::kBufferTooSmall, "policy blob buffer is smaller than policy_blob_size()");

@@ -12,7 +12,7 @@ Status search_space_validate(const SearchSpace& space) {
   for (std::uint16_t k = 0; k < space.size; ++k) {
     NASDQN_RETURN_IF_ERROR(arch_validate(space.configs[k]));
     for (std::uint16_t j = 0; j < k; ++j) {
-      if (space.configs[j] == space.configs[k]) {
+      if (same_shape(space.configs[j], space.configs[k])) {
         return make_error(StatusCode::kInvalidArgument, "search space lists a configuration twice");
       }
     }
@@ -22,7 +22,7 @@ Status search_space_validate(const SearchSpace& space) {
 
 int search_space_find(const SearchSpace& space, const ArchConfig& c) {
   for (std::uint16_t k = 0; k < space.size && k < kMaxSearchSpace; ++k) {
-    if (space.configs[k] == c) return k;
+    if (same_shape(space.configs[k], c)) return k;
   }
   return -1;
 }

@@ -15,17 +15,22 @@
 namespace nasdqn {
 namespace {
 
+// The shapes the agent trains, each between the plant's sizes.
 SearchSpace effective_space(const TrainerConfig& cfg) {
+  SearchSpace s{};
   if (cfg.agent == AgentKind::kGrow) {
-    SearchSpace s{};
     for (std::uint16_t k = 0; k < cfg.grow.ladder.size; ++k) s.configs[k] = cfg.grow.ladder.rungs[k];
     s.size = cfg.grow.ladder.size;
-    return s;
+  } else if (cfg.agent != AgentKind::kFixed) {
+    s = cfg.space;
+  } else {
+    s.configs[0] = cfg.fixed_arch;
+    s.size = 1;
   }
-  if (cfg.agent != AgentKind::kFixed) return cfg.space;
-  SearchSpace s{};
-  s.configs[0] = cfg.fixed_arch;
-  s.size = 1;
+  const PlantSpec plant = plant_spec(cfg.plant);
+  for (std::uint16_t k = 0; k < s.size; ++k) {
+    s.configs[k] = arch_for_sizes(s.configs[k], plant.observation_size, plant.action_count);
+  }
   return s;
 }
 
@@ -79,7 +84,10 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   const std::size_t width = max_units(space);
   const std::size_t batch = cfg.dqn.batch_size;
   const std::size_t probes = cfg.probe_states;
-  const std::size_t state_size = plant_spec(cfg.plant).state_size;  // grow's and race's start states
+  const PlantSpec plant = plant_spec(cfg.plant);
+  const std::size_t inputs = plant.observation_size;
+  const std::size_t outputs = plant.action_count;
+  const std::size_t state_size = plant.state_size;  // grow's and race's start states
   fp.max_params = max_params;
 
   // The race keeps its candidates in its own slots instead of the pool.
@@ -97,28 +105,28 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
 
   mark = arena.used;
   DqnWorkspace& w = t.work;
-  w.states = arena_take<float>(arena, batch * kObservationSize);
-  w.next_states = arena_take<float>(arena, batch * kObservationSize);
+  w.states = arena_take<float>(arena, batch * inputs);
+  w.next_states = arena_take<float>(arena, batch * inputs);
   w.rewards = arena_take<float>(arena, batch);
   w.actions = arena_take<std::uint8_t>(arena, batch);
   w.dones = arena_take<std::uint8_t>(arena, batch);
   for (std::size_t l = 0; l < layers; ++l) w.hidden[l] = arena_take<float>(arena, batch * width);
   w.scratch_a = arena_take<float>(arena, batch * width);
   w.scratch_b = arena_take<float>(arena, batch * width);
-  w.q = arena_take<float>(arena, batch * kActionCount);
-  w.q_next_online = arena_take<float>(arena, batch * kActionCount);
-  w.q_next_target = arena_take<float>(arena, batch * kActionCount);
-  w.dq = arena_take<float>(arena, batch * kActionCount);
+  w.q = arena_take<float>(arena, batch * outputs);
+  w.q_next_online = arena_take<float>(arena, batch * outputs);
+  w.q_next_target = arena_take<float>(arena, batch * outputs);
+  w.dq = arena_take<float>(arena, batch * outputs);
   fp.activations = arena.used - mark;
 
   mark = arena.used;
-  t.replay.slots = arena_take<Transition>(arena, cfg.dqn.replay_capacity);
+  t.replay.words = arena_take<float>(arena, cfg.dqn.replay_capacity * replay_slot_words(plant.observation_size));
   fp.replay = arena.used - mark;
 
   mark = arena.used;
-  t.probe_x = arena_take<float>(arena, probes * kObservationSize);
-  t.probe_q_old = arena_take<float>(arena, probes * kActionCount);
-  t.probe_q_new = arena_take<float>(arena, probes * kActionCount);
+  t.probe_x = arena_take<float>(arena, probes * inputs);
+  t.probe_q_old = arena_take<float>(arena, probes * outputs);
+  t.probe_q_new = arena_take<float>(arena, probes * outputs);
   t.probe_scratch_a = arena_take<float>(arena, probes * width);
   t.probe_scratch_b = arena_take<float>(arena, probes * width);
   fp.probes = arena.used - mark;
@@ -184,7 +192,7 @@ void mark_diverged(Trainer& t, DivergenceKind kind) {
 std::uint32_t act(Trainer& t, const float* observation) {
   if (t.episode_step == 0u) start_episode(t);
   if (observation != t.observation) {
-    for (int d = 0; d < kObservationSize; ++d) t.observation[d] = observation[d];
+    for (std::uint32_t d = 0; d < t.replay.observation_size; ++d) t.observation[d] = observation[d];
   }
   const std::uint32_t action = dqn_select_action(t.online, t.observation, t.epsilon, t.explore_rng,
                                                  t.work.scratch_a, t.work.scratch_b, t.work.q);
@@ -199,8 +207,9 @@ std::uint32_t act(Trainer& t, const float* observation) {
 void store_and_learn(Trainer& t, float reward, const float* next_observation, bool terminated,
                      bool truncated) {
   const TrainerConfig& cfg = t.config;
+  const std::uint32_t n = t.replay.observation_size;
   Transition tr;
-  for (int d = 0; d < kObservationSize; ++d) {
+  for (std::uint32_t d = 0; d < n; ++d) {
     tr.state[d] = t.observation[d];
     tr.next_state[d] = next_observation[d];
   }
@@ -209,7 +218,7 @@ void store_and_learn(Trainer& t, float reward, const float* next_observation, bo
   tr.end = terminated ? TransitionEnd::kTerminated : (truncated ? TransitionEnd::kTruncated : TransitionEnd::kContinues);
   replay_push(t.replay, tr);
   t.awaiting_tell = false;
-  for (int d = 0; d < kObservationSize; ++d) t.observation[d] = next_observation[d];
+  for (std::uint32_t d = 0; d < n; ++d) t.observation[d] = next_observation[d];
   t.episode_return = t.episode_return + reward;
   t.episode_step += 1u;
   t.total_steps += 1u;
@@ -315,13 +324,6 @@ Status trainer_config_validate(const TrainerConfig& c) {
   NASDQN_RETURN_IF_ERROR(check_non_negative(c.probe_theta, "probe_theta must be finite and >= 0"));
   NASDQN_RETURN_IF_ERROR(check_non_negative(c.probe_omega, "probe_omega must be finite and >= 0"));
   NASDQN_RETURN_IF_ERROR(plant_validate(c.plant));
-  {
-    const PlantSpec plant = plant_spec(c.plant);
-    if (plant.observation_size != static_cast<std::uint32_t>(kObservationSize) ||
-        plant.action_count != static_cast<std::uint32_t>(kActionCount)) {
-      return make_error(StatusCode::kInvalidArgument, "plant sizes must be the networks' (3 observations, 3 actions)");
-    }
-  }
   NASDQN_RETURN_IF_ERROR(dqn_validate(c.dqn));
   NASDQN_RETURN_IF_ERROR(controller_config_validate(c.controller));
   NASDQN_RETURN_IF_ERROR(transfer_config_validate(c.transfer));
@@ -376,8 +378,9 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   carve(config, t->space, arena, *t, t->footprint);
   // The block is carved exactly as the footprint measured it, within it.
   NASDQN_DASSERT(arena.used == fp.total && arena.used <= storage_bytes);
-  Transition* slots = t->replay.slots;
-  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, slots, config.dqn.replay_capacity));
+  const PlantSpec plant = plant_spec(config.plant);
+  float* slots = t->replay.words;
+  NASDQN_RETURN_IF_ERROR(replay_init(&t->replay, slots, config.dqn.replay_capacity, plant.observation_size));
 
   t->env_rng = rng_for_stream(config.seed, RngStream::kEnvironment);
   t->explore_rng = rng_for_stream(config.seed, RngStream::kExploration);
@@ -388,7 +391,7 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   Rng probe_rng = rng_for_stream(config.seed, RngStream::kProbe);
   const ProbeBox box{config.probe_theta, config.probe_omega};
   for (std::uint32_t p = 0; p < config.probe_states; ++p) {
-    plant_synthetic_observation(config.plant, box, probe_rng, t->probe_x + p * kObservationSize);
+    plant_synthetic_observation(config.plant, box, probe_rng, t->probe_x + p * plant.observation_size);
   }
 
   NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, controller_kind(config),
@@ -461,9 +464,9 @@ Status check_running(const Trainer& t) {
   return ok_status();
 }
 
-Status check_observation(const float* observation, std::uint32_t size) {
+Status check_observation(const Trainer& t, const float* observation, std::uint32_t size) {
   if (observation == nullptr) return make_error(StatusCode::kInvalidArgument, "observation is null");
-  if (size != static_cast<std::uint32_t>(kObservationSize)) {
+  if (size != t.replay.observation_size) {
     return make_error(StatusCode::kInvalidArgument, "observation size is not the plant's observation size");
   }
   if (!values_finite(observation, size)) {
@@ -479,7 +482,7 @@ Status trainer_act(Trainer& t, const float* observation, std::uint32_t observati
   if (t.awaiting_tell) {
     return make_error(StatusCode::kFailedPrecondition, "trainer_act called twice: the last action awaits its trainer_tell");
   }
-  NASDQN_RETURN_IF_ERROR(check_observation(observation, observation_size));
+  NASDQN_RETURN_IF_ERROR(check_observation(t, observation, observation_size));
   *action = act(t, observation);
   return ok_status();
 }
@@ -491,7 +494,7 @@ Status trainer_tell(Trainer& t, float reward, const float* next_observation, std
   if (!t.awaiting_tell) {
     return make_error(StatusCode::kFailedPrecondition, "trainer_tell without a trainer_act: no action awaits its result");
   }
-  NASDQN_RETURN_IF_ERROR(check_observation(next_observation, observation_size));
+  NASDQN_RETURN_IF_ERROR(check_observation(t, next_observation, observation_size));
   if (!is_finite(reward)) return make_error(StatusCode::kNonFinite, "reward is a NaN or Inf");
   const StepEvents happened = tell(t, reward, next_observation, terminated, truncated, sink);
   if (events != nullptr) *events = happened;

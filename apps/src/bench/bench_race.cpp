@@ -90,9 +90,9 @@ RaceBenchRow bench_race(nasdqn::Activation act, double seconds) {
     params[2 * k + 1] = params[2 * k];
     target.push_back(nasdqn::MlpView{a, params[2 * k + 1].data()});
   }
-  std::vector<nasdqn::Transition> slots(dqn.replay_capacity);
+  std::vector<float> slots(dqn.replay_capacity * nasdqn::replay_slot_words(nasdqn::kObservationSize));
   nasdqn::ReplayBuffer replay;
-  if (!nasdqn::replay_init(&replay, slots.data(), dqn.replay_capacity).ok()) return row;
+  if (!nasdqn::replay_init(&replay, slots.data(), dqn.replay_capacity, nasdqn::kObservationSize).ok()) return row;
   fill_replay(replay, rng);
   Workspace work(space, dqn.batch_size);
 

@@ -49,18 +49,18 @@ Status dqn_validate(const DqnConfig& config);
 // Scratch memory of one update, carved from the trainer's arena. Every
 // buffer is sized for the largest network the trainer may build.
 struct DqnWorkspace {
-  float* states = nullptr;        // batch * 3
-  float* next_states = nullptr;   // batch * 3
+  float* states = nullptr;        // batch * observation size
+  float* next_states = nullptr;   // batch * observation size
   float* rewards = nullptr;       // batch
   std::uint8_t* actions = nullptr;// batch
   std::uint8_t* dones = nullptr;  // batch, 1: no bootstrap (transition_bootstraps)
   float* hidden[kMaxHiddenLayers] = {};  // batch * max_units each
   float* scratch_a = nullptr;     // batch * max_units
   float* scratch_b = nullptr;     // batch * max_units
-  float* q = nullptr;             // batch * 3, Q_online(s)
-  float* q_next_online = nullptr; // batch * 3
-  float* q_next_target = nullptr; // batch * 3
-  float* dq = nullptr;            // batch * 3, dJ/dQ
+  float* q = nullptr;             // batch * action count, Q_online(s)
+  float* q_next_online = nullptr; // batch * action count
+  float* q_next_target = nullptr; // batch * action count
+  float* dq = nullptr;            // batch * action count, dJ/dQ
   float* grads = nullptr;         // max_params
   float* transpose = nullptr;     // largest layer's n_in*n_out: transposed weights in backprop
 };
@@ -89,8 +89,9 @@ DqnLearnResult dqn_learn(const DqnConfig& config, const MlpView& online, const M
                          const DqnWorkspace& ws);
 
 // epsilon-greedy action for one observation: one uniform draw u; u < epsilon
-// explores with a second draw uniform over the 3 actions, otherwise argmax Q.
-// scratch_a/scratch_b hold max_units floats each, q_out 3 floats.
+// explores with a second draw uniform over the network's actions, otherwise
+// argmax Q. scratch_a/scratch_b hold max_units floats each, q_out one float
+// per action.
 std::uint32_t dqn_select_action(const MlpView& online, const float* observation,
                                 float epsilon, Rng& explore_rng, float* scratch_a,
                                 float* scratch_b, float* q_out);

@@ -33,7 +33,7 @@ void mlp_init(const MlpView& net, Rng& init_rng);
 float mlp_init_stddev(const ArchConfig& arch, std::size_t index);
 
 // Batched forward pass keeping every hidden layer's output for backprop:
-// hidden[l] receives batch*units floats (l = 0..L-1), q receives batch*3;
+// hidden[l] receives batch*units floats (l = 0..L-1), q batch*outputs;
 // scratch holds batch*units floats (or is null: same results, slower).
 void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
                       float* const* hidden, float* q, float* scratch);
@@ -42,7 +42,7 @@ void mlp_forward_keep(const MlpView& net, const float* x, std::uint32_t batch,
 void mlp_forward(const MlpView& net, const float* x, std::uint32_t batch,
                  float* scratch_a, float* scratch_b, float* q);
 
-// Backpropagation (section 2.2.3): from dJ/dQ (batch*3, already divided by
+// Backpropagation (section 2.2.3): from dJ/dQ (batch*outputs, divided by
 // the batch size) and the outputs kept by mlp_forward_keep, writes dJ/dw in
 // the parameter layout. delta_a/delta_b are scratch of batch*units floats,
 // transpose scratch of the largest layer's n_in*n_out floats.
@@ -54,8 +54,9 @@ void mlp_backward(const MlpView& net, const float* x, std::uint32_t batch,
 void mlp_sgd_step(const MlpView& net, const float* grads, float learning_rate,
                   float clip);
 
-// Greedy action: argmax over the 3 Q-values, ties to the lowest index (a NaN
-// never wins a comparison, so a NaN row yields the first non-NaN maximum or 0).
-std::uint32_t argmax_action(const float* q);
+// Greedy action: argmax over `count` Q-values, ties to the lowest index (a
+// NaN never wins a comparison, so a NaN row yields the first non-NaN maximum
+// or 0).
+std::uint32_t argmax_action(const float* q, std::uint32_t count);
 
 }  // namespace nasdqn

@@ -1,13 +1,19 @@
-// The replay memory D: a ring of fixed capacity over caller-owned slots.
+// The replay memory D: a ring of fixed capacity over caller-owned storage.
 //
 // push() overwrites the oldest transition once full; sampling is uniform with
 // replacement; keep_newest() implements the paper's prune-on-switch by
 // shrinking the logical window, so it moves no data and allocates nothing.
+//
+// A slot is packed for the plant's observation size n: the state (n floats),
+// the next state (n floats), the reward, then one word holding the action
+// (its first byte) and how the episode went on (its second): (2n + 2) x 4
+// bytes, 32 for the pendulum.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
-#include "nasdqn/pendulum.h"
+#include "nasdqn/plant.h"
 #include "nasdqn/rng.h"
 #include "nasdqn/status.h"
 
@@ -24,14 +30,6 @@ enum class TransitionEnd : std::uint8_t {
 };
 constexpr std::uint8_t kTransitionEndCount = 3;
 
-struct Transition {
-  float state[kObservationSize];
-  float next_state[kObservationSize];
-  float reward;
-  std::uint8_t action;
-  TransitionEnd end;
-};
-
 // Whether the target bootstraps from next_state: always when the episode
 // went on, never after a terminal state, after a time limit only when
 // `bootstrap_on_time_limit` (dqn.bootstrap_on_time_limit).
@@ -39,20 +37,55 @@ constexpr bool transition_bootstraps(TransitionEnd end, bool bootstrap_on_time_l
   return end == TransitionEnd::kContinues || (end == TransitionEnd::kTruncated && bootstrap_on_time_limit);
 }
 
+// One transition by value, room for any plant's observation; the replay
+// copies its first observation_size values of each state.
+struct Transition {
+  float state[kMaxObservationSize] = {};
+  float next_state[kMaxObservationSize] = {};
+  float reward = 0.0f;
+  std::uint8_t action = 0;
+  TransitionEnd end = TransitionEnd::kContinues;
+};
+
+// A held transition where it lies in the ring.
+struct TransitionView {
+  const float* state;       // observation_size floats
+  const float* next_state;  // observation_size floats
+  float reward;
+  std::uint8_t action;
+  TransitionEnd end;
+};
+
+// 32-bit words of one slot for an observation size.
+constexpr std::size_t replay_slot_words(std::uint32_t observation_size) {
+  return 2u * static_cast<std::size_t>(observation_size) + 2u;
+}
+constexpr std::size_t replay_slot_bytes(std::uint32_t observation_size) {
+  return replay_slot_words(observation_size) * 4u;
+}
+
 struct ReplayBuffer {
-  Transition* slots = nullptr;
+  float* words = nullptr;             // capacity x slot words
+  std::uint32_t observation_size = 0;
   std::uint32_t capacity = 0;
   std::uint32_t head = 0;  // slot the next push writes
   std::uint32_t size = 0;  // transitions held, <= capacity
 };
 
-// Binds the ring to `capacity` caller-owned slots and empties it.
-Status replay_init(ReplayBuffer* replay, Transition* slots, std::uint32_t capacity);
+// Binds the ring to caller-owned storage of capacity x
+// replay_slot_words(observation_size) floats and empties it.
+Status replay_init(ReplayBuffer* replay, float* storage, std::uint32_t capacity, std::uint32_t observation_size);
 
 void replay_push(ReplayBuffer& replay, const Transition& t);
 
 // The i-th held transition in age order: 0 is the oldest, size-1 the newest.
-const Transition& replay_at(const ReplayBuffer& replay, std::uint32_t i);
+TransitionView replay_at(const ReplayBuffer& replay, std::uint32_t i);
+
+// A copy of the i-th held transition.
+Transition replay_copy(const ReplayBuffer& replay, std::uint32_t i);
+
+// Overwrites the i-th held transition (age order) in place.
+void replay_overwrite(ReplayBuffer& replay, std::uint32_t i, const Transition& t);
 
 // One uniform index into the held window (0 = oldest), drawn from `rng`.
 std::uint32_t replay_sample_index(const ReplayBuffer& replay, Rng& rng);

@@ -83,10 +83,11 @@ constexpr std::uint16_t max_units(const SearchSpace& s) {
   return m;
 }
 
-// Non-empty, every configuration valid, no duplicates.
+// Non-empty, every configuration valid, no shape twice.
 Status search_space_validate(const SearchSpace& space);
 
-// Index of `c` in the space, or -1.
+// Index of the shape of `c` in the space (same_shape: a space's sizes are
+// its plant's), or -1.
 int search_space_find(const SearchSpace& space, const ArchConfig& c);
 
 }  // namespace nasdqn

@@ -153,9 +153,9 @@ struct Trainer {
 
   ReplayBuffer replay;
   DqnWorkspace work;
-  float* probe_x = nullptr;     // probe_states * 3
-  float* probe_q_old = nullptr; // probe_states * 3
-  float* probe_q_new = nullptr; // probe_states * 3
+  float* probe_x = nullptr;     // probe_states * observation size
+  float* probe_q_old = nullptr; // probe_states * action count
+  float* probe_q_new = nullptr; // probe_states * action count
   float* probe_scratch_a = nullptr;
   float* probe_scratch_b = nullptr;
   float* distill_m = nullptr;   // max_params, distilling modes only
@@ -168,7 +168,7 @@ struct Trainer {
   Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng, distill_rng;
 
   PlantState plant;                  // the built-in plant trainer_step drives
-  float observation[kObservationSize] = {};
+  float observation[kMaxObservationSize] = {};  // the plant's observation_size in use
   float epsilon = 1.0f;              // epsilon-greedy, decays per episode
   std::uint32_t episodes_done = 0;   // completed episodes
   std::uint32_t episode_step = 0;    // steps taken in the running episode
