@@ -23,6 +23,7 @@ add_library(nasdqn STATIC
   src/kernels_ref.cpp
   src/mcu_profile.cpp
   src/mlp.cpp
+  src/plant_cartpole.cpp
   src/plant_pendulum.cpp
   src/plant_table.cpp
   src/pendulum.cpp

@@ -3,6 +3,7 @@
 //   golden_print         the scenario (lib/src/golden.cpp)
 //   golden_print --mcu   the microcontroller profile's golden run
 //                        (lib/src/mcu_profile.cpp), tests/golden/mcu_golden.txt
+//   golden_print --cartpole  the scenario on CartPole-v1, tests/golden/cartpole_golden.txt
 //   golden_print --act-cost  the Q-value hashes of the act-cost workload
 //                        (platform/cortex-m/act_cost.h), tests/golden/m4_act_cost.txt
 #include <cstdio>
@@ -69,15 +70,21 @@ int main(int argc, char** argv) {
     return 1;
   }
   const bool mcu = argc > 1 && std::strcmp(argv[1], "--mcu") == 0;
-  if (argc > 1 && !mcu) {
-    std::fprintf(stderr, "usage: golden_print [--mcu | --act-cost]\n");
+  const bool cartpole = argc > 1 && std::strcmp(argv[1], "--cartpole") == 0;
+  if (argc > 1 && !mcu && !cartpole) {
+    std::fprintf(stderr, "usage: golden_print [--mcu | --cartpole | --act-cost]\n");
     return 2;
   }
   static nasdqn_test::GoldenRun run;
-  if (!(mcu ? run_mcu(&run) : nasdqn_test::run_golden(&run))) {
+  const bool ran = mcu ? run_mcu(&run)
+                       : nasdqn_test::run_golden(&run, cartpole ? nasdqn::PlantKind::kCartPole
+                                                                : nasdqn::PlantKind::kPendulum);
+  if (!ran) {
     std::fprintf(stderr, "golden scenario failed to run\n");
     return 1;
   }
-  std::fputs((mcu ? mcu_text(run) : nasdqn_test::golden_text(run)).c_str(), stdout);
+  const std::string text =
+      mcu ? mcu_text(run) : (cartpole ? nasdqn_test::cartpole_golden_text(run) : nasdqn_test::golden_text(run));
+  std::fputs(text.c_str(), stdout);
   return 0;
 }

@@ -66,16 +66,36 @@ TrainerConfig small_config() {
 TEST_CASE("act / tell with the plant outside the trainer gives trainer_step's bits for every golden agent") {
   const std::size_t bytes = golden_storage_bytes();
   auto block = nasdqn_test::aligned_block(bytes);
-  for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
-    CAPTURE(golden_agent_name(a));
-    GoldenAgentResult stepped, told;
-    REQUIRE(golden_run_agent(a, block.get(), bytes, &stepped, GoldenDriver::kStep).ok());
-    REQUIRE(golden_run_agent(a, block.get(), bytes, &told, GoldenDriver::kActTell).ok());
-    CHECK(told.episodes_hash == stepped.episodes_hash);
-    CHECK(told.decisions_hash == stepped.decisions_hash);
-    CHECK(told.weights_hash == stepped.weights_hash);
-    CHECK(told.hash == stepped.hash);
+  for (int p = 0; p < kPlantKindCount; ++p) {
+    const PlantKind plant = static_cast<PlantKind>(p);
+    for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+      CAPTURE(plant_name(plant));
+      CAPTURE(golden_agent_name(a));
+      GoldenAgentResult stepped, told;
+      REQUIRE(golden_run_agent(a, block.get(), bytes, &stepped, GoldenDriver::kStep, plant).ok());
+      REQUIRE(golden_run_agent(a, block.get(), bytes, &told, GoldenDriver::kActTell, plant).ok());
+      CHECK(told.episodes_hash == stepped.episodes_hash);
+      CHECK(told.decisions_hash == stepped.decisions_hash);
+      CHECK(told.weights_hash == stepped.weights_hash);
+      CHECK(told.hash == stepped.hash);
+    }
   }
+}
+
+TEST_CASE("a cartpole trainer takes 4 observations: 3 (a pendulum's) or 5 are refused") {
+  TrainerBox box(golden_config(3, PlantKind::kCartPole));
+  Trainer& t = *box;
+  const float four[4] = {0.01f, 0.0f, -0.02f, 0.0f};
+  std::uint32_t action = 9;
+  CHECK(trainer_act(t, four, 3, &action).code == StatusCode::kInvalidArgument);
+  CHECK(trainer_act(t, four, 5, &action).code == StatusCode::kInvalidArgument);
+  CHECK(action == 9u);
+  REQUIRE(trainer_act(t, four, 4, &action).ok());
+  CHECK(action < 2u);
+  CHECK(trainer_tell(t, 1.0f, four, 3, false, false, nullptr, nullptr).code == StatusCode::kInvalidArgument);
+  REQUIRE(trainer_tell(t, 1.0f, four, 4, true, false, nullptr, nullptr).ok());
+  CHECK(replay_at(t.replay, 0).end == TransitionEnd::kTerminated);
+  CHECK(t.episodes_done == 1u);
 }
 
 TEST_CASE("a tell without an act and an act twice are refused and change nothing") {

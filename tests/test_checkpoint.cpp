@@ -185,15 +185,15 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
 
   // Another version with a valid CRC: refused as another version; the
   // earlier versions (before the transfer modes, grow, race, the
-  // divergence check) by name.
-  REQUIRE(kCheckpointVersion == 5u);
+  // divergence check, the plant) by name.
+  REQUIRE(kCheckpointVersion == 6u);
   struct Refused {
     std::uint8_t version;
     const char* needle;
   };
   for (const Refused r : {Refused{1, "version 1 predates"}, Refused{2, "version 2 predates"},
                           Refused{3, "version 3 predates the race"}, Refused{4, "version 4 predates the divergence"},
-                          Refused{6, "reads version 5"}}) {
+                          Refused{5, "version 5 predates the plant"}, Refused{7, "reads version 6"}}) {
     CAPTURE(r.version);
     bad = good;
     bad[8] = r.version;
@@ -324,4 +324,37 @@ TEST_CASE("a transition's end survives a checkpoint (continues, terminated, trun
   CHECK(s.code == StatusCode::kCorruptData);
   CHECK(std::string(s.message).find("invalid transition") != std::string::npos);
   CHECK(save(*u) == before);
+}
+
+TEST_CASE("cartpole: resume equivalence at every step of a short run, and a pendulum checkpoint is refused") {
+  // Every agent on CartPole, saved after each of its first 60 steps (some
+  // mid-episode, some at a fall) and resumed to the end.
+  for (std::uint32_t agent = 0; agent < kGoldenAgentCount; ++agent) {
+    CAPTURE(agent);
+    TrainerConfig c = golden_config(agent, PlantKind::kCartPole);
+    c.total_episodes = 6;
+    TrainerBox straight(c);
+    trainer_run(*straight, nullptr);
+    for (std::uint64_t k = 1; k <= 60; k += light_sweep() ? 29u : 1u) {
+      CAPTURE(k);
+      TrainerBox first(c);
+      for (std::uint64_t s = 0; s < k; ++s) trainer_step(*first, nullptr);
+      const std::vector<std::uint8_t> bytes = save(*first);
+      TrainerBox second(c);
+      REQUIRE(checkpoint_load(*second, bytes.data(), bytes.size()).ok());
+      CHECK(save(*second) == bytes);
+      trainer_run(*second, nullptr);
+      CHECK(weights_hash(*second) == weights_hash(*straight));
+      CHECK(second->total_steps == straight->total_steps);
+    }
+  }
+  // The configuration names its plant: a pendulum trainer's checkpoint is
+  // refused by a cartpole trainer, which is left as it was.
+  TrainerBox pendulum(golden_config(3));
+  trainer_step(*pendulum, nullptr);
+  const std::vector<std::uint8_t> other = save(*pendulum);
+  TrainerBox cart(golden_config(3, PlantKind::kCartPole));
+  const std::vector<std::uint8_t> before = save(*cart);
+  CHECK_FALSE(checkpoint_load(*cart, other.data(), other.size()).ok());
+  CHECK(save(*cart) == before);
 }

@@ -41,6 +41,20 @@ TEST_CASE("golden scenario reproduces tests/golden/golden_scenario.txt bit for b
   MESSAGE("golden: " << hex64(run.combined));
 }
 
+TEST_CASE("the scenario on CartPole-v1 reproduces tests/golden/cartpole_golden.txt bit for bit") {
+  static GoldenRun run;
+  REQUIRE(run_golden(&run, nasdqn::PlantKind::kCartPole));
+  const std::string expected = read_file(std::string(NASDQN_GOLDEN_DIR) + "/cartpole_golden.txt");
+  REQUIRE_MESSAGE(!expected.empty(), "missing tests/golden/cartpole_golden.txt (run tools/regen-golden)");
+  const std::vector<std::string> want = lines_of(expected);
+  const std::vector<std::string> got = lines_of(cartpole_golden_text(run));
+  REQUIRE(want.size() == got.size());
+  for (std::size_t k = 0; k < want.size(); ++k) CHECK(got[k] == want[k]);
+  CHECK(run.agents[0].switches >= 1u);  // nas switches on this plant too
+  for (const auto& agent : run.agents) CHECK(agent.decisions == 3u);
+  MESSAGE("cartpole golden: " << hex64(run.combined));
+}
+
 TEST_CASE("the scenario exercises what it must: switches for the NAS agents, none for fixed") {
   static GoldenRun run;
   REQUIRE(run_golden(&run));

@@ -100,6 +100,12 @@ void io_config(IO& io, TrainerConfig& c) {
   io.u32(race.challengers); io.u32(race.interval_episodes); io.u32(race.eval_episodes);
   io_enum(io, race.nomination); io_enum(io, race.restart);
   io.f32(c.select.cost_weight);
+  // Version 6: the plant and CartPole's parameters (the pendulum's are above).
+  io_enum(io, c.plant.kind);
+  CartPoleConfig& cp = c.plant.cartpole;
+  io.f32(cp.gravity); io.f32(cp.cart_mass); io.f32(cp.pole_mass); io.f32(cp.half_length); io.f32(cp.force);
+  io.f32(cp.tau); io.boolean(cp.semi_implicit); io.f32(cp.x_threshold); io.f32(cp.theta_threshold);
+  io.f32(cp.init_range); io.u32(cp.horizon); io.f32(cp.probe_speed);
 }
 
 // Candidates of a race configuration (0 for the other agents). Bounded by
@@ -318,18 +324,20 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
     // Version 1 (before the transfer modes) lacks the transfer configuration
     // and the distillation stream, version 2 the grow and deploy
     // configuration, version 3 the race and select configuration, version
-    // 4 dqn.finite_check_every and the episode's loss: resuming any of them
-    // would guess them.
+    // 4 dqn.finite_check_every and the episode's loss, version 5 the plant:
+    // resuming any of them would guess them.
     return make_error(StatusCode::kVersionMismatch,
-                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 5; "
+                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 6; "
                                         "version 1 predates the transfer modes: rerun from the start)"
-                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 5; "
+                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 6; "
                                         "version 2 predates the grow agent: rerun from the start)"
-                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 5; "
+                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 6; "
                                         "version 3 predates the race agent: rerun from the start)"
-                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 5; "
+                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 6; "
                                         "version 4 predates the divergence check: rerun from the start)"
-                                      : "checkpoint format version is not supported (this build reads version 5)");
+                      : version == 5u ? "checkpoint format version 5 is not supported (this build reads version 6; "
+                                        "version 5 predates the plant in the configuration: rerun from the start)"
+                                      : "checkpoint format version is not supported (this build reads version 6)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {

@@ -78,8 +78,10 @@ void apply_golden_schedule(TrainerConfig& c) {
   c.controller.epsilon_min = 0.1f;
 }
 
-TrainerConfig golden_config(std::uint32_t agent_index) {
+TrainerConfig golden_config(std::uint32_t agent_index, PlantKind plant) {
   TrainerConfig c;
+  c.plant.kind = plant;
+  if (plant == PlantKind::kCartPole) c.plant.cartpole.horizon = 40;
   apply_golden_agent(c, agent_index, fixed_small(), fixed_medium(), fixed_large());
   apply_golden_schedule(c);
   c.probe_states = 16;
@@ -90,9 +92,13 @@ TrainerConfig golden_config(std::uint32_t agent_index) {
 
 std::size_t golden_storage_bytes() {
   std::size_t most = 0;
-  for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
-    std::size_t bytes = 0;
-    if (trainer_storage_bytes(golden_config(a), &bytes).ok() && bytes > most) most = bytes;
+  for (int p = 0; p < kPlantKindCount; ++p) {
+    for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+      std::size_t bytes = 0;
+      if (trainer_storage_bytes(golden_config(a, static_cast<PlantKind>(p)), &bytes).ok() && bytes > most) {
+        most = bytes;
+      }
+    }
   }
   return most;
 }
@@ -179,11 +185,14 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
 }
 
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
-                        GoldenAgentResult* out, GoldenDriver driver) {
+                        GoldenAgentResult* out, GoldenDriver driver, PlantKind plant) {
   if (agent_index >= kGoldenAgentCount) {
     return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..8");
   }
-  return golden_run_config(golden_config(agent_index), storage, storage_bytes, out, driver);
+  if (static_cast<int>(plant) >= kPlantKindCount) {
+    return make_error(StatusCode::kInvalidArgument, "golden plant must be a built-in plant");
+  }
+  return golden_run_config(golden_config(agent_index, plant), storage, storage_bytes, out, driver);
 }
 
 std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count) {

@@ -8,6 +8,7 @@ namespace {
 // Indexed by PlantKind.
 const PlantOps* const kPlants[kPlantKindCount] = {
     &kPendulumPlant,
+    &kCartPolePlant,
 };
 
 bool known(PlantKind kind) { return static_cast<int>(kind) < kPlantKindCount; }
@@ -41,7 +42,7 @@ bool plant_from_name(const char* name, PlantKind* kind) {
 }
 
 Status plant_validate(const PlantConfig& c) {
-  if (!known(c.kind)) return make_error(StatusCode::kInvalidArgument, "plant must be a built-in plant (pendulum)");
+  if (!known(c.kind)) return make_error(StatusCode::kInvalidArgument, "plant must be a built-in plant (pendulum or cartpole)");
   return plant_ops(c.kind).validate(c);
 }
 

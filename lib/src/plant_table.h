@@ -19,6 +19,7 @@ struct PlantOps {
 
 // One per plant file.
 extern const PlantOps kPendulumPlant;
+extern const PlantOps kCartPolePlant;
 
 // The entry of a kind; plant_validate has checked it is in the table.
 const PlantOps& plant_ops(PlantKind kind);

@@ -12,12 +12,12 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
-bool run_golden(GoldenRun* out) {
+bool run_golden(GoldenRun* out, nasdqn::PlantKind plant) {
   const std::size_t bytes = nasdqn::golden_storage_bytes();
   void* block = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
   bool ok = block != nullptr;
   for (std::uint32_t a = 0; ok && a < nasdqn::kGoldenAgentCount; ++a) {
-    ok = nasdqn::golden_run_agent(a, block, bytes, &out->agents[a]).ok();
+    ok = nasdqn::golden_run_agent(a, block, bytes, &out->agents[a], nasdqn::GoldenDriver::kStep, plant).ok();
   }
   std::free(block);
   if (ok) out->combined = nasdqn::golden_combined_hash(out->agents, nasdqn::kGoldenAgentCount);
@@ -46,6 +46,14 @@ std::string golden_text(const GoldenRun& run) {
   }
   text += "golden " + hex64(run.combined) + "\n";
   return text;
+}
+
+std::string cartpole_golden_text(const GoldenRun& run) {
+  std::string text = golden_text(run);
+  for (int line = 0; line < 2 && !text.empty() && text[0] == '#'; ++line) text.erase(0, text.find('\n') + 1);
+  return "# nasdqn golden scenario on CartPole-v1 (lib/src/golden.cpp, horizon 40). Regenerate only with\n"
+         "# tools/regen-golden and explain in the commit why the numbers moved.\n" +
+         text;
 }
 
 }  // namespace nasdqn_test

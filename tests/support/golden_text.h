@@ -18,10 +18,14 @@ struct GoldenRun {
   std::uint64_t combined = 0;
 };
 
-// Runs every agent of the scenario (kGoldenAgentCount).
-bool run_golden(GoldenRun* out);
+// Runs every agent of the scenario (kGoldenAgentCount) on `plant`.
+bool run_golden(GoldenRun* out, nasdqn::PlantKind plant = nasdqn::PlantKind::kPendulum);
 
 std::string golden_text(const GoldenRun& run);
+
+// golden_text() of the CartPole run with tests/golden/cartpole_golden.txt's
+// own header lines.
+std::string cartpole_golden_text(const GoldenRun& run);
 
 std::string hex64(std::uint64_t v);
 

@@ -33,8 +33,11 @@ namespace nasdqn {
 // configuration, grow's state and its kept networks; version 4 the race and
 // select configuration, the race's state and every candidate's online and
 // target network; version 5 dqn.finite_check_every and the running
-// episode's loss sum. Versions 1 to 4 are refused by name.
-constexpr std::uint32_t kCheckpointVersion = 5;
+// episode's loss sum; version 6 the plant (its kind and CartPole's
+// parameters), the plant's state as its own number of values, and the
+// transitions at the plant's observation size. Versions 1 to 5 are refused
+// by name.
+constexpr std::uint32_t kCheckpointVersion = 6;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.

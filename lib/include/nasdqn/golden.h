@@ -36,7 +36,11 @@ const char* golden_agent_name(std::uint32_t agent_index);
 // random-race race two challengers beside the incumbent over the paper's
 // space, evaluating every 3 episodes on 4 start states and distilling each
 // nominee for at most 40 steps.
-TrainerConfig golden_config(std::uint32_t agent_index);
+//
+// On PlantKind::kCartPole the same agents and schedule train CartPole-v1
+// with its horizon cut to 40 steps (tests/golden/cartpole_golden.txt);
+// the combined golden hash is the pendulum's alone.
+TrainerConfig golden_config(std::uint32_t agent_index, PlantKind plant = PlantKind::kPendulum);
 
 struct GoldenAgentResult {
   float returns[kGoldenEpisodes] = {};
@@ -60,12 +64,14 @@ enum class GoldenDriver : std::uint8_t {
   kActTell = 1,
 };
 
-// Bytes of storage that golden_run_agent needs for any agent index.
+// Bytes of storage that golden_run_agent needs for any agent index and
+// plant.
 std::size_t golden_storage_bytes();
 
 // Runs one agent of the scenario in `storage` (64-byte aligned).
 Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t storage_bytes,
-                        GoldenAgentResult* out, GoldenDriver driver = GoldenDriver::kStep);
+                        GoldenAgentResult* out, GoldenDriver driver = GoldenDriver::kStep,
+                        PlantKind plant = PlantKind::kPendulum);
 
 // The scenario's single hash over the results of all agents in order.
 std::uint64_t golden_combined_hash(const GoldenAgentResult* results, std::uint32_t count);

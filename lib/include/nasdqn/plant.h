@@ -13,6 +13,7 @@
 
 #include <cstdint>
 
+#include "nasdqn/cartpole.h"
 #include "nasdqn/pendulum.h"
 #include "nasdqn/rng.h"
 #include "nasdqn/status.h"
@@ -21,8 +22,9 @@ namespace nasdqn {
 
 enum class PlantKind : std::uint8_t {
   kPendulum = 0,  // the paper's inverted pendulum (nasdqn/pendulum.h)
+  kCartPole = 1,  // CartPole-v1 (nasdqn/cartpole.h)
 };
-constexpr int kPlantKindCount = 1;
+constexpr int kPlantKindCount = 2;
 
 // Library bounds on a plant's sizes: they size the fixed records (a step's
 // observation, a plant's state); the memory a trainer takes follows from
@@ -35,6 +37,7 @@ constexpr std::uint32_t kMaxPlantStateSize = 4;  // the classic-control plants n
 struct PlantConfig {
   PlantKind kind = PlantKind::kPendulum;
   PendulumConfig pendulum;
+  CartPoleConfig cartpole;
 };
 
 // The pendulum with these parameters as a plant configuration.
@@ -47,7 +50,7 @@ inline PlantConfig pendulum_plant(const PendulumConfig& pendulum) {
 
 // What the learner and a deployment need to know of a plant.
 struct PlantSpec {
-  const char* name = "";            // "pendulum"
+  const char* name = "";            // "pendulum", "cartpole"
   std::uint32_t observation_size = 0;
   std::uint32_t action_count = 0;
   std::uint32_t state_size = 0;     // floats of PlantState::x in use
@@ -83,7 +86,7 @@ struct ProbeBox {
   float omega = 0.0f;  // rad/s
 };
 
-// "pendulum"; "unknown" for a kind outside the table.
+// "pendulum", "cartpole"; "unknown" for a kind outside the table.
 const char* plant_name(PlantKind kind);
 
 // The kind of a plant name; false (and *kind untouched) for an unknown name.
