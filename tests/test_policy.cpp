@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "nasdqn/checkpoint.h"
@@ -159,7 +161,7 @@ TEST_CASE("blob round trip: the same bytes, the same network, the stated size") 
     mlp_init(net, rng);
     for (std::size_t k = 0; k < params.size(); k += 7) params[k] = -0.0f;  // signed zeros survive too
     const std::vector<std::uint8_t> blob = blob_of(net);
-    CHECK(blob.size() == 28 + 4 * param_count(arch));
+    CHECK(blob.size() == 28 + 8 * 3 + 4 * param_count(arch));  // the pendulum's 3-value box
     CHECK(std::memcmp(blob.data(), "NDQNPLCY", 8) == 0);
     CHECK(blob[8] == kPolicyBlobVersion);
     ArchConfig read;
@@ -235,12 +237,19 @@ TEST_CASE("blob refusals name the problem") {
   CHECK(load(blob, storage.size() * 4).ok());
   const Status small = load(blob, storage.size() * 4 - 1);
   CHECK(small.code == StatusCode::kBufferTooSmall);
-  // A re-framed blob of another version (CRC fixed up) is a version mismatch.
-  std::vector<std::uint8_t> v2 = blob;
-  v2[8] = 2;
-  const std::uint32_t crc = crc32(v2.data(), v2.size() - 4);
-  for (int k = 0; k < 4; ++k) v2[v2.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
-  CHECK(load(v2, storage.size() * 4).code == StatusCode::kVersionMismatch);
+  // A re-framed blob of another version (CRC fixed up) is a version
+  // mismatch; version 1, which predates the plant, by name.
+  for (const std::uint8_t version : {1, 3}) {
+    std::vector<std::uint8_t> other = blob;
+    other[8] = version;
+    const std::uint32_t crc = crc32(other.data(), other.size() - 4);
+    for (int k = 0; k < 4; ++k) {
+      other[other.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+    }
+    const Status s = load(other, storage.size() * 4);
+    CHECK(s.code == StatusCode::kVersionMismatch);
+    CHECK(std::strstr(s.message, version == 1 ? "version 1 predates the plant" : "reads version 2") != nullptr);
+  }
   std::vector<std::uint8_t> crc_bad = blob;
   crc_bad[30] ^= 1;
   CHECK(std::strstr(load(crc_bad, storage.size() * 4).message, "CRC") != nullptr);
@@ -357,4 +366,67 @@ TEST_CASE("return_stats: Welford in float agrees with the two-pass formulas") {
   CHECK(return_stats_std(s) == doctest::Approx(std::sqrt(var / 6)).epsilon(1e-5));
   CHECK(s.min == -3.5f);
   CHECK(s.max == 199.75f);
+}
+
+TEST_CASE("a CartPole policy: its blob records the plant, sizes and box; its check is the box; plants are told apart") {
+  PlantConfig cartpole;
+  cartpole.kind = PlantKind::kCartPole;
+  const ArchConfig arch = arch_for_sizes(ArchConfig{2, 8, Activation::kRelu}, 4, 2);
+  std::vector<float> params(param_count(arch));
+  Rng rng = rng_from_seed(4);
+  mlp_init(MlpView{arch, params.data()}, rng);
+  std::vector<std::uint8_t> blob(policy_blob_size(arch));
+  std::size_t written = 0;
+  // The pendulum cannot take a 4-input network, nor a 3-input one this plant.
+  CHECK(policy_blob_save(MlpView{arch, params.data()}, blob.data(), blob.size(), &written).code ==
+        StatusCode::kInvalidArgument);
+  REQUIRE(policy_blob_save(MlpView{arch, params.data()}, blob.data(), blob.size(), &written, cartpole).ok());
+  CHECK(written == 28u + 8u * 4u + 4u * params.size());
+  CHECK(blob[17] == 1u);  // the plant
+  CHECK(blob[18] == 4u);
+  CHECK(blob[19] == 2u);
+  PlantKind plant = PlantKind::kPendulum;
+  REQUIRE(policy_blob_plant(blob.data(), blob.size(), &plant).ok());
+  CHECK(plant == PlantKind::kCartPole);
+  ArchConfig read;
+  REQUIRE(policy_blob_arch(blob.data(), blob.size(), &read).ok());
+  CHECK(read == arch);
+
+  std::vector<float> storage(policy_storage_bytes(arch) / 4);
+  Policy p;
+  REQUIRE(policy_init_from_blob(&p, blob.data(), blob.size(), storage.data(), storage.size() * 4).ok());
+  CHECK(p.plant == PlantKind::kCartPole);
+  std::vector<std::uint8_t> again(blob.size());
+  REQUIRE(policy_save(p, again.data(), again.size(), &written).ok());
+  CHECK(again == blob);
+  // Within the box (velocities unbounded), beyond it, and non-finite.
+  std::uint32_t action = 9;
+  float q[2];
+  const float upright[4] = {0.0f, 1e30f, 0.1f, -1e30f};
+  CHECK(policy_act_checked(p, upright, &action, q).ok());
+  CHECK(action < 2u);
+  const float far[4] = {4.9f, 0.0f, 0.0f, 0.0f};
+  const Status outside = policy_act_checked(p, far, &action, q);
+  CHECK(outside.code == StatusCode::kInvalidObservation);
+  CHECK(std::strstr(outside.message, "box") != nullptr);
+  CHECK(action == 0u);  // the safe action by the header's convention
+  const float inf[4] = {0.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f};
+  CHECK(std::strstr(policy_act_checked(p, inf, &action, q).message, "NaN or an Inf") != nullptr);
+
+  // A pendulum blob reports its plant: a CartPole caller refuses it by name.
+  const ArchConfig pendulum_arch{2, 8, Activation::kRelu};
+  std::vector<float> pendulum_params(param_count(pendulum_arch), 0.5f);
+  std::vector<std::uint8_t> pendulum_blob(policy_blob_size(pendulum_arch));
+  REQUIRE(policy_blob_save(MlpView{pendulum_arch, pendulum_params.data()}, pendulum_blob.data(),
+                           pendulum_blob.size(), &written)
+              .ok());
+  REQUIRE(policy_blob_plant(pendulum_blob.data(), pendulum_blob.size(), &plant).ok());
+  CHECK(plant == PlantKind::kPendulum);
+  CHECK(std::string(plant_name(plant)) == "pendulum");
+  // A blob whose sizes are not its plant's is corrupt.
+  std::vector<std::uint8_t> lying = blob;
+  lying[17] = 0;  // claims the pendulum with 4 inputs
+  const std::uint32_t crc = crc32(lying.data(), lying.size() - 4);
+  for (int k = 0; k < 4; ++k) lying[lying.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+  CHECK(policy_blob_plant(lying.data(), lying.size(), &plant).code == StatusCode::kCorruptData);
 }

@@ -92,14 +92,17 @@ nasdqn_arch from_arch(const nasdqn::ArchConfig& a) {
   return out;
 }
 
-int write_blob(const nasdqn::MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
+// A trainer's network with its plant, or a policy's with its own box.
+int write_blob(const nasdqn::MlpView& net, const nasdqn::PlantConfig* plant, const nasdqn::Policy* policy,
+               std::uint8_t* out, std::size_t capacity, std::size_t* written) {
   if (written == nullptr) return kNull;
   const std::size_t need = nasdqn::policy_blob_size(net.arch);
   if (out == nullptr || capacity < need) {
     *written = need;
     return NASDQN_BUFFER_TOO_SMALL;
   }
-  return code(nasdqn::policy_blob_save(net, out, capacity, written));
+  if (policy != nullptr) return code(nasdqn::policy_save(*policy, out, capacity, written));
+  return code(nasdqn::policy_blob_save(net, out, capacity, written, *plant));
 }
 
 // The C configuration onto the C++ one (defaults for everything it lacks).
@@ -348,7 +351,7 @@ int nasdqn_policy_arch(const nasdqn_policy* policy, nasdqn_arch* arch) {
 
 int nasdqn_policy_to_blob(const nasdqn_policy* policy, uint8_t* out, size_t capacity, size_t* written) {
   if (policy == nullptr) return kNull;
-  return write_blob(policy->policy.net, out, capacity, written);
+  return write_blob(policy->policy.net, nullptr, &policy->policy, out, capacity, written);
 }
 
 int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episodes, nasdqn_eval_result* out) {
@@ -501,7 +504,8 @@ int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, f
 
 int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written) {
   if (trainer == nullptr) return kNull;
-  return write_blob(nasdqn::trainer_trained_network(trainer->trainer), out, capacity, written);
+  return write_blob(nasdqn::trainer_trained_network(trainer->trainer), &trainer->trainer.config.plant, nullptr, out,
+                    capacity, written);
 }
 
 }  // extern "C"

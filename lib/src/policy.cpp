@@ -37,8 +37,19 @@ Status check_storage(const void* block, std::size_t bytes, std::size_t needed) {
   return ok_status();
 }
 
+// What a valid blob says besides its parameters.
+struct BlobHeader {
+  ArchConfig arch;
+  PlantKind plant = PlantKind::kPendulum;
+  ObservationBox box;
+};
+
+std::size_t params_offset(const ArchConfig& arch) {
+  return kPolicyBlobHeaderBytes + 8u * static_cast<std::size_t>(arch.inputs);
+}
+
 // Every check of the format, in the order of the bytes; nothing is written.
-Status open_blob(const std::uint8_t* data, std::size_t size, ArchConfig* arch_out) {
+Status open_blob(const std::uint8_t* data, std::size_t size, BlobHeader* out) {
   if (data == nullptr || size < kPolicyBlobHeaderBytes + 4u) {
     return make_error(StatusCode::kCorruptData, "policy blob is truncated (shorter than its header)");
   }
@@ -47,39 +58,60 @@ Status open_blob(const std::uint8_t* data, std::size_t size, ArchConfig* arch_ou
   }
   ByteReader r{data + 8, kPolicyBlobHeaderBytes - 8, 0, false};
   const std::uint32_t version = r.u32();
-  ArchConfig arch;
-  arch.layers = r.u16();
-  arch.units = r.u16();
+  BlobHeader h;
+  h.arch.layers = r.u16();
+  h.arch.units = r.u16();
   const std::uint8_t activation = r.u8();
-  const std::uint8_t reserved[3] = {r.u8(), r.u8(), r.u8()};
+  const std::uint8_t plant = r.u8();
+  h.arch.inputs = r.u8();
+  h.arch.outputs = r.u8();
   const std::uint32_t count = r.u32();
   if (version != kPolicyBlobVersion) {
-    return make_error(StatusCode::kVersionMismatch, "policy blob format version is not supported");
+    return make_error(StatusCode::kVersionMismatch,
+                      version == 1u ? "policy blob format version 1 is not supported (this build reads version 2; "
+                                      "version 1 predates the plant in the blob: export the policy again)"
+                                    : "policy blob format version is not supported (this build reads version 2)");
   }
   if (activation >= static_cast<std::uint8_t>(kActivationCount)) {
     return make_error(StatusCode::kCorruptData, "policy blob activation is not relu, tanh or leaky_relu");
   }
-  arch.activation = static_cast<Activation>(activation);
-  if (!arch_validate(arch).ok()) {
+  h.arch.activation = static_cast<Activation>(activation);
+  if (!arch_validate(h.arch).ok()) {
     return make_error(StatusCode::kCorruptData, "policy blob architecture is out of range");
   }
-  if (count != param_count(arch)) {
+  if (plant >= static_cast<std::uint8_t>(kPlantKindCount)) {
+    return make_error(StatusCode::kCorruptData, "policy blob names no built-in plant");
+  }
+  h.plant = static_cast<PlantKind>(plant);
+  PlantConfig defaults;
+  defaults.kind = h.plant;
+  const PlantSpec spec = plant_spec(defaults);
+  if (h.arch.inputs != spec.observation_size || h.arch.outputs != spec.action_count) {
+    return make_error(StatusCode::kCorruptData, "policy blob sizes are not its plant's observation size and action count");
+  }
+  if (count != param_count(h.arch)) {
     return make_error(StatusCode::kCorruptData, "policy blob parameter count does not match its architecture");
   }
-  const std::size_t expected = policy_blob_size(arch);
+  const std::size_t expected = policy_blob_size(h.arch);
   if (size < expected) return make_error(StatusCode::kCorruptData, "policy blob is truncated");
   if (size > expected) return make_error(StatusCode::kCorruptData, "policy blob has trailing bytes");
   if (crc32(data, size - 4u) != get_u32_le(data + size - 4u)) {
     return make_error(StatusCode::kCorruptData, "policy blob CRC-32 mismatch (corrupted data)");
   }
-  if (reserved[0] != 0u || reserved[1] != 0u || reserved[2] != 0u) {
-    return make_error(StatusCode::kCorruptData, "policy blob reserved bytes are not 0");
+  ByteReader b{data + kPolicyBlobHeaderBytes, 8u * h.arch.inputs, 0, false};
+  for (std::uint32_t d = 0; d < h.arch.inputs; ++d) h.box.low[d] = b.f32();
+  for (std::uint32_t d = 0; d < h.arch.inputs; ++d) h.box.high[d] = b.f32();
+  for (std::uint32_t d = 0; d < h.arch.inputs; ++d) {
+    // NaN bounds fail this too.
+    if (!(h.box.low[d] < h.box.high[d])) {
+      return make_error(StatusCode::kCorruptData, "policy blob observation box has a lower bound not below its upper");
+    }
   }
-  ByteReader p{data + kPolicyBlobHeaderBytes, size - kPolicyBlobHeaderBytes - 4u, 0, false};
+  ByteReader p{data + params_offset(h.arch), size - params_offset(h.arch) - 4u, 0, false};
   for (std::size_t k = 0; k < count; ++k) {
     if (!is_finite(p.f32())) return make_error(StatusCode::kNonFinite, "policy blob parameters must be finite");
   }
-  *arch_out = arch;
+  *out = h;
   return ok_status();
 }
 
@@ -96,13 +128,28 @@ void write_refused_q(float* q_out, std::uint32_t actions) {
 // fails every comparison and an Inf lies beyond every (finite) bound, so
 // this one test refuses every invalid class; only a refusal pays for
 // naming the reason.
-inline bool within_limits(const ObservationLimits& limits, const float* observation) {
+inline bool within_pendulum_limits(const ObservationLimits& limits, const float* observation) {
   const float c = observation[0];
   const float s = observation[1];
   const float w = observation[2];
   const float unit = 1.0f + limits.tolerance;
   const float speed = limits.max_speed + limits.tolerance;
   return c >= -unit && c <= unit && s >= -unit && s <= unit && w >= -speed && w <= speed;
+}
+
+// Any other plant's test: every value finite and within its box widened by
+// the tolerance (an unbounded component's bound is Inf: finite suffices).
+bool within_box(const Policy& p, const float* observation) {
+  const float tolerance = p.limits.tolerance;
+  for (std::uint32_t d = 0; d < p.net.arch.inputs; ++d) {
+    const float x = observation[d];
+    if (!is_finite(x) || !(x >= p.box.low[d] - tolerance) || !(x <= p.box.high[d] + tolerance)) return false;
+  }
+  return true;
+}
+
+bool within_limits(const Policy& p, const float* observation) {
+  return p.plant == PlantKind::kPendulum ? within_pendulum_limits(p.limits, observation) : within_box(p, observation);
 }
 
 Policy make_policy(const ArchConfig& arch, const float* params, float* scratch, const ObservationLimits& limits) {
@@ -130,7 +177,7 @@ Status observation_limits_validate(const ObservationLimits& limits) {
 }
 
 Status observation_check(const ObservationLimits& limits, const float* observation) {
-  if (within_limits(limits, observation)) return ok_status();
+  if (within_pendulum_limits(limits, observation)) return ok_status();
   const float c = observation[0];
   const float s = observation[1];
   const float w = observation[2];
@@ -145,7 +192,7 @@ Status observation_check(const ObservationLimits& limits, const float* observati
 }
 
 Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, std::size_t count, void* scratch,
-                   std::size_t scratch_bytes, const ObservationLimits& limits) {
+                   std::size_t scratch_bytes, const ObservationLimits& limits, const PlantConfig& plant) {
   if (policy == nullptr) return make_error(StatusCode::kInvalidArgument, "policy is null");
   NASDQN_RETURN_IF_ERROR(arch_validate(arch));
   if (params == nullptr) return make_error(StatusCode::kInvalidArgument, "policy parameters are null");
@@ -158,7 +205,15 @@ Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, 
   NASDQN_RETURN_IF_ERROR(check_storage(scratch, scratch_bytes, policy_scratch_bytes(arch)));
   if (!all_finite(params, count)) return make_error(StatusCode::kNonFinite, "policy parameters must be finite");
   NASDQN_RETURN_IF_ERROR(observation_limits_validate(limits));
-  *policy = make_policy(arch, params, static_cast<float*>(scratch), limits);
+  NASDQN_RETURN_IF_ERROR(plant_validate(plant));
+  const PlantSpec spec = plant_spec(plant);
+  if (arch.inputs != spec.observation_size || arch.outputs != spec.action_count) {
+    return make_error(StatusCode::kInvalidArgument, "network sizes are not the plant's observation size and action count");
+  }
+  Policy p = make_policy(arch, params, static_cast<float*>(scratch), limits);
+  p.plant = plant.kind;
+  p.box = observation_box_of(plant);
+  *policy = p;
   return ok_status();
 }
 
@@ -185,11 +240,18 @@ Status policy_act_checked(Policy& policy, const float* observation, std::uint32_
     s = make_error(StatusCode::kInvalidArgument, "policy_act_checked: observation and action must not be null");
   } else if (policy.net.params == nullptr || policy.scratch_a == nullptr) {
     s = make_error(StatusCode::kFailedPrecondition, "policy is not initialised");
-  } else if (!within_limits(policy.limits, observation)) {
-    s = observation_check(policy.limits, observation);
+  } else if (!within_limits(policy, observation)) {
+    if (policy.plant == PlantKind::kPendulum) {
+      s = observation_check(policy.limits, observation);
+    } else {
+      bool finite = true;
+      for (std::uint32_t d = 0; d < policy.net.arch.inputs; ++d) finite = finite && is_finite(observation[d]);
+      s = make_error(StatusCode::kInvalidObservation, finite ? "observation lies outside the plant's box +- tolerance"
+                                                             : "observation holds a NaN or an Inf");
+    }
   }
   if (!s.ok()) {
-    if (action != nullptr) *action = kSafeAction;
+    if (action != nullptr) *action = policy_safe_action(policy);
     write_refused_q(q_out, policy.net.arch.outputs);
     return s;
   }
@@ -198,13 +260,9 @@ Status policy_act_checked(Policy& policy, const float* observation, std::uint32_
   return ok_status();
 }
 
-Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
-  if (net.params == nullptr) return make_error(StatusCode::kInvalidArgument, "network parameters are null");
-  NASDQN_RETURN_IF_ERROR(arch_validate(net.arch));
-  if (net.arch.inputs != kObservationSize || net.arch.outputs != kActionCount) {
-    return make_error(StatusCode::kInvalidArgument,
-                      "policy blob version 1 holds networks of the pendulum's sizes (3 observations, 3 actions)");
-  }
+namespace {
+Status write_blob(const MlpView& net, PlantKind plant, const ObservationBox& box, std::uint8_t* out,
+                  std::size_t capacity, std::size_t* written) {
   const std::size_t total = policy_blob_size(net.arch);
   if (out == nullptr || capacity < total) {
     return make_error(StatusCode::kBufferTooSmall, "policy blob buffer is smaller than policy_blob_size()");
@@ -217,33 +275,85 @@ Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capac
   w.u16(net.arch.layers);
   w.u16(net.arch.units);
   w.u8(static_cast<std::uint8_t>(net.arch.activation));
-  w.u8(0);
-  w.u8(0);
-  w.u8(0);
+  w.u8(static_cast<std::uint8_t>(plant));
+  w.u8(net.arch.inputs);
+  w.u8(net.arch.outputs);
   w.u32(static_cast<std::uint32_t>(n));
+  for (std::uint32_t d = 0; d < net.arch.inputs; ++d) w.f32(box.low[d]);
+  for (std::uint32_t d = 0; d < net.arch.inputs; ++d) w.f32(box.high[d]);
   for (std::size_t k = 0; k < n; ++k) w.f32(net.params[k]);
   w.u32(crc32(out, w.pos));
   if (written != nullptr) *written = w.pos;
   return ok_status();
 }
+}  // namespace
+
+Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written,
+                        const PlantConfig& plant) {
+  if (net.params == nullptr) return make_error(StatusCode::kInvalidArgument, "network parameters are null");
+  NASDQN_RETURN_IF_ERROR(arch_validate(net.arch));
+  NASDQN_RETURN_IF_ERROR(plant_validate(plant));
+  const PlantSpec spec = plant_spec(plant);
+  if (net.arch.inputs != spec.observation_size || net.arch.outputs != spec.action_count) {
+    return make_error(StatusCode::kInvalidArgument, "network sizes are not the plant's observation size and action count");
+  }
+  return write_blob(net, plant.kind, observation_box_of(plant), out, capacity, written);
+}
+
+Status policy_save(const Policy& policy, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
+  if (policy.net.params == nullptr) return make_error(StatusCode::kInvalidArgument, "network parameters are null");
+  NASDQN_RETURN_IF_ERROR(arch_validate(policy.net.arch));
+  return write_blob(policy.net, policy.plant, policy.box, out, capacity, written);
+}
 
 Status policy_blob_arch(const std::uint8_t* bytes, std::size_t size, ArchConfig* arch) {
   if (arch == nullptr) return make_error(StatusCode::kInvalidArgument, "policy blob arch output is null");
-  return open_blob(bytes, size, arch);
+  BlobHeader h;
+  NASDQN_RETURN_IF_ERROR(open_blob(bytes, size, &h));
+  *arch = h.arch;
+  return ok_status();
+}
+
+Status policy_blob_plant(const std::uint8_t* bytes, std::size_t size, PlantKind* plant) {
+  if (plant == nullptr) return make_error(StatusCode::kInvalidArgument, "policy blob plant output is null");
+  BlobHeader h;
+  NASDQN_RETURN_IF_ERROR(open_blob(bytes, size, &h));
+  *plant = h.plant;
+  return ok_status();
+}
+
+std::uint32_t policy_safe_action(const Policy& policy) {
+  PlantConfig plant;
+  plant.kind = policy.plant;
+  return plant_spec(plant).safe_action;
+}
+
+ObservationBox observation_box_of(const PlantConfig& plant) {
+  const PlantSpec spec = plant_spec(plant);
+  ObservationBox box;
+  for (std::uint32_t d = 0; d < spec.observation_size; ++d) {
+    box.low[d] = spec.observation_low[d];
+    box.high[d] = spec.observation_high[d];
+  }
+  return box;
 }
 
 Status policy_init_from_blob(Policy* policy, const std::uint8_t* bytes, std::size_t size, void* storage,
                              std::size_t storage_bytes, const ObservationLimits& limits) {
   if (policy == nullptr) return make_error(StatusCode::kInvalidArgument, "policy is null");
-  ArchConfig arch;
-  NASDQN_RETURN_IF_ERROR(open_blob(bytes, size, &arch));
+  BlobHeader h;
+  NASDQN_RETURN_IF_ERROR(open_blob(bytes, size, &h));
+  const ArchConfig& arch = h.arch;
   NASDQN_RETURN_IF_ERROR(check_storage(storage, storage_bytes, policy_storage_bytes(arch)));
   NASDQN_RETURN_IF_ERROR(observation_limits_validate(limits));
   float* params = static_cast<float*>(storage);
   const std::size_t n = param_count(arch);
-  ByteReader r{bytes + kPolicyBlobHeaderBytes, n * 4u, 0, false};
+  ByteReader r{bytes + params_offset(arch), n * 4u, 0, false};
   for (std::size_t k = 0; k < n; ++k) params[k] = r.f32();
-  *policy = make_policy(arch, params, params + n, limits);
+  Policy p = make_policy(arch, params, params + n, limits);
+  p.plant = h.plant;
+  p.box = h.box;
+  *policy = p;
   return ok_status();
 }
 

@@ -121,7 +121,7 @@ static void test_flash_policy_and_blob(void) {
 
   /* Its blob: size query, save, load, same answers. */
   CHECK(nasdqn_policy_to_blob(policy, NULL, 0, &need_blob) == NASDQN_BUFFER_TOO_SMALL);
-  CHECK(need_blob == 28 + 4 * 17);
+  CHECK(need_blob == 28 + 8 * 3 + 4 * 17); /* header, the pendulum's box, 17 parameters */
   CHECK_OK(nasdqn_policy_to_blob(policy, g_blob, sizeof g_blob, &written));
   CHECK(written == need_blob);
   CHECK(memcmp(g_blob, "NDQNPLCY", 8) == 0);

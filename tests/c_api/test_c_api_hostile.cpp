@@ -297,20 +297,35 @@ TEST_CASE("blob_info and init_blob: every truncation and every flipped byte is r
         check_refused(copy.get(), size, flipped_byte_status(at));
       }
     }
-    // Damage with a correct CRC: a NaN parameter, a reserved byte, another
-    // version, a count that lies.
+    // Damage with a correct CRC: a NaN parameter, a NaN bound of the
+    // observation box, sizes that are not the plant's, another plant,
+    // another version, a count that lies.
+    const std::size_t params_at = nasdqn::kPolicyBlobHeaderBytes + 8u * 3u;  // after the pendulum's box
     std::vector<std::uint8_t> nan_param = f.blob;
-    store_u32(nan_param, nasdqn::kPolicyBlobHeaderBytes, kQuietNanBits);
+    store_u32(nan_param, params_at, kQuietNanBits);
     reseal(nan_param);
     check_refused(nan_param.data(), size, NASDQN_NON_FINITE);
-    std::vector<std::uint8_t> reserved = f.blob;
-    reserved[18] = 1;
-    reseal(reserved);
-    check_refused(reserved.data(), size, NASDQN_CORRUPT_DATA);
-    std::vector<std::uint8_t> version = f.blob;
-    store_u32(version, 8, 2);
-    reseal(version);
-    check_refused(version.data(), size, NASDQN_VERSION_MISMATCH);
+    std::vector<std::uint8_t> nan_bound = f.blob;
+    store_u32(nan_bound, nasdqn::kPolicyBlobHeaderBytes, kQuietNanBits);
+    reseal(nan_bound);
+    check_refused(nan_bound.data(), size, NASDQN_CORRUPT_DATA);
+    std::vector<std::uint8_t> sizes = f.blob;
+    sizes[18] = 1;
+    reseal(sizes);
+    check_refused(sizes.data(), size, NASDQN_CORRUPT_DATA);
+    std::vector<std::uint8_t> plant = f.blob;
+    plant[17] = 1;  // cartpole, with the pendulum's sizes
+    reseal(plant);
+    check_refused(plant.data(), size, NASDQN_CORRUPT_DATA);
+    plant[17] = 2;  // no such plant
+    reseal(plant);
+    check_refused(plant.data(), size, NASDQN_CORRUPT_DATA);
+    for (const std::uint32_t other : {1u, 3u}) {
+      std::vector<std::uint8_t> version = f.blob;
+      store_u32(version, 8, other);
+      reseal(version);
+      check_refused(version.data(), size, NASDQN_VERSION_MISMATCH);
+    }
     std::vector<std::uint8_t> count = f.blob;
     store_u32(count, 20, 0xFFFFFFFFu);
     reseal(count);

@@ -48,11 +48,11 @@ void try_load(const Bytes& blob) {
   // Every byte was checked, so the network saved again is the same blob.
   Bytes again(nasdqn::policy_blob_size(policy.net.arch));
   std::size_t written = 0;
-  if (!nasdqn::policy_blob_save(policy.net, again.data(), again.size(), &written).ok() || again != blob) std::abort();
+  if (!nasdqn::policy_save(policy, again.data(), again.size(), &written).ok() || again != blob) std::abort();
   use(policy);
 }
 
-Bytes blob_of(const nasdqn::ArchConfig& arch, std::uint64_t seed) {
+Bytes blob_of(const nasdqn::ArchConfig& arch, std::uint64_t seed, const nasdqn::PlantConfig& plant = {}) {
   std::vector<float> params(nasdqn::param_count(arch));
   nasdqn::Rng rng = nasdqn::rng_from_seed(seed);
   for (float& p : params) p = 0.5f * nasdqn::rng_normal(rng);
@@ -61,7 +61,7 @@ Bytes blob_of(const nasdqn::ArchConfig& arch, std::uint64_t seed) {
   net.params = params.data();
   Bytes blob(nasdqn::policy_blob_size(arch));
   std::size_t written = 0;
-  if (!nasdqn::policy_blob_save(net, blob.data(), blob.size(), &written).ok()) blob.clear();
+  if (!nasdqn::policy_blob_save(net, blob.data(), blob.size(), &written, plant).ok()) blob.clear();
   return blob;
 }
 
@@ -96,6 +96,14 @@ bool write_policy_seeds(const std::string& out_dir, const std::string& fixture_d
     seeds.emplace_back("blob-" + std::to_string(a.layers) + "x" + std::to_string(a.units) + "-" +
                            nasdqn::activation_name(a.activation),
                        blob);
+  }
+  {
+    // A CartPole network: another plant, another size, unbounded components.
+    nasdqn::PlantConfig cartpole;
+    cartpole.kind = nasdqn::PlantKind::kCartPole;
+    Bytes blob = blob_of(nasdqn::arch_for_sizes({2, 5, Activation::kRelu}, 4, 2), seed++, cartpole);
+    if (blob.empty()) return false;
+    seeds.emplace_back("blob-cartpole-2x5-relu", blob);
   }
   for (const auto& s : seeds) {
     std::ofstream(out_dir + "/seed-" + s.first, std::ios::binary)

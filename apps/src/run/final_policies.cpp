@@ -20,7 +20,8 @@ bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const 
                             std::string* blob, nasdqn::ReturnStats* greedy, std::string* error) {
   blob->assign(nasdqn::policy_blob_size(net.arch), '\0');
   std::size_t written = 0;
-  nasdqn::Status s = nasdqn::policy_blob_save(net, reinterpret_cast<std::uint8_t*>(&(*blob)[0]), blob->size(), &written);
+  nasdqn::Status s = nasdqn::policy_blob_save(net, reinterpret_cast<std::uint8_t*>(&(*blob)[0]), blob->size(), &written,
+                                              spec.config.plant);
   std::vector<float> storage(nasdqn::policy_storage_bytes(net.arch) / sizeof(float));
   nasdqn::Policy policy;
   if (s.ok()) {

@@ -18,20 +18,26 @@
 // scratch is needed (policy_scratch_bytes). Storage must be aligned for
 // float (kPolicyStorageAlignment).
 //
-// Policy blob, version 1 (integers little-endian, floats as IEEE bits):
+// Policy blob, version 2 (integers little-endian, floats as IEEE bits):
 //   offset  0  8 bytes  magic "NDQNPLCY"
 //           8  u32      format version (kPolicyBlobVersion)
 //          12  u16      layers L       (1..kMaxHiddenLayers)
 //          14  u16      units U        (1..kMaxUnits)
 //          16  u8       activation     (0 relu, 1 tanh, 2 leaky_relu)
-//          17  3 bytes  reserved, 0
+//          17  u8       plant          (PlantKind: 0 pendulum, 1 cartpole)
+//          18  u8       observation size k (the network's inputs, 1..8)
+//          19  u8       action count   (the network's outputs, 1..8)
 //          20  u32      parameter count n (must equal param_count(arch))
-//          24  n x u32  the parameters, float bit patterns, in mlp.h's layout
-//     24 + 4n  u32      CRC-32 (nasdqn::crc32) of every byte before it
-// Total policy_blob_size(arch) = 28 + 4n bytes. Loading checks the frame,
-// the version, the architecture, the count, the exact length, the CRC, the
-// reserved bytes and that every parameter is finite before it writes
-// anything: a refused blob leaves the Policy and the storage untouched.
+//          24  2k x u32 the observation box: k lower bounds, k upper bounds
+//                       (float bits; +-Inf for an unbounded component)
+//     24 + 8k  n x u32  the parameters, float bit patterns, in mlp.h's layout
+//  24+8k+4n   u32      CRC-32 (nasdqn::crc32) of every byte before it
+// Total policy_blob_size(arch) = 28 + 8k + 4n bytes. Loading checks the
+// frame, the version, the architecture, the plant and its sizes, the count,
+// the exact length, the CRC, the box and that every parameter is finite
+// before it writes anything: a refused blob leaves the Policy and the
+// storage untouched. Version 1 (no plant, pendulum sizes only) is refused
+// by name.
 #pragma once
 
 #include <cstddef>
@@ -46,7 +52,7 @@
 
 namespace nasdqn {
 
-constexpr std::uint32_t kPolicyBlobVersion = 1;
+constexpr std::uint32_t kPolicyBlobVersion = 2;
 constexpr std::size_t kPolicyBlobHeaderBytes = 24;
 constexpr std::size_t kPolicyStorageAlignment = alignof(float);
 
@@ -88,8 +94,10 @@ constexpr std::uint32_t kEvaluationEpisodes = 100;
 // own tolerance (policy_set_observation_limits).
 constexpr float kObservationTolerance = 1e-3f;
 
-// The action answered for a refused observation: a = 1 is tau = (a - 1) tau_max
-// = 0, zero torque, the one action that adds no energy to the plant.
+// The action answered for a refused observation of the pendulum: a = 1 is
+// tau = (a - 1) tau_max = 0, zero torque, the one action that adds no
+// energy to the plant. Another plant's is its description's safe_action
+// (policy_safe_action).
 constexpr std::uint32_t kSafeAction = 1;
 
 // The Q-values a refused call writes: a quiet NaN's bits, the same on every
@@ -115,14 +123,28 @@ Status observation_limits_validate(const ObservationLimits& limits);
 // Reads 3 floats; a handful of comparisons.
 Status observation_check(const ObservationLimits& limits, const float* observation);
 
+// A plant's observation box as a policy checks it (the blob's box).
+struct ObservationBox {
+  float low[kMaxObservationSize] = {};
+  float high[kMaxObservationSize] = {};
+};
+
+// The box of a plant configuration (plant_spec's observation bounds).
+ObservationBox observation_box_of(const PlantConfig& plant);
+
 struct Policy {
   // arch + parameters. The parameters are only ever read (mlp_forward takes
   // the view by const reference); they may live in read-only memory.
   MlpView net;
   float* scratch_a = nullptr;  // units floats each: the batch-1 activations
   float* scratch_b = nullptr;
-  // What policy_act_checked accepts; the unchecked calls ignore it.
+  // The plant the network was trained on, and what policy_act_checked
+  // accepts; the unchecked calls ignore both. The pendulum's bounds are
+  // `limits` (cos, sin within 1, omega within max_speed); any other plant's
+  // are `box`, each bound widened by limits.tolerance.
+  PlantKind plant = PlantKind::kPendulum;
   ObservationLimits limits;
+  ObservationBox box;
 };
 
 // Bytes for policy_init_from_blob: the parameters plus 2 x units floats of
@@ -139,11 +161,18 @@ constexpr std::size_t policy_scratch_bytes(const ArchConfig& arch) {
 // A policy over parameters the caller keeps (flash, a trainer's network):
 // `params` must hold `param_count` == param_count(arch) finite floats and
 // outlive the policy; `scratch` at least policy_scratch_bytes(arch) bytes.
-// `limits` (validated) are the plant's, for policy_act_checked; the default
-// is the paper's pendulum. Nothing is copied. On failure *policy is
-// unchanged.
+// `plant` is the plant it was trained on (its box is what
+// policy_act_checked accepts; the network's sizes must be its sizes) and
+// `limits` (validated) the pendulum's bounds and every plant's tolerance;
+// the defaults are the paper's pendulum. Nothing is copied. On failure
+// *policy is unchanged.
 Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, std::size_t param_count,
-                   void* scratch, std::size_t scratch_bytes, const ObservationLimits& limits = ObservationLimits{});
+                   void* scratch, std::size_t scratch_bytes, const ObservationLimits& limits = ObservationLimits{},
+                   const PlantConfig& plant = PlantConfig{});
+
+// The action policy_act_checked answers when it refuses: the policy's
+// plant's safe_action (kSafeAction for the pendulum).
+std::uint32_t policy_safe_action(const Policy& policy);
 
 // Replaces the limits of an initialised policy (a plant with another
 // max_speed, a noisier sensor); on failure they stay as they were.
@@ -165,26 +194,39 @@ std::uint32_t policy_q_values(Policy& policy, const float* observation, float* q
 // q_out (3 floats) may be null. Errors: kInvalidArgument (observation or
 // action null), kFailedPrecondition (policy not initialised),
 // kInvalidObservation. On every error *action (when action is not null) is
-// kSafeAction and q_out (when not null) holds three kRefusedQBits NaNs,
+// policy_safe_action (kSafeAction for the pendulum) and q_out (when not
+// null) holds one kRefusedQBits NaN per action,
 // so a caller that ignores the status neither drives the plant nor reads
 // Q-values that look real.
 Status policy_act_checked(Policy& policy, const float* observation, std::uint32_t* action, float* q_out);
 
 // --- the policy blob ------------------------------------------------------
 
-// Exact bytes of the blob of a network with this architecture: 28 + 4n.
+// Exact bytes of the blob of a network with this architecture:
+// 28 + 8 x inputs + 4n.
 constexpr std::size_t policy_blob_size(const ArchConfig& arch) {
-  return kPolicyBlobHeaderBytes + param_count(arch) * 4u + 4u;
+  return kPolicyBlobHeaderBytes + 8u * static_cast<std::size_t>(arch.inputs) + param_count(arch) * 4u + 4u;
 }
 
-// Serializes a network (e.g. a trainer's online network). kBufferTooSmall
-// when capacity < policy_blob_size(net.arch), kNonFinite when a parameter
-// is NaN or Inf; nothing is written on failure. *written receives the size.
-Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written);
+// Serializes a network trained on `plant` (e.g. a trainer's online network
+// and its config.plant; the pendulum by default) with the plant's box.
+// kInvalidArgument when the network's sizes are not the plant's,
+// kBufferTooSmall when capacity < policy_blob_size(net.arch), kNonFinite
+// when a parameter is NaN or Inf; nothing is written on failure. *written
+// receives the size.
+Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capacity, std::size_t* written,
+                        const PlantConfig& plant = PlantConfig{});
+
+// A policy's network with its own plant and box: a policy loaded from a
+// blob saves to the same bytes. Errors as policy_blob_save's.
+Status policy_save(const Policy& policy, std::uint8_t* out, std::size_t capacity, std::size_t* written);
 
 // Validates a whole blob (see the format above) and reports its
 // architecture, e.g. to size the storage before policy_init_from_blob.
 Status policy_blob_arch(const std::uint8_t* bytes, std::size_t size, ArchConfig* arch);
+
+// Validates a whole blob and reports the plant it was trained on.
+Status policy_blob_plant(const std::uint8_t* bytes, std::size_t size, PlantKind* plant);
 
 // Validates the blob, then copies its parameters into `storage` (at least
 // policy_storage_bytes of the blob's architecture, float-aligned) and
