@@ -13,7 +13,7 @@ namespace {
 
 constexpr std::uint32_t kSize = 4;
 
-Status validate(const PlantConfig& p) {
+Status cartpole_plant_validate(const PlantConfig& p) {
   const CartPoleConfig& c = p.cartpole;
   NASDQN_RETURN_IF_ERROR(check_positive(c.gravity, "cartpole.gravity must be finite and > 0"));
   NASDQN_RETURN_IF_ERROR(check_positive(c.cart_mass, "cartpole.cart_mass must be finite and > 0"));
@@ -34,10 +34,11 @@ Status validate(const PlantConfig& p) {
   return ok_status();
 }
 
-PlantSpec spec(const PlantConfig& p) {
+PlantSpec cartpole_plant_spec(const PlantConfig& p) {
   const CartPoleConfig& c = p.cartpole;
   PlantSpec s;
   s.name = "cartpole";
+  s.observation_names = "x,x_dot,theta,theta_dot";
   s.observation_size = kSize;
   s.action_count = 2;
   s.state_size = kSize;
@@ -57,7 +58,7 @@ PlantSpec spec(const PlantConfig& p) {
   return s;
 }
 
-PlantState reset(const PlantConfig& p, Rng& rng) {
+PlantState cartpole_plant_reset(const PlantConfig& p, Rng& rng) {
   const float r = p.cartpole.init_range;
   PlantState s;
   for (std::uint32_t d = 0; d < kSize; ++d) s.x[d] = rng_uniform(rng, -r, r);
@@ -65,7 +66,7 @@ PlantState reset(const PlantConfig& p, Rng& rng) {
   return s;
 }
 
-void observe(const PlantConfig&, const PlantState& s, float* observation) {
+void cartpole_plant_observe(const PlantConfig&, const PlantState& s, float* observation) {
   for (std::uint32_t d = 0; d < kSize; ++d) observation[d] = s.x[d];
 }
 
@@ -74,7 +75,7 @@ bool fallen(const CartPoleConfig& c, const PlantState& s) {
          s.x[2] > c.theta_threshold;
 }
 
-PlantStep step(const PlantConfig& p, PlantState* s, std::uint32_t action) {
+PlantStep cartpole_plant_step(const PlantConfig& p, PlantState* s, std::uint32_t action) {
   const CartPoleConfig& c = p.cartpole;
   float x = s->x[0], x_dot = s->x[1], theta = s->x[2], theta_dot = s->x[3];
   const float force = action == 1u ? c.force : -c.force;
@@ -104,14 +105,14 @@ PlantStep step(const PlantConfig& p, PlantState* s, std::uint32_t action) {
   s->x[3] = theta_dot;
   s->t += 1u;
   PlantStep out;
-  observe(p, *s, out.observation);
+  cartpole_plant_observe(p, *s, out.observation);
   out.reward = 1.0f;
   out.terminated = fallen(c, *s);
   out.truncated = !out.terminated && s->t >= c.horizon;
   return out;
 }
 
-Status check_state(const PlantConfig& p, const PlantState& s) {
+Status cartpole_plant_check_state(const PlantConfig& p, const PlantState& s) {
   const CartPoleConfig& c = p.cartpole;
   for (std::uint32_t d = 0; d < kSize; ++d) {
     if (!is_finite(s.x[d])) return make_error(StatusCode::kNonFinite, "cartpole state must be finite");
@@ -128,7 +129,7 @@ Status check_state(const PlantConfig& p, const PlantState& s) {
 
 // x, x_dot, theta, theta_dot in that order; the pendulum's box does not
 // apply to it.
-void synthetic(const PlantConfig& p, const ProbeBox&, Rng& rng, float* observation) {
+void cartpole_plant_synthetic(const PlantConfig& p, const ProbeBox&, Rng& rng, float* observation) {
   const CartPoleConfig& c = p.cartpole;
   observation[0] = rng_uniform(rng, -c.x_threshold, c.x_threshold);
   observation[1] = rng_uniform(rng, -c.probe_speed, c.probe_speed);
@@ -138,6 +139,13 @@ void synthetic(const PlantConfig& p, const ProbeBox&, Rng& rng, float* observati
 
 }  // namespace
 
-const PlantOps kCartPolePlant = {"cartpole", validate, spec, reset, observe, step, check_state, synthetic};
+const PlantOps kCartPolePlant = {"cartpole",
+                                   cartpole_plant_validate,
+                                   cartpole_plant_spec,
+                                   cartpole_plant_reset,
+                                   cartpole_plant_observe,
+                                   cartpole_plant_step,
+                                   cartpole_plant_check_state,
+                                   cartpole_plant_synthetic};
 
 }  // namespace nasdqn

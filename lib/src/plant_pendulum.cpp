@@ -23,11 +23,12 @@ PlantState pack(const PendulumState& p) {
   return s;
 }
 
-Status validate(const PlantConfig& c) { return pendulum_validate(c.pendulum); }
+Status pendulum_plant_validate(const PlantConfig& c) { return pendulum_validate(c.pendulum); }
 
-PlantSpec spec(const PlantConfig& c) {
+PlantSpec pendulum_plant_spec(const PlantConfig& c) {
   PlantSpec s;
   s.name = "pendulum";
+  s.observation_names = "cos_theta,sin_theta,omega";
   s.observation_size = static_cast<std::uint32_t>(kObservationSize);
   s.action_count = static_cast<std::uint32_t>(kActionCount);
   s.state_size = 2;
@@ -45,13 +46,13 @@ PlantSpec spec(const PlantConfig& c) {
   return s;
 }
 
-PlantState reset(const PlantConfig& c, Rng& rng) { return pack(pendulum_reset(c.pendulum, rng)); }
+PlantState pendulum_plant_reset(const PlantConfig& c, Rng& rng) { return pack(pendulum_reset(c.pendulum, rng)); }
 
-void observe(const PlantConfig&, const PlantState& s, float* observation) {
+void pendulum_plant_observe(const PlantConfig&, const PlantState& s, float* observation) {
   pendulum_observe(unpack(s), observation);
 }
 
-PlantStep step(const PlantConfig& c, PlantState* s, std::uint32_t action) {
+PlantStep pendulum_plant_step(const PlantConfig& c, PlantState* s, std::uint32_t action) {
   PendulumState p = unpack(*s);
   const PendulumStep out = pendulum_step_unchecked(c.pendulum, &p, action);
   *s = pack(p);
@@ -63,7 +64,7 @@ PlantStep step(const PlantConfig& c, PlantState* s, std::uint32_t action) {
   return r;
 }
 
-Status check_state(const PlantConfig& c, const PlantState& s) {
+Status pendulum_plant_check_state(const PlantConfig& c, const PlantState& s) {
   const float theta = s.x[0], omega = s.x[1];
   if (!is_finite(theta) || !is_finite(omega)) {
     return make_error(StatusCode::kNonFinite, "pendulum state must be finite");
@@ -80,7 +81,7 @@ Status check_state(const PlantConfig& c, const PlantState& s) {
 
 // theta first, then omega, observed: the Q-drift probes' and distillation's
 // box draws.
-void synthetic(const PlantConfig&, const ProbeBox& box, Rng& rng, float* observation) {
+void pendulum_plant_synthetic(const PlantConfig&, const ProbeBox& box, Rng& rng, float* observation) {
   const float theta = rng_uniform(rng, -box.theta, box.theta);
   const float omega = rng_uniform(rng, -box.omega, box.omega);
   observation[0] = dmath::cos(theta);
@@ -90,6 +91,13 @@ void synthetic(const PlantConfig&, const ProbeBox& box, Rng& rng, float* observa
 
 }  // namespace
 
-const PlantOps kPendulumPlant = {"pendulum", validate, spec, reset, observe, step, check_state, synthetic};
+const PlantOps kPendulumPlant = {"pendulum",
+                                   pendulum_plant_validate,
+                                   pendulum_plant_spec,
+                                   pendulum_plant_reset,
+                                   pendulum_plant_observe,
+                                   pendulum_plant_step,
+                                   pendulum_plant_check_state,
+                                   pendulum_plant_synthetic};
 
 }  // namespace nasdqn

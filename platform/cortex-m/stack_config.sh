@@ -3,11 +3,13 @@
 #
 # Indirect calls in lib/ and in the firmware, and what they can reach:
 #   Reset_Handler  -> static constructors (_GLOBAL__sub_I_*) of the image
-#   trainer_step, update_architecture -> the TrainerSink callbacks (on_episode, on_decision,
+#   trainer_step, tell (trainer.cpp), update_architecture -> the TrainerSink callbacks (on_episode, on_decision,
 #                     on_switch_begin, on_switch_end in any object)
 #   largest_storage (mcu_profile.cpp) -> mcu_profile_config / mcu_golden_config
+#   plant_validate, plant_spec, ... (plant_table.cpp) -> that operation of every plant
+#                     entry (<plant>_plant_<op> in lib/src/plant_<plant>.cpp)
 # A new indirect call elsewhere makes the analysis fail until it is listed.
-stack_indirect='Reset_Handler=>_GLOBAL__sub_I_;(trainer_step|update_architecture)=>(on_episode|on_decision|on_switch_begin|on_switch_end);largest_storage=>(mcu_profile_config|mcu_golden_config)'
+stack_indirect='Reset_Handler=>_GLOBAL__sub_I_;plant_validate=>_plant_validate;plant_spec=>_plant_spec;plant_reset=>_plant_reset;plant_observe=>_plant_observe;plant_step=>_plant_step;plant_check_state=>_plant_check_state;plant_synthetic_observation=>_plant_synthetic;(trainer_step|tell|update_architecture)=>(on_episode|on_decision|on_switch_begin|on_switch_end);largest_storage=>(mcu_profile_config|mcu_golden_config)'
 stack_roots='Reset_Handler'
 stack_handlers='Fault_Handler Default_Handler'
 stack_library_allowance=64

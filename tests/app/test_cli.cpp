@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -245,4 +247,63 @@ TEST_CASE("train: one run per invocation; jobs of one sweep share a directory") 
   CHECK(run_cli("train --agent random --seed 4 --episodes 7 --out sweep", dir).exit_code == 2);
   CHECK(run_cli("report sweep", dir).exit_code == 0);
   CHECK(fs::exists(dir + "/sweep/summary.csv"));
+}
+
+TEST_CASE("simulate --plant cartpole prints observation, action, reward, terminated, truncated; bad input refused") {
+  const Outcome o = run_cli("simulate --plant cartpole --state 0,0,0.01,0 --actions 1,0,1");
+  REQUIRE(o.exit_code == 0);
+  std::stringstream ss(o.out);
+  std::string line;
+  std::getline(ss, line);
+  CHECK(line == "t,x,x_dot,theta,theta_dot,action,reward,terminated,truncated");
+  std::getline(ss, line);
+  CHECK(line == "0,0,0,0.00999999978,0,1,1,0,0");
+  std::getline(ss, line);
+  // One explicit Euler step of Gymnasium's equations from theta = 0.01 with
+  // +10 N: x_dot = 0.02 x_acc, theta_dot = 0.02 theta_acc, positions unmoved.
+  CHECK(line.compare(0, 6, "1,0,0.") == 0);
+  std::getline(ss, line);
+  std::getline(ss, line);
+  CHECK(line.compare(0, 2, "3,") == 0);
+  CHECK(line.substr(line.size() - 4) == ",,,,");
+  for (const char* bad : {"simulate --plant cartpole --state 0,0,0 --actions 1",            // 3 values for 4
+                          "simulate --plant cartpole --state 0,0,0,0 --actions 2",          // 2 actions
+                          "simulate --plant cartpole --state 0,0,nan,0 --actions 1",        // not finite
+                          "simulate --plant cartpole --state 9,0,0,0 --actions 1",          // beyond the box
+                          "simulate --plant cart --state 0,0,0,0 --actions 1",              // unknown plant
+                          "simulate --plant cartpole --state 0,0,0,0",                      // no actions
+                          "simulate --plant cartpole --theta0 0 --state 0,0,0,0 --actions 1",
+                          "simulate --plant cartpole --state 0,0,0.2,2 --actions 1,1,1,1,1,1,1,1"}) {  // falls, actions left
+    CAPTURE(bad);
+    const Outcome r = run_cli(bad);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(!r.err.empty());
+  }
+}
+
+TEST_CASE("a cartpole study records its plant and CartPole's parameters; a pendulum run's config.json has neither") {
+  const std::string dir = std::string(NASDQN_TEST_TMP) + "/cartpole_study";
+  const Outcome o = run_cli("study --scenarios cartpole --agents small --seeds 1 --episodes 5 --interval 5 --out " +
+                            dir + " --force");
+  REQUIRE(o.exit_code == 0);
+  std::ifstream in(dir + "/cartpole/config.json");
+  std::stringstream config;
+  config << in.rdbuf();
+  CHECK(config.str().find("\"plant\": \"cartpole\"") != std::string::npos);
+  CHECK(config.str().find("\"cartpole.horizon\": 500") != std::string::npos);
+  CHECK(config.str().find("\"dqn.learning_rate\": 0.00999999978") != std::string::npos);
+  CHECK(config.str().find("\"dqn.bootstrap_on_time_limit\": true") != std::string::npos);
+  const std::string pendulum = std::string(NASDQN_TEST_TMP) + "/pendulum_run";
+  REQUIRE(run_cli("run --agents small --seeds 1 --episodes 2 --interval 1 --out " + pendulum + " --force").exit_code ==
+          0);
+  std::ifstream pin(pendulum + "/config.json");
+  std::stringstream pconfig;
+  pconfig << pin.rdbuf();
+  CHECK(pconfig.str().find("plant") == std::string::npos);
+  CHECK(pconfig.str().find("cartpole.") == std::string::npos);
+  // The study's --set may not name the plant: the scenario does.
+  CHECK(run_cli("study --scenarios cartpole --set plant=pendulum --agents small --seeds 1 --episodes 2 --out " + dir +
+                " --force")
+            .exit_code == 2);
 }

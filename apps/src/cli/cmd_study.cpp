@@ -30,16 +30,18 @@ const char* const kStudyHelp =
     "\n"
     "Runs every scenario x agent x seed, one run directory per scenario\n"
     "(DIR/<scenario>/, as `nasdqn run` writes), then each scenario's report.\n"
-    "  --scenarios LIST  comma list of balance, recover, swingup (default balance):\n"
+    "  --scenarios LIST  comma list of balance, recover, swingup, cartpole (default balance):\n"
     "                    balance  starts within 0.1 rad and 0.1 rad/s of upright (the paper's)\n"
     "                    recover  starts within 0.5 rad and 0.5 rad/s: let it swing, then catch it\n"
     "                    swingup  theta0 anywhere on the circle, omega0 within 0.1 rad/s\n"
+    "                    cartpole CartPole-v1 (Gymnasium's rules) with the SGD settings it needs\n"
     "  --agents LIST     as for `nasdqn run` (default nas,random,nas-fp,random-fp,small,medium,large)\n"
     "  --seeds N|LIST    N means seeds 1..N (default 10)\n"
     "  --episodes N      episodes per run (default 2000)\n"
     "  --interval M      episodes between architecture updates (default 200)\n"
-    "  --set k=v         any library parameter but env.init_theta/env.init_omega, which\n"
-    "                    the scenario sets (see `nasdqn params`)\n"
+    "  --set k=v         any library parameter but env.init_theta/env.init_omega and plant,\n"
+    "                    which the scenario sets (see `nasdqn params`); applied after the\n"
+    "                    scenario's own settings\n"
     "  --jobs N          worker threads (default: all cores); longest runs first\n"
     "  --out DIR         the study's directory (default study)\n"
     "  --checkpoint-every N, --force as for `nasdqn run`\n"
@@ -85,7 +87,7 @@ int parse(Args& args, StudyOptions* s, bool* help) {
     if (args.option("--set", &v, &missing)) {
       if (missing) return usage_error("study", "--set needs name=value");
       const std::string name = v.substr(0, v.find('='));
-      if (name == "env.init_theta" || name == "env.init_omega") {
+      if (name == "env.init_theta" || name == "env.init_omega" || name == "plant") {
         return usage_error("study", name + " is set by each scenario (see --scenarios)");
       }
       if (!apply_set_arg(s->base.base, v, &error)) return usage_error("study", error);
@@ -100,10 +102,13 @@ int parse(Args& args, StudyOptions* s, bool* help) {
   return kExitOk;
 }
 
-// One scenario's experiment: the study's options on that scenario's starts.
+// One scenario's experiment: the study's options on that scenario, its
+// settings first and the study's --set after them.
 ExperimentOptions scenario_options(const StudyOptions& s, const Scenario& scenario) {
   ExperimentOptions o = s.base;
-  apply_scenario(scenario, &o.base);
+  std::string ignored;  // every assignment was accepted once already
+  apply_scenario(scenario, &o.base, &ignored);
+  for (const std::string& kv : s.sets) apply_set_arg(o.base, kv, &ignored);
   o.out_dir = s.base.out_dir + "/" + scenario.name;
   return o;
 }
@@ -127,9 +132,8 @@ void print_jobs(const StudyOptions& s) {
       for (std::uint64_t seed : o.seeds) {
         std::string line = "nasdqn train --agent " + agent + " --seed " + std::to_string(seed) + " --episodes " +
                            std::to_string(o.base.total_episodes) + " --interval " +
-                           std::to_string(o.base.interval_episodes) + " --set env.init_theta=" +
-                           format_float(scenario.init_theta) + " --set env.init_omega=" +
-                           format_float(scenario.init_omega);
+                           std::to_string(o.base.interval_episodes);
+        for (const std::string& kv : scenario.settings) line += " --set " + shell_word(kv);
         for (const std::string& kv : s.sets) line += " --set " + shell_word(kv);
         line += " --checkpoint-every " + std::to_string(s.run.checkpoint_every) + " --out " + shell_word(o.out_dir) +
                 " --resume";

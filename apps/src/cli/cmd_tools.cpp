@@ -32,22 +32,78 @@ std::string hex64(std::uint64_t v) {
 
 }  // namespace
 
+namespace {
+
+// Any built-in plant from an explicit state: one CSV row per step with the
+// observation before the action, the action, the step's reward and how it
+// ended, then the final observation.
+int simulate_plant(const nasdqn::PlantConfig& plant, const std::vector<float>& values,
+                   const std::vector<std::uint32_t>& actions) {
+  const nasdqn::Status valid = nasdqn::plant_validate(plant);
+  if (!valid.ok()) return usage_error("simulate", valid.message);
+  const nasdqn::PlantSpec spec = nasdqn::plant_spec(plant);
+  if (values.size() != spec.state_size) {
+    return usage_error("simulate", std::string("--state takes ") + std::to_string(spec.state_size) + " values for " +
+                                       spec.name + " (" + spec.observation_names + ")");
+  }
+  nasdqn::PlantState state;
+  for (std::size_t k = 0; k < values.size(); ++k) state.x[k] = values[k];
+  const nasdqn::Status s = nasdqn::plant_check_state(plant, state);
+  if (!s.ok()) return usage_error("simulate", s.message);
+  for (std::uint32_t a : actions) {
+    if (a >= spec.action_count) {
+      return usage_error("simulate", "action " + std::to_string(a) + " is not below " + spec.name + "'s " +
+                                         std::to_string(spec.action_count) + " actions");
+    }
+  }
+  float observation[nasdqn::kMaxObservationSize];
+  nasdqn::plant_observe(plant, state, observation);
+  const auto row = [&](std::size_t t) {
+    std::string line = std::to_string(t);
+    for (std::uint32_t d = 0; d < spec.observation_size; ++d) line += "," + format_float(observation[d]);
+    return line;
+  };
+  std::string out = std::string("t,") + spec.observation_names + ",action,reward,terminated,truncated\n";
+  for (std::size_t t = 0; t < actions.size(); ++t) {
+    const nasdqn::PlantStep step = nasdqn::plant_step(plant, &state, actions[t]);
+    out += row(t) + "," + std::to_string(actions[t]) + "," + format_float(step.reward) + "," +
+           (step.terminated ? "1" : "0") + "," + (step.truncated ? "1" : "0") + "\n";
+    for (std::uint32_t d = 0; d < spec.observation_size; ++d) observation[d] = step.observation[d];
+    if ((step.terminated || step.truncated) && t + 1 < actions.size()) {
+      return usage_error("simulate", "the episode ended at step " + std::to_string(t + 1) + " with " +
+                                         std::to_string(actions.size() - t - 1) + " actions left");
+    }
+  }
+  std::fputs((out + row(actions.size()) + ",,,,\n").c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace
+
 int cmd_simulate(int argc, char** argv, int first) {
   Args args(argc, argv, first);
   if (wants_help(args)) {
     std::fputs(
         "usage: nasdqn simulate --theta0 X --omega0 Y --actions a,b,c,... [--set env.NAME=V ...]\n"
+        "       nasdqn simulate --plant NAME --state v1,v2,... --actions a,b,c,... [--set NAME.K=V ...]\n"
         "\n"
         "Steps the pendulum with the given actions (0, 1, 2 = torque -2, 0, +2) in the\n"
         "library's own float arithmetic and prints CSV t,theta,omega,action,reward: one row\n"
-        "per step with the state before the action, then a final row with the last state.\n",
+        "per step with the state before the action, then a final row with the last state.\n"
+        "\n"
+        "With --plant (pendulum or cartpole), steps that plant from the state given\n"
+        "(cartpole: x,x_dot,theta,theta_dot; pendulum: theta,omega) and prints\n"
+        "t,<observation...>,action,reward,terminated,truncated: one row per step with the\n"
+        "observation before the action, then the final observation. Actions after the\n"
+        "episode has ended are refused.\n",
         stdout);
     return kExitOk;
   }
   nasdqn::TrainerConfig config;
   float theta0 = 0, omega0 = 0;
-  bool have_theta = false, have_omega = false, have_actions = false;
+  bool have_theta = false, have_omega = false, have_actions = false, have_plant = false, have_state = false;
   std::vector<std::uint32_t> actions;
+  std::vector<float> values;
   while (!args.done()) {
     std::string v;
     bool missing = false;
@@ -57,12 +113,26 @@ int cmd_simulate(int argc, char** argv, int first) {
     } else if (args.option("--omega0", &v, &missing)) {
       if (missing || !parse_f32(v, &omega0)) return usage_error("simulate", "--omega0 takes a number, got '" + v + "'");
       have_omega = true;
+    } else if (args.option("--plant", &v, &missing)) {
+      if (missing || !nasdqn::plant_from_name(v.c_str(), &config.plant.kind)) {
+        return usage_error("simulate", "--plant takes pendulum or cartpole, got '" + v + "'");
+      }
+      have_plant = true;
+    } else if (args.option("--state", &v, &missing)) {
+      std::vector<std::string> items;
+      if (missing || !split_list(v, &items)) return usage_error("simulate", "--state takes a list like 0,0.01,0,0");
+      for (const std::string& item : items) {
+        float x = 0;
+        if (!parse_f32(item, &x)) return usage_error("simulate", "state value '" + item + "' is not a number");
+        values.push_back(x);
+      }
+      have_state = true;
     } else if (args.option("--actions", &v, &missing)) {
       std::vector<std::string> items;
       if (missing || !split_list(v, &items)) return usage_error("simulate", "--actions takes a list like 0,1,2");
       for (const std::string& item : items) {
         std::uint32_t a = 0;
-        if (!parse_u32(item, &a) || a > 2) return usage_error("simulate", "action '" + item + "' is not 0, 1 or 2");
+        if (!parse_u32(item, &a)) return usage_error("simulate", "action '" + item + "' is not an action number");
         actions.push_back(a);
       }
       have_actions = true;
@@ -73,8 +143,18 @@ int cmd_simulate(int argc, char** argv, int first) {
       return usage_error("simulate", "unknown option '" + args.peek() + "' (see nasdqn simulate --help)");
     }
   }
+  if (have_plant || have_state) {
+    if (have_theta || have_omega) return usage_error("simulate", "--plant/--state and --theta0/--omega0 exclude each other");
+    if (!have_plant || !have_state || !have_actions) {
+      return usage_error("simulate", "--plant, --state and --actions are required together");
+    }
+    return simulate_plant(config.plant, values, actions);
+  }
   if (!have_theta || !have_omega || !have_actions) {
     return usage_error("simulate", "--theta0, --omega0 and --actions are required");
+  }
+  for (std::uint32_t a : actions) {
+    if (a > 2) return usage_error("simulate", "action '" + std::to_string(a) + "' is not 0, 1 or 2");
   }
   nasdqn::PendulumConfig env = config.plant.pendulum;
   env.horizon = static_cast<std::uint32_t>(actions.size());

@@ -12,7 +12,7 @@ using nasdqn::TrainerConfig;
 
 enum class Kind {
   kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations, kLadder,
-  kRaceNomination, kRaceRestart
+  kRaceNomination, kRaceRestart, kPlant
 };
 
 struct Entry {
@@ -42,6 +42,7 @@ const Entry kEntries[] = {
     U32("probe_states", probe_states, "Q-drift probe states (default 64)"),
     F32("probe_theta", probe_theta, "probe theta range +- (default 0.5 rad)"),
     F32("probe_omega", probe_omega, "probe omega range +- (default 1 rad/s)"),
+    SPECIAL("plant", Kind::kPlant, "pendulum|cartpole, the built-in plant a run trains on (default pendulum)"),
     F32("env.gravity", plant.pendulum.gravity, "g (default 9.8)"),
     F32("env.mass", plant.pendulum.mass, "m (default 1)"),
     F32("env.length", plant.pendulum.length, "l (default 1)"),
@@ -52,6 +53,21 @@ const Entry kEntries[] = {
     U32("env.horizon", plant.pendulum.horizon, "T, steps per episode (default 200)"),
     F32("env.init_theta", plant.pendulum.init_theta, "theta0 ~ U(+-x) (default 0.1)"),
     F32("env.init_omega", plant.pendulum.init_omega, "omega0 ~ U(+-x) (default 0.1)"),
+    F32("cartpole.gravity", plant.cartpole.gravity, "CartPole g (default 9.8)"),
+    F32("cartpole.cart_mass", plant.cartpole.cart_mass, "CartPole cart mass (default 1 kg)"),
+    F32("cartpole.pole_mass", plant.cartpole.pole_mass, "CartPole pole mass (default 0.1 kg)"),
+    F32("cartpole.half_length", plant.cartpole.half_length, "CartPole half the pole's length (default 0.5 m)"),
+    F32("cartpole.force", plant.cartpole.force, "CartPole push of either action (default 10 N)"),
+    F32("cartpole.tau", plant.cartpole.tau, "CartPole seconds per step (default 0.02)"),
+    FLAG("cartpole.semi_implicit", plant.cartpole.semi_implicit,
+         "CartPole semi-implicit Euler instead of explicit (default false)"),
+    F32("cartpole.x_threshold", plant.cartpole.x_threshold, "CartPole |x| that terminates (default 2.4 m)"),
+    F32("cartpole.theta_threshold", plant.cartpole.theta_threshold,
+        "CartPole |theta| that terminates (default 12 degrees, 0.20943951 rad)"),
+    F32("cartpole.init_range", plant.cartpole.init_range, "CartPole start state U(+-x) on all four (default 0.05)"),
+    U32("cartpole.horizon", plant.cartpole.horizon, "CartPole steps before truncation (default 500)"),
+    F32("cartpole.probe_speed", plant.cartpole.probe_speed,
+        "CartPole velocity range of the synthetic probe states (default 2)"),
     F32("dqn.gamma", dqn.gamma, "discount (default 0.99)"),
     U32("dqn.batch_size", dqn.batch_size, "minibatch (default 64)"),
     U32("dqn.replay_capacity", dqn.replay_capacity, "replay ring size (default 50000)"),
@@ -303,6 +319,12 @@ bool set_param(TrainerConfig& c, const std::string& name, const std::string& val
       else if (value == "uniform") c.race.nomination = nasdqn::RaceNomination::kUniform;
       else { *error = bad + " (learned or uniform)"; return false; }
       return true;
+    case Kind::kPlant:
+      if (!nasdqn::plant_from_name(value.c_str(), &c.plant.kind)) {
+        *error = bad + " (pendulum or cartpole)";
+        return false;
+      }
+      return true;
     case Kind::kRaceRestart:
       if (value == "distill") c.race.restart = nasdqn::RaceRestart::kDistill;
       else if (value == "scratch") c.race.restart = nasdqn::RaceRestart::kScratch;
@@ -343,18 +365,25 @@ std::string get_param(const TrainerConfig& config, const std::string& name) {
     case Kind::kLadder: return ladder_text(c.grow.ladder);
     case Kind::kRaceNomination: return nasdqn::race_nomination_name(c.race.nomination);
     case Kind::kRaceRestart: return nasdqn::race_restart_name(c.race.restart);
+    case Kind::kPlant: return nasdqn::plant_name(c.plant.kind);
   }
   return "";
 }
 
 std::string params_json_members(const TrainerConfig& config, const std::string& indent) {
   std::string out;
+  const bool pendulum = config.plant.kind == nasdqn::PlantKind::kPendulum;
   for (const Entry& e : kEntries) {
     if (e.kind == Kind::kU64) continue;  // the seed is per run
+    // A pendulum run's file is what it was before other plants existed:
+    // no plant key, no other plant's parameters.
+    const bool other_plant = e.kind == Kind::kPlant || std::string(e.name).compare(0, 9, "cartpole.") == 0;
+    if (pendulum && other_plant) continue;
     const std::string v = get_param(config, e.name);
     const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kTransferMode || e.kind == Kind::kSpaceLayers ||
                         e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations ||
-                        e.kind == Kind::kLadder || e.kind == Kind::kRaceNomination || e.kind == Kind::kRaceRestart;
+                        e.kind == Kind::kLadder || e.kind == Kind::kRaceNomination || e.kind == Kind::kRaceRestart ||
+                        e.kind == Kind::kPlant;
     if (!out.empty()) out += ",\n";
     out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);
   }

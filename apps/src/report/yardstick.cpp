@@ -56,9 +56,20 @@ YardstickMemo& memo() {
   return m;
 }
 
+// The plant a run recorded; a file without the key is a pendulum run's.
+std::string plant_of(const ConfigParams& params) {
+  for (const auto& kv : params) {
+    if (kv.first == "plant") return kv.second;
+  }
+  return "pendulum";
+}
+
 }  // namespace
 
+bool is_pendulum_run(const ConfigParams& params) { return plant_of(params) == "pendulum"; }
+
 Yardstick yardstick_of(const ConfigParams& params) {
+  if (!is_pendulum_run(params)) return Yardstick{};  // no DP optimum: returns stay in the plant's units
   const nasdqn::PendulumConfig env = pendulum_of(params);
   YardstickMemo& m = memo();
   {
@@ -84,10 +95,16 @@ unsigned long yardstick_solves() {
 }
 
 bool is_paper_pendulum(const ConfigParams& params) {
-  return same_pendulum(pendulum_of(params), nasdqn::PendulumConfig{});
+  return is_pendulum_run(params) && same_pendulum(pendulum_of(params), nasdqn::PendulumConfig{});
 }
 
 void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, ReportOptions* options) {
+  if (plant_of(params) == "cartpole") {
+    options->metrics.threshold = kCartPoleRewardThreshold;
+    options->threshold_note = "The threshold is Gymnasium's reward threshold for CartPole-v1, 475 (of the 500 "
+                              "a time-limited episode can earn).";
+    return;
+  }
   if (is_paper_pendulum(params) || !yardstick.known || !(yardstick.optimal > 0.0)) return;
   options->metrics.threshold = kThresholdFractionOfOptimal * yardstick.optimal;
   options->threshold_note = "The threshold " + fmt_num(options->metrics.threshold) + " is 75% of this pendulum's "

@@ -30,10 +30,16 @@ struct Yardstick {
 };
 
 constexpr double kThresholdFractionOfOptimal = 0.75;
+// Gymnasium's reward_threshold of CartPole-v1 (gymnasium/envs/__init__.py).
+constexpr double kCartPoleRewardThreshold = 475.0;
+
+// Whether a run's recorded parameters are a pendulum run's (no "plant" key,
+// or plant = pendulum).
+bool is_pendulum_run(const ConfigParams& params);
 
 // Solves the DP (about 2.5 s at -O3) for the pendulum of the params; env.*
-// values that do not parse leave the default, an invalid pendulum gives
-// known = false. The last 8 pendulums' answers are remembered for the life
+// values that do not parse leave the default, an invalid pendulum, or a run
+// of another plant, gives known = false. The last 8 pendulums' answers are remembered for the life
 // of the process (thread-safe), so asking again costs nothing.
 Yardstick yardstick_of(const ConfigParams& params);
 
@@ -45,9 +51,9 @@ unsigned long yardstick_solves();
 // absent): the report then keeps the paper's threshold without a DP solve.
 bool is_paper_pendulum(const ConfigParams& params);
 
-// On a pendulum that is not the paper's and a known yardstick: sets the
-// threshold to 75% of its optimal return and says so in
-// options->threshold_note. Otherwise (the paper's pendulum, an unknown
+// On CartPole: sets the threshold to Gymnasium's 475. On a pendulum that is
+// not the paper's and a known yardstick: sets the threshold to 75% of its
+// optimal return. Either says so in options->threshold_note. Otherwise (the paper's pendulum, an unknown
 // yardstick, or an optimum that is not positive, where a fraction of it
 // would lie above it) leaves the options as they are.
 void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, ReportOptions* options);

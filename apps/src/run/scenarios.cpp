@@ -1,13 +1,28 @@
 #include "run/scenarios.h"
 
+#include "common/param_table.h"
+#include "common/text_parse.h"
+
 namespace nasdqn_app {
+namespace {
+
+Scenario pendulum_starts(const char* name, const char* summary, float init_theta, float init_omega) {
+  return Scenario{name, summary,
+                  {"env.init_theta=" + format_float(init_theta), "env.init_omega=" + format_float(init_omega)}};
+}
+
+}  // namespace
 
 const std::vector<Scenario>& scenarios() {
   // The float nearest pi, so that U(-x, x) covers the circle (-pi, pi].
   static const std::vector<Scenario> kAll = {
-      {"balance", "starts within 0.1 rad and 0.1 rad/s of upright (the paper's)", 0.1f, 0.1f},
-      {"recover", "starts within 0.5 rad and 0.5 rad/s: let it swing, then catch it", 0.5f, 0.5f},
-      {"swingup", "theta0 anywhere on the circle, omega0 within 0.1 rad/s", 3.14159274f, 0.1f},
+      pendulum_starts("balance", "starts within 0.1 rad and 0.1 rad/s of upright (the paper's)", 0.1f, 0.1f),
+      pendulum_starts("recover", "starts within 0.5 rad and 0.5 rad/s: let it swing, then catch it", 0.5f, 0.5f),
+      pendulum_starts("swingup", "theta0 anywhere on the circle, omega0 within 0.1 rad/s", 3.14159274f, 0.1f),
+      Scenario{"cartpole",
+               "CartPole-v1 (Gymnasium's rules), SGD at 0.01, Huber band and clip 10, bootstrap at the time limit",
+               {"plant=cartpole", "dqn.learning_rate=0.01", "dqn.huber_delta=10", "dqn.grad_clip=10",
+                "dqn.bootstrap_on_time_limit=true"}},
   };
   return kAll;
 }
@@ -21,13 +36,15 @@ const Scenario* find_scenario(const std::string& name) {
 
 std::string scenario_names() {
   std::string names;
-  for (const Scenario& s : scenarios()) names += (names.empty() ? "" : ", ") + std::string(s.name);
+  for (const Scenario& s : scenarios()) names += (names.empty() ? "" : ", ") + s.name;
   return names;
 }
 
-void apply_scenario(const Scenario& scenario, nasdqn::TrainerConfig* config) {
-  config->plant.pendulum.init_theta = scenario.init_theta;
-  config->plant.pendulum.init_omega = scenario.init_omega;
+bool apply_scenario(const Scenario& scenario, nasdqn::TrainerConfig* config, std::string* error) {
+  for (const std::string& kv : scenario.settings) {
+    if (!apply_set_arg(*config, kv, error)) return false;
+  }
+  return true;
 }
 
 }  // namespace nasdqn_app

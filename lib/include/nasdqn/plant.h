@@ -51,6 +51,7 @@ inline PlantConfig pendulum_plant(const PendulumConfig& pendulum) {
 // What the learner and a deployment need to know of a plant.
 struct PlantSpec {
   const char* name = "";            // "pendulum", "cartpole"
+  const char* observation_names = "";  // the observation's values, comma-separated (a CSV header)
   std::uint32_t observation_size = 0;
   std::uint32_t action_count = 0;
   std::uint32_t state_size = 0;     // floats of PlantState::x in use
