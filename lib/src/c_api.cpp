@@ -39,6 +39,9 @@ static_assert(NASDQN_RELU == static_cast<int>(nasdqn::Activation::kRelu) &&
                   NASDQN_TANH == static_cast<int>(nasdqn::Activation::kTanh) &&
                   NASDQN_LEAKY_RELU == static_cast<int>(nasdqn::Activation::kLeakyRelu),
               "C activations follow Activation");
+static_assert(NASDQN_PLANT_PENDULUM == static_cast<int>(nasdqn::PlantKind::kPendulum) &&
+                  NASDQN_PLANT_CARTPOLE == static_cast<int>(nasdqn::PlantKind::kCartPole),
+              "C plants follow PlantKind");
 static_assert(NASDQN_AGENT_NAS == static_cast<int>(nasdqn::AgentKind::kNasDqn) &&
                   NASDQN_AGENT_RANDOM == static_cast<int>(nasdqn::AgentKind::kRandomNas) &&
                   NASDQN_AGENT_FIXED == static_cast<int>(nasdqn::AgentKind::kFixed) &&
@@ -59,11 +62,11 @@ constexpr int kNull = NASDQN_INVALID_ARGUMENT;
 constexpr std::uint32_t kMcuGrowAgentIndexForC = nasdqn::kMcuGrowAgentIndex;
 
 // The Q-values of a refused call (nasdqn.h): those policy_act_checked writes.
-void refused_q(float* q_out) {
+void refused_q(float* q_out, std::uint32_t actions = nasdqn::kActionCount) {
   if (q_out == nullptr) return;
   float q;
   std::memcpy(&q, &nasdqn::kRefusedQBits, sizeof q);
-  for (int a = 0; a < nasdqn::kActionCount; ++a) q_out[a] = q;
+  for (std::uint32_t a = 0; a < actions; ++a) q_out[a] = q;
 }
 
 // The aligned start of `storage` and the bytes left after it, or null when
@@ -140,6 +143,10 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
   t.dqn.batch_size = c->batch_size;
   t.dqn.learning_starts = c->learning_starts;
   t.probe_states = c->probe_states;
+  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kPlantKindCount)) {
+    return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM or NASDQN_PLANT_CARTPOLE");
+  }
+  t.plant.kind = static_cast<nasdqn::PlantKind>(c->plant);
   if (t.agent == nasdqn::AgentKind::kGrow) {
     if (c->ladder_count < 1u || c->ladder_count > NASDQN_MAX_LADDER) {
       return make_error(StatusCode::kInvalidArgument, "grow ladder needs 1..8 shapes");
@@ -188,6 +195,7 @@ int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
   out.batch_size = t.dqn.batch_size;
   out.learning_starts = t.dqn.learning_starts;
   out.probe_states = t.probe_states;
+  out.plant = static_cast<std::uint32_t>(t.plant.kind);
   out.ladder_count = t.grow.ladder.size;
   for (std::uint16_t k = 0; k < t.grow.ladder.size; ++k) out.ladder[k] = from_arch(t.grow.ladder.rungs[k]);
   out.grow_interval_episodes = t.grow.interval_episodes;
@@ -349,6 +357,13 @@ int nasdqn_policy_arch(const nasdqn_policy* policy, nasdqn_arch* arch) {
   return NASDQN_OK;
 }
 
+int nasdqn_policy_plant(const nasdqn_policy* policy, uint32_t* plant, const char** name) {
+  if (policy == nullptr || plant == nullptr) return kNull;
+  *plant = static_cast<std::uint32_t>(policy->policy.plant);
+  if (name != nullptr) *name = nasdqn::plant_name(policy->policy.plant);
+  return NASDQN_OK;
+}
+
 int nasdqn_policy_to_blob(const nasdqn_policy* policy, uint8_t* out, size_t capacity, size_t* written) {
   if (policy == nullptr) return kNull;
   return write_blob(policy->policy.net, nullptr, &policy->policy, out, capacity, written);
@@ -491,15 +506,18 @@ int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, f
     return kNull;
   }
   nasdqn::Trainer& t = trainer->trainer;
-  // The plant the trainer learns on sets what a valid reading is.
-  const Status valid = nasdqn::observation_check(nasdqn::observation_limits_for(t.config.plant.pendulum), observation);
-  if (!valid.ok()) {
-    refused_q(q_out);
-    return code(valid);
-  }
-  // The deployable network, as the blob below exports it (nasdqn.h).
-  nasdqn::mlp_forward(nasdqn::trainer_trained_network(t), observation, 1, t.work.scratch_a, t.work.scratch_b, q_out);
-  return NASDQN_OK;
+  // The deployable network, as the blob below exports it (nasdqn.h), as a
+  // policy of the trainer's plant: that plant sets what a valid reading is.
+  nasdqn::Policy p;
+  p.net = nasdqn::trainer_trained_network(t);
+  p.scratch_a = t.work.scratch_a;
+  p.scratch_b = t.work.scratch_b;
+  p.plant = t.config.plant.kind;
+  p.limits = nasdqn::observation_limits_for(t.config.plant.pendulum);
+  p.box = nasdqn::observation_box_of(t.config.plant);
+  std::uint32_t action = 0;
+  const Status s = nasdqn::policy_act_checked(p, observation, &action, q_out);
+  return code(s);
 }
 
 int nasdqn_trainer_policy_blob(const nasdqn_trainer* trainer, uint8_t* out, size_t capacity, size_t* written) {

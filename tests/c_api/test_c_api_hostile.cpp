@@ -1063,3 +1063,81 @@ TEST_CASE("trainer act and tell: the caller's pendulum gives step's bits; hostil
   REQUIRE(nasdqn_trainer_policy_blob(told, blob_b.data(), size_b, &size_b) == NASDQN_OK);
   CHECK(blob_a == blob_b);
 }
+
+TEST_CASE("a CartPole trainer through C: 4 observations, 2 actions, its box, its blob names its plant") {
+  nasdqn_trainer_config c = tiny_config();
+  c.plant = NASDQN_PLANT_CARTPOLE;
+  const char* message = nullptr;
+  REQUIRE(nasdqn_trainer_config_check(&c, &message) == NASDQN_OK);
+  nasdqn_trainer_config bad = c;
+  bad.plant = 2;
+  CHECK(nasdqn_trainer_config_check(&bad, &message) == NASDQN_INVALID_ARGUMENT);
+  CHECK(std::string(message).find("plant") != std::string::npos);
+  std::size_t need = 0;
+  CHECK(nasdqn_trainer_storage_bytes(&bad, &need) == NASDQN_INVALID_ARGUMENT);
+  REQUIRE(nasdqn_trainer_storage_bytes(&c, &need) == NASDQN_OK);
+  std::vector<unsigned char> storage(need);
+  nasdqn_trainer* t = nullptr;
+  REQUIRE(nasdqn_trainer_init(storage.data(), storage.size(), &c, &t) == NASDQN_OK);
+
+  nasdqn::PlantConfig plant;
+  plant.kind = nasdqn::PlantKind::kCartPole;
+  nasdqn::Rng env_rng = nasdqn::rng_for_stream(c.seed, nasdqn::RngStream::kEnvironment);
+  int episodes = 0;
+  while (episodes < 2) {
+    nasdqn::PlantState s = nasdqn::plant_reset(plant, env_rng);
+    float obs[4];
+    nasdqn::plant_observe(plant, s, obs);
+    for (int ended = 0; !ended;) {
+      std::uint32_t action = 9;
+      CHECK(nasdqn_trainer_act(t, obs, 3, &action) == NASDQN_INVALID_ARGUMENT);  // a pendulum's size
+      REQUIRE(nasdqn_trainer_act(t, obs, 4, &action) == NASDQN_OK);
+      REQUIRE(action < 2u);
+      const nasdqn::PlantStep out = nasdqn::plant_step(plant, &s, action);
+      REQUIRE(nasdqn_trainer_tell(t, out.reward, out.observation, 4, out.terminated ? 1 : 0, out.truncated ? 1 : 0,
+                                  &ended) == NASDQN_OK);
+      std::memcpy(obs, out.observation, sizeof obs);
+    }
+    ++episodes;
+  }
+  // Q-values: 2 per observation, refused outside the box (x beyond 4.8).
+  float q[3] = {5.0f, 5.0f, 5.0f};
+  const float upright[4] = {0.0f, 0.0f, 0.01f, 0.0f};
+  REQUIRE(nasdqn_trainer_q_values(t, upright, q) == NASDQN_OK);
+  CHECK(std::isfinite(q[0]));
+  CHECK(std::isfinite(q[1]));
+  CHECK(q[2] == 5.0f);  // only two written
+  const float far[4] = {5.0f, 0.0f, 0.0f, 0.0f};
+  CHECK(nasdqn_trainer_q_values(t, far, q) == NASDQN_INVALID_OBSERVATION);
+  CHECK(bits(q[0]) == kQuietNanBits);
+  CHECK(bits(q[1]) == kQuietNanBits);
+  CHECK(q[2] == 5.0f);
+
+  // Its blob is a CartPole policy: the plant by number and by name.
+  std::size_t blob_size = 0;
+  REQUIRE(nasdqn_trainer_policy_blob(t, nullptr, 0, &blob_size) == NASDQN_BUFFER_TOO_SMALL);
+  std::vector<std::uint8_t> blob(blob_size);
+  REQUIRE(nasdqn_trainer_policy_blob(t, blob.data(), blob.size(), &blob_size) == NASDQN_OK);
+  std::size_t policy_need = 0;
+  REQUIRE(nasdqn_policy_blob_info(blob.data(), blob.size(), nullptr, &policy_need) == NASDQN_OK);
+  std::vector<unsigned char> policy_storage(policy_need);
+  nasdqn_policy* policy = nullptr;
+  REQUIRE(nasdqn_policy_init_blob(policy_storage.data(), policy_storage.size(), blob.data(), blob.size(), &policy) ==
+          NASDQN_OK);
+  std::uint32_t kind = 7;
+  const char* name = nullptr;
+  REQUIRE(nasdqn_policy_plant(policy, &kind, &name) == NASDQN_OK);
+  CHECK(kind == NASDQN_PLANT_CARTPOLE);
+  CHECK(std::string(name) == "cartpole");
+  CHECK(nasdqn_policy_plant(policy, nullptr, &name) == NASDQN_INVALID_ARGUMENT);
+  CHECK(nasdqn_policy_plant(nullptr, &kind, nullptr) == NASDQN_INVALID_ARGUMENT);
+  std::uint32_t action = 9;
+  float pq[2];
+  CHECK(nasdqn_policy_act(policy, far, &action, pq) == NASDQN_INVALID_OBSERVATION);
+  CHECK(action == 0u);  // CartPole's safe action by convention
+  REQUIRE(nasdqn_policy_act(policy, upright, &action, pq) == NASDQN_OK);
+  float tq[2];
+  REQUIRE(nasdqn_trainer_q_values(t, upright, tq) == NASDQN_OK);
+  CHECK(bits(pq[0]) == bits(tq[0]));
+  CHECK(bits(pq[1]) == bits(tq[1]));
+}

@@ -147,10 +147,16 @@ int nasdqn_policy_init_flash(void* storage, size_t storage_bytes, const nasdqn_a
  * gets exactly the unchecked forward pass: the trainer's Q-values bit for
  * bit.
  *
- * On every failure *action (when action is not NULL) is NASDQN_SAFE_ACTION,
- * zero torque, and q_out (when not NULL) holds three quiet NaNs (bits
- * 0x7FC00000): a loop that ignores the status still commands no torque and
- * cannot mistake the Q-values for real ones.
+ * A policy of another plant (nasdqn_policy_plant) takes that plant's
+ * observation (CartPole: x, x_dot, theta, theta_dot; q_out 2 floats) and
+ * checks it against the box its blob records, each bound widened by the
+ * tolerance; the max_speed of the limits applies to the pendulum only.
+ *
+ * On every failure *action (when action is not NULL) is NASDQN_SAFE_ACTION
+ * (zero torque; CartPole's safe action is 0, by convention, as no push adds
+ * no energy), and q_out (when not NULL) holds one quiet NaN per action
+ * (bits 0x7FC00000): a loop that ignores the status still commands no
+ * torque and cannot mistake the Q-values for real ones.
  * Status: OK; INVALID_ARGUMENT (policy, observation or action NULL);
  * INVALID_OBSERVATION. */
 int nasdqn_policy_act(nasdqn_policy* policy, const float* observation, uint32_t* action, float* q_out);
@@ -170,6 +176,12 @@ int nasdqn_policy_observation_limits(const nasdqn_policy* policy, float* max_spe
  * Status: OK; INVALID_ARGUMENT (a NULL pointer). */
 int nasdqn_policy_arch(const nasdqn_policy* policy, nasdqn_arch* arch);
 
+/* The plant the policy was trained on (enum nasdqn_plant), so that a
+ * caller refuses another plant's policy by name; *name (may be NULL) gets
+ * "pendulum" or "cartpole".
+ * Status: OK; INVALID_ARGUMENT (policy or plant NULL). */
+int nasdqn_policy_plant(const nasdqn_policy* policy, uint32_t* plant, const char** name);
+
 /* Writes the policy's network as a blob, exactly *written bytes. With
  * out == NULL or a capacity too small, returns NASDQN_BUFFER_TOO_SMALL,
  * writes nothing to out and sets *written to the size needed.
@@ -188,6 +200,11 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
 /* --- on-device training ------------------------------------------------- */
 
 enum nasdqn_agent { NASDQN_AGENT_NAS = 0, NASDQN_AGENT_RANDOM = 1, NASDQN_AGENT_FIXED = 2, NASDQN_AGENT_GROW = 3 };
+
+/* The built-in plants (nasdqn/plant.h): the observation size and action
+ * count a trainer and a policy take are the plant's (pendulum 3 and 3,
+ * cartpole 4 and 2). */
+enum nasdqn_plant { NASDQN_PLANT_PENDULUM = 0, NASDQN_PLANT_CARTPOLE = 1 };
 
 #define NASDQN_MAX_LIST 8
 #define NASDQN_MAX_LADDER 8
@@ -227,6 +244,10 @@ typedef struct nasdqn_trainer_config {
   uint32_t grow_stop_when_unhelped;       /* 0/1 */
   float deploy_smallest_within;           /* percent, [0, 100]; 0 = off */
   uint32_t deploy_best_evaluated;         /* 0/1 */
+  /* The plant (enum nasdqn_plant) with its default parameters; 0, the
+   * pendulum, in a zeroed tail. The horizon above is the pendulum's; a
+   * CartPole keeps its 500 steps. */
+  uint32_t plant;
 } nasdqn_trainer_config;
 
 /* The paper's setup: L {2,3,4} x U {32,64,128} x {relu, tanh, leaky_relu},
@@ -322,12 +343,14 @@ typedef struct nasdqn_trainer_progress {
 /* Status: OK; INVALID_ARGUMENT (a NULL pointer). */
 int nasdqn_trainer_progress_get(const nasdqn_trainer* trainer, nasdqn_trainer_progress* out);
 
-/* Q-values (3 floats) for one observation of the network a deployment would
- * get now: nasdqn::trainer_trained_network, the same network that
- * nasdqn_trainer_policy_blob exports. The observation is checked as by
- * nasdqn_policy_act against the trainer's own pendulum (its max_speed,
- * tolerance 1e-3); on every failure q_out (when not NULL) holds three quiet
- * NaNs (bits 0x7FC00000).
+/* Q-values (one float per action of the trainer's plant: 3 for the
+ * pendulum, 2 for the cartpole) for one observation of the network a
+ * deployment would get now: nasdqn::trainer_trained_network, the same
+ * network that nasdqn_trainer_policy_blob exports. The observation is
+ * checked as by nasdqn_policy_act against the trainer's own plant (the
+ * pendulum's max_speed, the cartpole's box; tolerance 1e-3); on every
+ * failure q_out (when not NULL) holds one quiet NaN per action (bits
+ * 0x7FC00000).
  * Status: OK; INVALID_ARGUMENT (a NULL pointer); INVALID_OBSERVATION. */
 int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, float* q_out);
 
