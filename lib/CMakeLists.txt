@@ -1,5 +1,6 @@
 # The nasdqn static library: pure computation, no I/O, no heap after init.
 add_library(nasdqn STATIC
+  src/adam.cpp
   src/arch.cpp
   src/architecture_update.cpp
   src/c_api.cpp

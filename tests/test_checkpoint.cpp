@@ -358,3 +358,63 @@ TEST_CASE("cartpole: resume equivalence at every step of a short run, and a pend
   CHECK_FALSE(checkpoint_load(*cart, other.data(), other.size()).ok());
   CHECK(save(*cart) == before);
 }
+
+TEST_CASE("dqn.optimizer adam: resumes to the same bits from any step, its moments restart with every new network") {
+  // nas (switches), fixed and grow (growths) on both plants; race refuses it.
+  for (const std::uint32_t agent : {0u, 3u, 6u}) {
+    for (int p = 0; p < kPlantKindCount; ++p) {
+      CAPTURE(agent);
+      CAPTURE(p);
+      TrainerConfig c = golden_config(agent, static_cast<PlantKind>(p));
+      c.dqn.optimizer = DqnOptimizer::kAdam;
+      TrainerBox straight(c);
+      trainer_run(*straight, nullptr);
+      TrainerConfig sgd = c;
+      sgd.dqn.optimizer = DqnOptimizer::kSgd;
+      TrainerBox plain(sgd);
+      trainer_run(*plain, nullptr);
+      CHECK(weights_hash(*straight) != weights_hash(*plain));  // the option changes the learner
+      if (agent == 3u) CHECK(straight->adam.beta1_power < 1.0f);  // nas and grow may end on a new network
+      for (const std::uint64_t k : {std::uint64_t{60}, std::uint64_t{125}, std::uint64_t{200}}) {
+        CAPTURE(k);
+        TrainerBox first(c);
+        for (std::uint64_t s = 0; s < k; ++s) trainer_step(*first, nullptr);
+        const std::vector<std::uint8_t> bytes = save(*first);
+        TrainerBox second(c);
+        REQUIRE(checkpoint_load(*second, bytes.data(), bytes.size()).ok());
+        CHECK(save(*second) == bytes);
+        trainer_run(*second, nullptr);
+        CHECK(weights_hash(*second) == weights_hash(*straight));
+      }
+    }
+  }
+  // A switch or a growth starts the new network's moments from zero.
+  TrainerConfig nas = golden_config(0);
+  nas.dqn.optimizer = DqnOptimizer::kAdam;
+  TrainerBox t(nas);
+  while (t->switches == 0u) trainer_step(*t, nullptr);
+  CHECK(t->adam.beta1_power == 1.0f);
+  const std::size_t n = param_count(t->online.arch);
+  bool zero = true;
+  for (std::size_t k = 0; k < n; ++k) zero = zero && t->adam.m[k] == 0.0f && t->adam.v[k] == 0.0f;
+  CHECK(zero);
+  // Out-of-range bias correction is refused.
+  trainer_step(*t, nullptr);
+  const std::vector<std::uint8_t> before = save(*t);
+  t->adam.beta2_power = 2.0f;
+  const std::vector<std::uint8_t> bad = save(*t);
+  t->adam.beta2_power = 0.5f;
+  TrainerBox u(nas);
+  const Status s = checkpoint_load(*u, bad.data(), bad.size());
+  CHECK(s.code == StatusCode::kCorruptData);
+  CHECK(std::string(s.message).find("Adam") != std::string::npos);
+  REQUIRE(checkpoint_load(*u, before.data(), before.size()).ok());
+  TrainerConfig race = golden_config(7);
+  race.dqn.optimizer = DqnOptimizer::kAdam;
+  const Status refused = trainer_config_validate(race);
+  CHECK(refused.code == StatusCode::kInvalidArgument);
+  CHECK(std::string(refused.message).find("race") != std::string::npos);
+  std::size_t capacity = 0;
+  REQUIRE(checkpoint_capacity(nas, &capacity).ok());
+  CHECK(capacity >= before.size());
+}

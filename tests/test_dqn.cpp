@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "nasdqn/dqn.h"
@@ -47,7 +48,8 @@ struct Work {
   }
 };
 
-float run_one(float reward, TransitionEnd end, std::uint8_t action, float q_online_s, bool bootstrap_on_time_limit = false) {
+float run_one(float reward, TransitionEnd end, std::uint8_t action, float q_online_s, bool bootstrap_on_time_limit = false,
+              DqnOptimizer optimizer = DqnOptimizer::kSgd) {
   ConstNet online(q_online_s, 50.0f, 2.0f);  // argmax over s' is action 1
   ConstNet target(10.0f, 20.0f, 30.0f);     // target value of action 1 is 20
   std::vector<float> slots(replay_slot_words(3));
@@ -60,11 +62,15 @@ float run_one(float reward, TransitionEnd end, std::uint8_t action, float q_onli
   replay_push(replay, t);
   DqnConfig c;
   c.bootstrap_on_time_limit = bootstrap_on_time_limit;
+  c.optimizer = optimizer;
   c.batch_size = 2;  // the same transition twice (sampling with replacement)
   c.learning_rate = 0.5f;
   Work w(c.batch_size);
   Rng rng = rng_from_seed(1);
-  dqn_update(c, online.view(), target.view(), replay, rng, w.ws);
+  std::vector<float> moments(2 * 16, 7.0f);
+  AdamMoments adam{moments.data(), moments.data() + 16};
+  adam_moments_reset(adam, 16);
+  dqn_update(c, online.view(), target.view(), replay, rng, w.ws, &adam);
   // Only the chosen action's bias moves: b -= lr * clip(sum_n -clip(y-Q)/N).
   for (int a = 0; a < 3; ++a) {
     if (a != action) CHECK(online.bias(a) == ConstNet(q_online_s, 50.0f, 2.0f).bias(a));
@@ -129,4 +135,20 @@ TEST_CASE("learner config validation") {
   c.epsilon_min = 0.5f;
   c.epsilon_start = 0.2f;
   CHECK(!dqn_validate(c).ok());
+}
+
+TEST_CASE("adam: the first step moves a parameter by lr times the sign of its clipped gradient") {
+  // Inside the Huber band (residual 0.3): SGD moves the bias by lr * 0.3,
+  // Adam's first step by lr * g / (|g| + 1e-8), lr in effect.
+  const float q = 20.5f;
+  const float y = 1.0f + 0.99f * 20.0f;
+  CHECK(run_one(1.0f, TransitionEnd::kContinues, 0, q) == doctest::Approx(q + 0.5f * (y - q)).epsilon(1e-6));
+  CHECK(run_one(1.0f, TransitionEnd::kContinues, 0, q, false, DqnOptimizer::kAdam) ==
+        doctest::Approx(q + 0.5f).epsilon(1e-6));
+  CHECK(std::string(dqn_optimizer_name(DqnOptimizer::kAdam)) == "adam");
+  CHECK(std::string(dqn_optimizer_name(DqnOptimizer::kSgd)) == "sgd");
+  CHECK(std::string(dqn_optimizer_name(static_cast<DqnOptimizer>(kDqnOptimizerCount))) == "unknown");
+  DqnConfig c;
+  c.optimizer = static_cast<DqnOptimizer>(kDqnOptimizerCount);
+  CHECK(dqn_validate(c).code == StatusCode::kInvalidArgument);
 }

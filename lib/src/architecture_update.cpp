@@ -84,6 +84,7 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
   t.active_slot = slot;
   t.online = new_online;
   t.target = new_target;
+  adam_moments_reset(t.adam, param_count(new_online.arch));  // a new network's optimizer starts afresh
   replay_keep_newest(t.replay, t.config.prune_keep_fraction);
   rec.replay_after = t.replay.size;
   t.switches += 1u;

@@ -106,6 +106,7 @@ void io_config(IO& io, TrainerConfig& c) {
   io.f32(cp.gravity); io.f32(cp.cart_mass); io.f32(cp.pole_mass); io.f32(cp.half_length); io.f32(cp.force);
   io.f32(cp.tau); io.boolean(cp.semi_implicit); io.f32(cp.x_threshold); io.f32(cp.theta_threshold);
   io.f32(cp.init_range); io.u32(cp.horizon); io.f32(cp.probe_speed);
+  io_enum(io, d.optimizer);
 }
 
 // Candidates of a race configuration (0 for the other agents). Bounded by
@@ -197,6 +198,18 @@ void io_state(IO& io, Trainer& t) {
     io.u32(r.promotions);
     io.u32(r.nominations);
   }
+  // The learner's Adam: its bias correction (its moments follow the weights).
+  if (t.config.dqn.optimizer == DqnOptimizer::kAdam) {
+    io.f32(t.adam.beta1_power);
+    io.f32(t.adam.beta2_power);
+  }
+}
+
+// Floats of the learner's Adam moments in a state (m then v of the online
+// network; 0 under SGD).
+std::size_t adam_param_count(const Trainer& t) {
+  if (t.config.dqn.optimizer != DqnOptimizer::kAdam) return 0;
+  return 2u * param_count(t.space.configs[t.current]);
 }
 
 // Floats of the race's candidates in a state, online and target each (0
@@ -292,6 +305,9 @@ void write_payload(const Trainer& t, ByteWriter& w) {
       for (std::size_t k = 0; k < m; ++k) io.w.f32(t.grow.snapshots[r][k]);
     }
   }
+  const std::size_t moments = adam_param_count(t) / 2u;
+  for (std::size_t k = 0; k < moments; ++k) io.w.f32(t.adam.m[k]);
+  for (std::size_t k = 0; k < moments; ++k) io.w.f32(t.adam.v[k]);
   for (std::uint32_t i = 0; i < t.replay.size; ++i) {
     Transition tr = replay_copy(t.replay, i);
     io_transition(io, tr, t.replay.observation_size);
@@ -374,6 +390,10 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   else if (s.episodes_done > c.total_episodes) bad = "checkpoint episode count exceeds the run's total";
   else if (s.interval_episodes >= trainer_interval_episodes(c)) bad = "checkpoint interval counter is out of range";
   else if (s.total_updates > s.total_steps) bad = "checkpoint counts more updates than steps";
+  else if (c.dqn.optimizer == DqnOptimizer::kAdam &&
+           !(s.adam.beta1_power >= 0.0f && s.adam.beta1_power <= 1.0f && s.adam.beta2_power >= 0.0f &&
+             s.adam.beta2_power <= 1.0f))  // beta^t underflows to 0 in a long run
+    bad = "checkpoint Adam bias correction is out of range";
   if (bad == nullptr && s.deploy_previous &&
       (s.previous_index >= s.space.size || s.previous_index == s.current || s.episodes_done != c.total_episodes))
     bad = "checkpoint deployed network is not a finished run's previous architecture";
@@ -450,6 +470,8 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   }
   // A race stores every candidate's online and target network.
   kept += 2u * race_slots(config) * fp.max_params;
+  // The learner's Adam its two moments.
+  if (config.dqn.optimizer == DqnOptimizer::kAdam) kept += 2u * fp.max_params;
   *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u + kept * 4u +
            static_cast<std::size_t>(config.dqn.replay_capacity) * transition_bytes(plant_spec(config.plant).observation_size) +
            4u;
@@ -573,7 +595,8 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   // with the file. checkpoint_save refuses a trainer once it is known to
   // have diverged, so such a file is damaged, edited, or saved between two
   // of the divergence scans (dqn.finite_check_every > 1).
-  const std::size_t weight_count = own_count + previous_count + kept_count;
+  const std::size_t adam_count = adam_param_count(staged);
+  const std::size_t weight_count = own_count + previous_count + kept_count + adam_count;
   if (!io.r.skip(weight_count * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
   }
@@ -626,6 +649,8 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
     const std::size_t m = param_count(staged.space.configs[r]);
     for (std::size_t k = 0; k < m; ++k) staged.grow.snapshots[r][k] = w.f32();
   }
+  for (std::size_t k = 0; k < adam_count / 2u; ++k) staged.adam.m[k] = w.f32();
+  for (std::size_t k = 0; k < adam_count / 2u; ++k) staged.adam.v[k] = w.f32();
   ReadIO ring{ByteReader{payload.data, payload.size, replay_at_pos, false}};
   staged.replay.size = dims.replay_size;
   staged.replay.head = dims.replay_size == staged.replay.capacity ? 0u : dims.replay_size;

@@ -1,5 +1,7 @@
 #include "distill.h"
 
+#include "adam.h"
+
 #include "nasdqn/dmath.h"
 
 namespace nasdqn {
@@ -7,31 +9,6 @@ namespace {
 
 bool fit_reached(const TransferConfig& c, const ProbeFit& f) {
   return f.rel_rmse <= c.distill_tolerance && f.agreement >= c.distill_agreement;
-}
-
-// Adam's constants (Kingma and Ba's defaults).
-constexpr float kBeta1 = 0.9f;
-constexpr float kBeta2 = 0.999f;
-constexpr float kAdamEpsilon = 1e-8f;
-
-// One Adam step on clipped gradients, element by element (no reduction, so
-// any vectorisation of this loop computes the same bits). beta1_power and
-// beta2_power are beta^t for this 1-based step t, carried as running
-// products by the caller.
-void adam_step(float* w, const float* g, float* m, float* v, std::size_t n, float lr, float clip,
-               float beta1_power, float beta2_power) {
-  const float c1 = 1.0f - beta1_power;
-  const float c2 = 1.0f - beta2_power;
-  for (std::size_t k = 0; k < n; ++k) {
-    float gk = g[k];
-    gk = gk > clip ? clip : gk;
-    gk = gk < -clip ? -clip : gk;
-    m[k] = kBeta1 * m[k] + (1.0f - kBeta1) * gk;
-    v[k] = kBeta2 * v[k] + (1.0f - kBeta2) * (gk * gk);
-    const float m_hat = m[k] / c1;
-    const float v_hat = v[k] / c2;
-    w[k] = w[k] - lr * m_hat / (dmath::sqrt(v_hat) + kAdamEpsilon);
-  }
 }
 
 // State k of the batch: from the probe box with probability
@@ -117,8 +94,8 @@ DistillResult distill(const TransferConfig& c, const MlpView& teacher, const Mlp
       }
     }
     mlp_backward(student, ws.states, batch, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b, ws.transpose);
-    beta1_power = beta1_power * kBeta1;
-    beta2_power = beta2_power * kBeta2;
+    beta1_power = beta1_power * kAdamBeta1;
+    beta2_power = beta2_power * kAdamBeta2;
     adam_step(student.params, ws.grads, mem.adam_m, mem.adam_v, n, c.distill_learning_rate, c.distill_grad_clip,
               beta1_power, beta2_power);
     r.steps += 1u;

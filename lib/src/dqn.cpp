@@ -1,5 +1,6 @@
 #include "nasdqn/dqn.h"
 
+#include "adam.h"
 #include "checks.h"
 
 namespace nasdqn {
@@ -31,13 +32,33 @@ Status dqn_validate(const DqnConfig& c) {
   if (c.finite_check_every < 1u) {
     return make_error(StatusCode::kInvalidArgument, "dqn.finite_check_every must be >= 1 (updates between scans)");
   }
+  if (static_cast<int>(c.optimizer) >= kDqnOptimizerCount) {
+    return make_error(StatusCode::kInvalidArgument, "dqn.optimizer must be sgd or adam");
+  }
   return ok_status();
 }
 
+const char* dqn_optimizer_name(DqnOptimizer optimizer) {
+  switch (optimizer) {
+    case DqnOptimizer::kSgd: return "sgd";
+    case DqnOptimizer::kAdam: return "adam";
+  }
+  return "unknown";
+}
+
+void adam_moments_reset(AdamMoments& a, std::size_t count) {
+  for (std::size_t k = 0; k < count && a.m != nullptr; ++k) {
+    a.m[k] = 0.0f;
+    a.v[k] = 0.0f;
+  }
+  a.beta1_power = 1.0f;
+  a.beta2_power = 1.0f;
+}
+
 DqnLearnResult dqn_update(const DqnConfig& c, const MlpView& online, const MlpView& target,
-                          const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
+                          const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws, AdamMoments* adam) {
   dqn_gather(c, replay, replay_rng, ws);
-  return dqn_learn(c, online, target, ws);
+  return dqn_learn(c, online, target, ws, adam);
 }
 
 void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws) {
@@ -57,7 +78,7 @@ void dqn_gather(const DqnConfig& c, const ReplayBuffer& replay, Rng& replay_rng,
 }
 
 DqnLearnResult dqn_learn(const DqnConfig& c, const MlpView& online, const MlpView& target,
-                         const DqnWorkspace& ws) {
+                         const DqnWorkspace& ws, AdamMoments* adam) {
   const std::uint32_t n = c.batch_size;
   // Double DQN target: the online network picks a', the target network
   // evaluates it.
@@ -90,7 +111,14 @@ DqnLearnResult dqn_learn(const DqnConfig& c, const MlpView& online, const MlpVie
   }
 
   mlp_backward(online, ws.states, n, ws.hidden, ws.dq, ws.grads, ws.scratch_a, ws.scratch_b, ws.transpose);
-  mlp_sgd_step(online, ws.grads, c.learning_rate, c.grad_clip);
+  if (c.optimizer == DqnOptimizer::kAdam && adam != nullptr) {
+    adam->beta1_power = adam->beta1_power * kAdamBeta1;
+    adam->beta2_power = adam->beta2_power * kAdamBeta2;
+    adam_step(online.params, ws.grads, adam->m, adam->v, param_count(online.arch), c.learning_rate, c.grad_clip,
+              adam->beta1_power, adam->beta2_power);
+  } else {
+    mlp_sgd_step(online, ws.grads, c.learning_rate, c.grad_clip);
+  }
   result.mean_loss = loss_sum / batch_f;
   return result;
 }

@@ -44,6 +44,7 @@ void grow_one_rung(Trainer& t, DecisionRecord& rec) {
   t.active_slot = slot;
   t.online = new_online;
   t.target = new_target;
+  adam_moments_reset(t.adam, param_count(new_online.arch));  // a new network's optimizer starts afresh
   t.current = next;
   const float boost = t.config.grow.epsilon_on_growth;
   t.epsilon = t.epsilon > boost ? t.epsilon : boost;

@@ -69,6 +69,7 @@ struct CarvedPointers {
   float* probe_scratch_b = nullptr;
   float* distill_m = nullptr;
   float* distill_v = nullptr;
+  AdamMoments adam;
   GrowState grow;
   RaceState race;
 };
@@ -137,6 +138,13 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
     t.distill_v = arena_take<float>(arena, max_params);
   }
   fp.distillation = arena.used - mark;
+
+  mark = arena.used;
+  if (cfg.dqn.optimizer == DqnOptimizer::kAdam) {
+    t.adam.m = arena_take<float>(arena, max_params);
+    t.adam.v = arena_take<float>(arena, max_params);
+  }
+  fp.optimizer = arena.used - mark;
 
   mark = arena.used;
   if (cfg.agent == AgentKind::kGrow) {
@@ -226,7 +234,7 @@ void store_and_learn(Trainer& t, float reward, const float* next_observation, bo
   if (t.replay.size >= cfg.dqn.learning_starts) {
     // One minibatch; in a race every candidate learns on it.
     const DqnLearnResult learned =
-        race ? race_learn(t) : dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work);
+        race ? race_learn(t) : dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work, &t.adam);
     t.total_updates += 1u;
     t.episode_updates += 1u;
     t.episode_loss_sum = t.episode_loss_sum + learned.mean_loss;
@@ -301,6 +309,10 @@ Status trainer_config_validate(const TrainerConfig& c) {
     NASDQN_RETURN_IF_ERROR(grow_config_validate(c.grow));
   } else {
     NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
+  }
+  if (c.agent == AgentKind::kRace && c.dqn.optimizer != DqnOptimizer::kSgd) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "dqn.optimizer adam is not available to race (each candidate would need its own moments)");
   }
   if (c.agent == AgentKind::kRace) {
     NASDQN_RETURN_IF_ERROR(race_config_validate(c.race));
@@ -410,6 +422,7 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   t->target = MlpView{t->space.configs[t->current], t->slot_params[0][1]};
   mlp_init(t->online, t->init_rng);
   copy_params(t->online.params, t->target.params, param_count(t->online.arch));
+  adam_moments_reset(t->adam, param_count(t->online.arch));
   if (config.agent == AgentKind::kGrow) grow_start(*t);
   return ok_status();
 }

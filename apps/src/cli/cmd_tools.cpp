@@ -242,6 +242,8 @@ int cmd_footprint(int argc, char** argv, int first) {
   std::printf("| replay ring | %zu |\n| probes | %zu |\n", fp.replay, fp.probes);
   // Only a distilling transfer mode carves Adam's moments.
   if (fp.distillation > 0) std::printf("| distillation (Adam moments) | %zu |\n", fp.distillation);
+  // Only the learner's Adam (dqn.optimizer = adam) carves its moments.
+  if (fp.optimizer > 0) std::printf("| learner's Adam moments | %zu |\n", fp.optimizer);
   // Only grow keeps a network per rung (and its check's start states).
   if (fp.kept > 0) std::printf("| kept networks (one per grow rung) | %zu |\n", fp.kept);
   // Only the race carves its candidates (and their evaluation's start states).

@@ -12,7 +12,7 @@ using nasdqn::TrainerConfig;
 
 enum class Kind {
   kF32, kU32, kU64, kBool, kScoreRule, kTransferMode, kSpaceLayers, kSpaceUnits, kSpaceActivations, kLadder,
-  kRaceNomination, kRaceRestart, kPlant
+  kRaceNomination, kRaceRestart, kPlant, kOptimizer
 };
 
 struct Entry {
@@ -70,6 +70,8 @@ const Entry kEntries[] = {
         "CartPole velocity range of the synthetic probe states (default 2)"),
     F32("dqn.gamma", dqn.gamma, "discount (default 0.99)"),
     U32("dqn.batch_size", dqn.batch_size, "minibatch (default 64)"),
+    SPECIAL("dqn.optimizer", Kind::kOptimizer,
+            "sgd|adam, the learner's step on the clipped gradients (default sgd, the paper's; race: sgd only)"),
     U32("dqn.replay_capacity", dqn.replay_capacity, "replay ring size (default 50000)"),
     U32("dqn.learning_starts", dqn.learning_starts, "updates start at this replay size (default 1000)"),
     U32("dqn.target_sync_steps", dqn.target_sync_steps, "target sync period in env steps (default 500)"),
@@ -319,6 +321,11 @@ bool set_param(TrainerConfig& c, const std::string& name, const std::string& val
       else if (value == "uniform") c.race.nomination = nasdqn::RaceNomination::kUniform;
       else { *error = bad + " (learned or uniform)"; return false; }
       return true;
+    case Kind::kOptimizer:
+      if (value == "sgd") c.dqn.optimizer = nasdqn::DqnOptimizer::kSgd;
+      else if (value == "adam") c.dqn.optimizer = nasdqn::DqnOptimizer::kAdam;
+      else { *error = bad + " (sgd or adam)"; return false; }
+      return true;
     case Kind::kPlant:
       if (!nasdqn::plant_from_name(value.c_str(), &c.plant.kind)) {
         *error = bad + " (pendulum or cartpole)";
@@ -366,6 +373,7 @@ std::string get_param(const TrainerConfig& config, const std::string& name) {
     case Kind::kRaceNomination: return nasdqn::race_nomination_name(c.race.nomination);
     case Kind::kRaceRestart: return nasdqn::race_restart_name(c.race.restart);
     case Kind::kPlant: return nasdqn::plant_name(c.plant.kind);
+    case Kind::kOptimizer: return nasdqn::dqn_optimizer_name(c.dqn.optimizer);
   }
   return "";
 }
@@ -379,11 +387,13 @@ std::string params_json_members(const TrainerConfig& config, const std::string& 
     // no plant key, no other plant's parameters.
     const bool other_plant = e.kind == Kind::kPlant || std::string(e.name).compare(0, 9, "cartpole.") == 0;
     if (pendulum && other_plant) continue;
+    // Likewise the optimizer while it is the paper's SGD.
+    if (e.kind == Kind::kOptimizer && config.dqn.optimizer == nasdqn::DqnOptimizer::kSgd) continue;
     const std::string v = get_param(config, e.name);
     const bool quoted = e.kind == Kind::kScoreRule || e.kind == Kind::kTransferMode || e.kind == Kind::kSpaceLayers ||
                         e.kind == Kind::kSpaceUnits || e.kind == Kind::kSpaceActivations ||
                         e.kind == Kind::kLadder || e.kind == Kind::kRaceNomination || e.kind == Kind::kRaceRestart ||
-                        e.kind == Kind::kPlant;
+                        e.kind == Kind::kPlant || e.kind == Kind::kOptimizer;
     if (!out.empty()) out += ",\n";
     out += indent + "\"" + e.name + "\": " + (quoted ? "\"" + v + "\"" : v);
   }

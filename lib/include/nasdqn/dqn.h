@@ -7,6 +7,7 @@
 // [-C, C] and take a plain SGD step.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "nasdqn/arch.h"
@@ -16,6 +17,32 @@
 #include "nasdqn/status.h"
 
 namespace nasdqn {
+
+// The learner's step on the clipped gradients: the paper's plain SGD, or
+// Adam (Kingma and Ba's betas, 0.9 and 0.999, and epsilon 1e-8) with the
+// same learning rate and clip, for plants whose returns SGD at a constant
+// rate does not hold (CartPole: apps/reference-run/README.md).
+enum class DqnOptimizer : std::uint8_t {
+  kSgd = 0,
+  kAdam = 1,
+};
+constexpr int kDqnOptimizerCount = 2;
+
+// "sgd", "adam"; "unknown" outside the enum.
+const char* dqn_optimizer_name(DqnOptimizer optimizer);
+
+// Adam's moments of the network being trained and the running products
+// beta^t of its bias correction; they start at zero (and 1) with every new
+// network.
+struct AdamMoments {
+  float* m = nullptr;  // max_params floats, carved by the trainer
+  float* v = nullptr;
+  float beta1_power = 1.0f;
+  float beta2_power = 1.0f;
+};
+
+// Zeroes the first `count` moments and restarts the bias correction.
+void adam_moments_reset(AdamMoments& moments, std::size_t count);
 
 // Every learner hyperparameter, with the paper's default where it gives one.
 struct DqnConfig {
@@ -42,6 +69,7 @@ struct DqnConfig {
   // the paper's batch of 64. A larger value trades detection latency for
   // that sliver on tiny batches.
   std::uint32_t finite_check_every = 1;
+  DqnOptimizer optimizer = DqnOptimizer::kSgd;  // plain SGD, as the paper
 };
 
 Status dqn_validate(const DqnConfig& config);
@@ -75,9 +103,11 @@ struct DqnLearnResult {
 };
 
 // One minibatch update of `online` (target is read only): dqn_gather, then
-// dqn_learn.
+// dqn_learn. `adam` is the network's moments under dqn.optimizer = adam
+// (ignored, and may be null, under SGD).
 DqnLearnResult dqn_update(const DqnConfig& config, const MlpView& online, const MlpView& target,
-                          const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws);
+                          const ReplayBuffer& replay, Rng& replay_rng, const DqnWorkspace& ws,
+                          AdamMoments* adam = nullptr);
 
 // Draws a minibatch (batch_size indices in batch order) into ws.states,
 // next_states, rewards, actions and dones.
@@ -86,7 +116,7 @@ void dqn_gather(const DqnConfig& config, const ReplayBuffer& replay, Rng& replay
 // One update of `online` on the minibatch already in `ws` (read only there):
 // several learners can train on one gather, as the race agent's do.
 DqnLearnResult dqn_learn(const DqnConfig& config, const MlpView& online, const MlpView& target,
-                         const DqnWorkspace& ws);
+                         const DqnWorkspace& ws, AdamMoments* adam = nullptr);
 
 // epsilon-greedy action for one observation: one uniform draw u; u < epsilon
 // explores with a second draw uniform over the network's actions, otherwise

@@ -99,6 +99,7 @@ struct TrainerFootprint {
   std::size_t replay = 0;       // replay ring
   std::size_t probes = 0;       // probe states and their scratch
   std::size_t distillation = 0; // Adam moments (distilling transfer modes only)
+  std::size_t optimizer = 0;    // the learner's Adam moments (dqn.optimizer = adam only)
   std::size_t kept = 0;         // grow: one network per rung, check start states
   std::size_t race = 0;         // race: K + 1 (online + target) at max size, start states
   std::size_t total = 0;        // sum of the above
@@ -160,6 +161,7 @@ struct Trainer {
   float* probe_scratch_b = nullptr;
   float* distill_m = nullptr;   // max_params, distilling modes only
   float* distill_v = nullptr;
+  AdamMoments adam;             // dqn.optimizer = adam only: the online network's moments
 
   GrowState grow;               // kGrow only
 
