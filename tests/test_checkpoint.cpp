@@ -326,6 +326,24 @@ TEST_CASE("a transition's end survives a checkpoint (continues, terminated, trun
   CHECK(save(*u) == before);
 }
 
+namespace {
+// k steps, save, load into a fresh trainer, run to the end: the same
+// network and step count as `straight`, and save -> load -> save the same
+// bytes.
+void check_resume_at(const TrainerConfig& c, std::uint64_t k, const Trainer& straight) {
+  CAPTURE(k);
+  TrainerBox first(c);
+  for (std::uint64_t s = 0; s < k; ++s) trainer_step(*first, nullptr);
+  const std::vector<std::uint8_t> bytes = save(*first);
+  TrainerBox second(c);
+  REQUIRE(checkpoint_load(*second, bytes.data(), bytes.size()).ok());
+  CHECK(save(*second) == bytes);
+  trainer_run(*second, nullptr);
+  CHECK(weights_hash(*second) == weights_hash(straight));
+  CHECK(second->total_steps == straight.total_steps);
+}
+}  // namespace
+
 TEST_CASE("cartpole: resume equivalence at every step of a short run, and a pendulum checkpoint is refused") {
   // Every agent on CartPole, saved after each of its first 60 steps (some
   // mid-episode, some at a fall) and resumed to the end.
@@ -335,18 +353,7 @@ TEST_CASE("cartpole: resume equivalence at every step of a short run, and a pend
     c.total_episodes = 6;
     TrainerBox straight(c);
     trainer_run(*straight, nullptr);
-    for (std::uint64_t k = 1; k <= 60; k += light_sweep() ? 29u : 1u) {
-      CAPTURE(k);
-      TrainerBox first(c);
-      for (std::uint64_t s = 0; s < k; ++s) trainer_step(*first, nullptr);
-      const std::vector<std::uint8_t> bytes = save(*first);
-      TrainerBox second(c);
-      REQUIRE(checkpoint_load(*second, bytes.data(), bytes.size()).ok());
-      CHECK(save(*second) == bytes);
-      trainer_run(*second, nullptr);
-      CHECK(weights_hash(*second) == weights_hash(*straight));
-      CHECK(second->total_steps == straight->total_steps);
-    }
+    for (std::uint64_t k = 1; k <= 60; k += light_sweep() ? 29u : 1u) check_resume_at(c, k, *straight);
   }
   // The configuration names its plant: a pendulum trainer's checkpoint is
   // refused by a cartpole trainer, which is left as it was.
@@ -376,15 +383,7 @@ TEST_CASE("dqn.optimizer adam: resumes to the same bits from any step, its momen
       CHECK(weights_hash(*straight) != weights_hash(*plain));  // the option changes the learner
       if (agent == 3u) CHECK(straight->adam.beta1_power < 1.0f);  // nas and grow may end on a new network
       for (const std::uint64_t k : {std::uint64_t{60}, std::uint64_t{125}, std::uint64_t{200}}) {
-        CAPTURE(k);
-        TrainerBox first(c);
-        for (std::uint64_t s = 0; s < k; ++s) trainer_step(*first, nullptr);
-        const std::vector<std::uint8_t> bytes = save(*first);
-        TrainerBox second(c);
-        REQUIRE(checkpoint_load(*second, bytes.data(), bytes.size()).ok());
-        CHECK(save(*second) == bytes);
-        trainer_run(*second, nullptr);
-        CHECK(weights_hash(*second) == weights_hash(*straight));
+        check_resume_at(c, k, *straight);
       }
     }
   }
