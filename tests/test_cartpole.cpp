@@ -48,10 +48,14 @@ bool gymnasium_terminated(const State64& s) {
   return s.x < -x_threshold || s.x > x_threshold || s.theta < -theta_threshold || s.theta > theta_threshold;
 }
 
+// The larger of two differences. Written as a comparison: aarch64 g++ 12
+// -O2 stops with an internal compiler error on std::fmax reductions here.
+double larger(double a, double b) { return b > a ? b : a; }
+
 double worst_difference(const PlantState& s, const State64& d) {
   const double e[4] = {std::fabs(s.x[0] - d.x), std::fabs(s.x[1] - d.x_dot), std::fabs(s.x[2] - d.theta),
                        std::fabs(s.x[3] - d.theta_dot)};
-  return std::fmax(std::fmax(e[0], e[1]), std::fmax(e[2], e[3]));
+  return larger(larger(e[0], e[1]), larger(e[2], e[3]));
 }
 
 // The difference relative to the component's size once it exceeds 1: a
@@ -59,7 +63,7 @@ double worst_difference(const PlantState& s, const State64& d) {
 double worst_scaled_difference(const PlantState& s, const State64& d) {
   const double v[4] = {d.x, d.x_dot, d.theta, d.theta_dot};
   double worst = 0.0;
-  for (int c = 0; c < 4; ++c) worst = std::fmax(worst, std::fabs(s.x[c] - v[c]) / std::fmax(1.0, std::fabs(v[c])));
+  for (int c = 0; c < 4; ++c) worst = larger(worst, std::fabs(s.x[c] - v[c]) / larger(1.0, std::fabs(v[c])));
   return worst;
 }
 
@@ -115,7 +119,7 @@ TEST_CASE("one step from any state matches Gymnasium's float64 step to float rou
       const State64 d{s.x[0], s.x[1], s.x[2], s.x[3]};
       const std::uint32_t action = rng_below(rng, 2);
       plant_step(p, &s, action);
-      worst = std::fmax(worst, worst_difference(s, gymnasium_step(d, static_cast<int>(action), semi)));
+      worst = larger(worst, worst_difference(s, gymnasium_step(d, static_cast<int>(action), semi)));
     }
     CHECK(worst < 2e-6);
   }
@@ -141,8 +145,8 @@ TEST_CASE("200 steps of fixed action sequences from several starts stay within 1
         const std::uint32_t a = action_of(sequence, t, actions);
         const PlantStep out = plant_step(p, &s, a);
         d = gymnasium_step(d, static_cast<int>(a), false);
-        worst = std::fmax(worst, worst_scaled_difference(s, d));
-        worst_absolute = std::fmax(worst_absolute, worst_difference(s, d));
+        worst = larger(worst, worst_scaled_difference(s, d));
+        worst_absolute = larger(worst_absolute, worst_difference(s, d));
         // The rules on the first end, as Gymnasium's step and TimeLimit
         // give them: +1 every step, terminated after the update.
         CHECK(out.reward == 1.0f);
@@ -200,7 +204,7 @@ TEST_CASE("a float trajectory's drift from float64 over 500 steps, as lib/README
           sequence == 5 ? (d.theta + 0.5 * d.theta_dot > 0.0 ? 1u : 0u) : action_of(sequence, t, actions);
       plant_step(p, &s, a);
       d = gymnasium_step(d, static_cast<int>(a), false);
-      worst = std::fmax(worst, worst_difference(s, d));
+      worst = larger(worst, worst_difference(s, d));
     }
     CHECK(std::isfinite(worst));
     char line[96];
