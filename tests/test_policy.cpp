@@ -413,6 +413,14 @@ TEST_CASE("a CartPole policy: its blob records the plant, sizes and box; its che
   const float inf[4] = {0.0f, std::numeric_limits<float>::infinity(), 0.0f, 0.0f};
   CHECK(std::strstr(policy_act_checked(p, inf, &action, q).message, "NaN or an Inf") != nullptr);
 
+  // Its greedy episodes are CartPole's; the pendulum's are refused (sizes).
+  ReturnStats stats;
+  Rng eval = rng_for_stream(kEvaluationSeed, RngStream::kEvaluation);
+  REQUIRE(policy_evaluate(p, cartpole, eval, 3, &stats).ok());
+  CHECK(stats.count == 3u);
+  CHECK(stats.min >= 1.0f);
+  CHECK(policy_evaluate(p, PlantConfig{}, eval, 3, &stats).code == StatusCode::kInvalidArgument);
+
   // A pendulum blob reports its plant: a CartPole caller refuses it by name.
   const ArchConfig pendulum_arch{2, 8, Activation::kRelu};
   std::vector<float> pendulum_params(param_count(pendulum_arch), 0.5f);

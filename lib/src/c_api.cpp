@@ -373,7 +373,10 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
   if (policy == nullptr || out == nullptr) return kNull;
   nasdqn::Rng rng = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
-  const Status s = nasdqn::policy_evaluate(policy->policy, nasdqn::PlantConfig{}, rng, episodes, &stats);
+  // The policy's own plant, with its default parameters.
+  nasdqn::PlantConfig plant;
+  plant.kind = policy->policy.plant;
+  const Status s = nasdqn::policy_evaluate(policy->policy, plant, rng, episodes, &stats);
   if (!s.ok()) return code(s);
   out->episodes = stats.count;
   out->mean = stats.mean;

@@ -397,6 +397,10 @@ Status policy_evaluate(Policy& policy, const PlantConfig& plant, Rng& initial_rn
     return make_error(StatusCode::kFailedPrecondition, "policy is not initialised");
   }
   NASDQN_RETURN_IF_ERROR(plant_validate(plant));
+  const PlantSpec spec = plant_spec(plant);
+  if (policy.net.arch.inputs != spec.observation_size || policy.net.arch.outputs != spec.action_count) {
+    return make_error(StatusCode::kInvalidArgument, "the policy's sizes are not the plant's observation size and action count");
+  }
   if (episodes == 0u) return make_error(StatusCode::kInvalidArgument, "evaluation episodes must be >= 1");
   ReturnStats stats;
   for (std::uint32_t e = 0; e < episodes; ++e) {

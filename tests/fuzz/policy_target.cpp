@@ -14,19 +14,26 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 // Runs an accepted policy: every call of the run phase, on observations
-// near and far from upright (policy.h: it cannot fail).
+// near and far from upright (policy.h: it cannot fail), of the size its
+// plant gives (the rows hold the most any plant takes), and two greedy
+// episodes of its own plant; another plant's evaluation is refused.
 void use(nasdqn::Policy& policy) {
-  const float observations[][3] = {{1.0f, 0.0f, 0.0f}, {-1.0f, 0.0f, 8.0f}, {0.6f, -0.8f, -8.0f}};
+  const float observations[][nasdqn::kMaxObservationSize] = {
+      {1.0f, 0.0f, 0.0f}, {-1.0f, 0.0f, 8.0f}, {0.6f, -0.8f, -8.0f, 0.1f}};
   for (const auto& o : observations) {
-    float q[nasdqn::kActionCount];
+    float q[nasdqn::kMaxActionCount];
     const std::uint32_t a = nasdqn::policy_q_values(policy, o, q);
-    if (a >= static_cast<std::uint32_t>(nasdqn::kActionCount) || nasdqn::policy_act(policy, o) != a) std::abort();
+    if (a >= policy.net.arch.outputs || nasdqn::policy_act(policy, o) != a) std::abort();
   }
-  nasdqn::PendulumConfig env;
-  env.horizon = 6;
+  nasdqn::PlantConfig plant;
+  plant.kind = policy.plant;
+  plant.pendulum.horizon = 6;
+  plant.cartpole.horizon = 6;
   nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
-  if (!nasdqn::policy_evaluate(policy, nasdqn::pendulum_plant(env), rng, 2, &stats).ok() || stats.count != 2) std::abort();
+  if (!nasdqn::policy_evaluate(policy, plant, rng, 2, &stats).ok() || stats.count != 2) std::abort();
+  plant.kind = policy.plant == nasdqn::PlantKind::kPendulum ? nasdqn::PlantKind::kCartPole : nasdqn::PlantKind::kPendulum;
+  if (nasdqn::policy_evaluate(policy, plant, rng, 2, &stats).ok()) std::abort();
 }
 
 void try_load(const Bytes& blob) {

@@ -190,7 +190,8 @@ int nasdqn_policy_plant(const nasdqn_policy* policy, uint32_t* plant, const char
  * init; nothing is written). */
 int nasdqn_policy_to_blob(const nasdqn_policy* policy, uint8_t* out, size_t capacity, size_t* written);
 
-/* `episodes` greedy rollouts on the default pendulum (horizon 200), initial
+/* `episodes` greedy rollouts on the policy's own plant with its default
+ * parameters (the pendulum's horizon 200, CartPole's 500), initial
  * states from the evaluation stream of `seed` (nasdqn::policy_evaluate;
  * `nasdqn evaluate` uses seed 1). Its observations come from the simulated
  * plant, so they are not checked. Nothing is written on failure.

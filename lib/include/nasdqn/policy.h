@@ -261,8 +261,8 @@ float policy_rollout(Policy& policy, const PlantConfig& plant, PlantState initia
 
 // `episodes` greedy rollouts (epsilon = 0): episode e starts from the e-th
 // plant_reset(plant, initial_rng) draw. Deterministic, no allocation.
-// Fails (and draws nothing) for an invalid plant, episodes == 0 or an
-// uninitialised policy.
+// Fails (and draws nothing) for an invalid plant, a policy whose sizes are
+// not the plant's, episodes == 0 or an uninitialised policy.
 Status policy_evaluate(Policy& policy, const PlantConfig& plant, Rng& initial_rng, std::uint32_t episodes,
                        ReturnStats* out);
 
