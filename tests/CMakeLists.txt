@@ -52,6 +52,9 @@ nasdqn_add_suite(checkpoint)
 # (test_checkpoint.cpp says what it keeps); the Release build runs them whole.
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
   set_tests_properties(checkpoint PROPERTIES ENVIRONMENT "NASDQN_CHECKPOINT_SWEEP=light")
+  # Likewise act_tell's equality with trainer_step: nas, grow and race
+  # outside Release, every agent in it.
+  set_tests_properties(act_tell PROPERTIES ENVIRONMENT "NASDQN_ACT_TELL_SWEEP=light")
 endif()
 nasdqn_add_suite(policy)
 nasdqn_add_suite(observation_check)

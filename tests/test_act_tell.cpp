@@ -4,6 +4,7 @@
 // ends reach the replay as the learner needs them.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -64,11 +65,17 @@ TrainerConfig small_config() {
 }  // namespace
 
 TEST_CASE("act / tell with the plant outside the trainer gives trainer_step's bits for every golden agent") {
+  // Outside Release builds (-O0, the sanitizers, the emulated targets) the
+  // light form keeps nas, grow and race: the code path is the same on every
+  // target, and test_golden checks the step's bits there.
+  const char* sweep = std::getenv("NASDQN_ACT_TELL_SWEEP");
+  const bool light = sweep != nullptr && std::string(sweep) == "light";
   const std::size_t bytes = golden_storage_bytes();
   auto block = nasdqn_test::aligned_block(bytes);
   for (int p = 0; p < kPlantKindCount; ++p) {
     const PlantKind plant = static_cast<PlantKind>(p);
     for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
+      if (light && a != 0u && a != 6u && a != 7u) continue;
       CAPTURE(plant_name(plant));
       CAPTURE(golden_agent_name(a));
       GoldenAgentResult stepped, told;

@@ -353,7 +353,10 @@ TEST_CASE("cartpole: resume equivalence at every step of a short run, and a pend
     c.total_episodes = 6;
     TrainerBox straight(c);
     trainer_run(*straight, nullptr);
-    for (std::uint64_t k = 1; k <= 60; k += light_sweep() ? 29u : 1u) check_resume_at(c, k, *straight);
+    // Light: one mid-run step instead of each of the first 60.
+    for (std::uint64_t k = light_sweep() ? 30u : 1u; k <= 60; k += light_sweep() ? 61u : 1u) {
+      check_resume_at(c, k, *straight);
+    }
   }
   // The configuration names its plant: a pendulum trainer's checkpoint is
   // refused by a cartpole trainer, which is left as it was.
@@ -383,6 +386,7 @@ TEST_CASE("dqn.optimizer adam: resumes to the same bits from any step, its momen
       CHECK(weights_hash(*straight) != weights_hash(*plain));  // the option changes the learner
       if (agent == 3u) CHECK(straight->adam.beta1_power < 1.0f);  // nas and grow may end on a new network
       for (const std::uint64_t k : {std::uint64_t{60}, std::uint64_t{125}, std::uint64_t{200}}) {
+        if (light_sweep() && k != 125u) continue;  // light: the middle step only
         check_resume_at(c, k, *straight);
       }
     }
