@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "nasdqn/plant.h"
@@ -210,5 +211,42 @@ TEST_CASE("a float trajectory's drift from float64 over 500 steps, as lib/README
     char line[96];
     std::snprintf(line, sizeof line, "sequence %d: max |float - float64| over 500 steps %.3g", sequence, worst);
     MESSAGE(line);
+  }
+}
+
+TEST_CASE("every invalid CartPole parameter is refused with its name; states outside the box are refused") {
+  struct Case {
+    void (*edit)(CartPoleConfig&);
+    const char* name;
+  };
+  const Case cases[] = {
+      {[](CartPoleConfig& c) { c.gravity = 0.0f; }, "cartpole.gravity"},
+      {[](CartPoleConfig& c) { c.cart_mass = -1.0f; }, "cartpole.cart_mass"},
+      {[](CartPoleConfig& c) { c.pole_mass = std::nanf(""); }, "cartpole.pole_mass"},
+      {[](CartPoleConfig& c) { c.half_length = 0.0f; }, "cartpole.half_length"},
+      {[](CartPoleConfig& c) { c.force = -10.0f; }, "cartpole.force"},
+      {[](CartPoleConfig& c) { c.tau = 0.0f; }, "cartpole.tau"},
+      {[](CartPoleConfig& c) { c.x_threshold = 0.0f; }, "cartpole.x_threshold"},
+      {[](CartPoleConfig& c) { c.theta_threshold = 2.0f; }, "cartpole.theta_threshold"},
+      {[](CartPoleConfig& c) { c.init_range = -0.1f; }, "cartpole.init_range"},
+      {[](CartPoleConfig& c) { c.init_range = 0.3f; }, "cartpole.init_range"},  // beyond 12 degrees
+      {[](CartPoleConfig& c) { c.probe_speed = std::numeric_limits<float>::infinity(); }, "cartpole.probe_speed"},
+      {[](CartPoleConfig& c) { c.horizon = 0; }, "cartpole.horizon"},
+  };
+  for (const Case& k : cases) {
+    CAPTURE(k.name);
+    PlantConfig p = cartpole(false);
+    k.edit(p.cartpole);
+    const Status s = plant_validate(p);
+    CHECK_FALSE(s.ok());
+    CHECK(std::string(s.message).find(k.name) != std::string::npos);
+  }
+  const PlantConfig p = cartpole(false);
+  for (const int component : {0, 2}) {
+    for (const float sign : {-1.0f, 1.0f}) {
+      PlantState s;
+      s.x[component] = sign * (component == 0 ? 4.9f : 0.42f);
+      CHECK(plant_check_state(p, s).code == StatusCode::kInvalidArgument);
+    }
   }
 }

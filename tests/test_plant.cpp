@@ -7,7 +7,9 @@
 #include <limits>
 #include <string>
 
+#include "nasdqn/arch.h"
 #include "nasdqn/plant.h"
+#include "nasdqn/search_space.h"
 #include "nasdqn/trainer.h"
 
 using namespace nasdqn;
@@ -145,4 +147,25 @@ TEST_CASE("the pendulum's entry is the pendulum: reset, observe and step bit for
   PlantState fast = plant_reset(plant, c);
   fast.x[1] = env.max_speed * 1.5f;
   CHECK(plant_check_state(plant, fast).code == StatusCode::kInvalidArgument);
+}
+
+TEST_CASE("a shape's sizes are checked: 1..8 inputs and outputs; same_shape ignores them, == does not") {
+  for (const std::uint32_t n : {0u, kMaxObservationSize + 1u}) {
+    CHECK(arch_validate(arch_for_sizes(ArchConfig{2, 8, Activation::kRelu}, n, 2)).code ==
+          StatusCode::kInvalidArgument);
+    CHECK(arch_validate(arch_for_sizes(ArchConfig{2, 8, Activation::kRelu}, 3, n)).code ==
+          StatusCode::kInvalidArgument);
+  }
+  const ArchConfig pendulum{2, 8, Activation::kRelu};
+  const ArchConfig cart = arch_for_sizes(pendulum, 4, 2);
+  CHECK(arch_validate(cart).ok());
+  CHECK(same_shape(pendulum, cart));
+  CHECK(pendulum != cart);
+  CHECK(param_count(cart) == (4u * 8u + 8u) + (8u * 8u + 8u) + (8u * 2u + 2u));
+  SearchSpace twice;
+  twice.configs[0] = pendulum;
+  twice.configs[1] = cart;
+  twice.size = 2;
+  CHECK(search_space_validate(twice).code == StatusCode::kInvalidArgument);  // the same shape twice
+  CHECK(search_space_find(twice, arch_for_sizes(pendulum, 6, 3)) == 0);
 }
