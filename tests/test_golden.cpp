@@ -27,29 +27,28 @@ std::vector<std::string> lines_of(const std::string& text) {
   while (std::getline(ss, line)) out.push_back(line);
   return out;
 }
+// The text against tests/golden/<file>, line by line.
+void check_against(const std::string& file, const std::string& text) {
+  const std::string expected = read_file(std::string(NASDQN_GOLDEN_DIR) + "/" + file);
+  REQUIRE_MESSAGE(!expected.empty(), "missing tests/golden/" << file << " (run tools/regen-golden)");
+  const std::vector<std::string> want = lines_of(expected);
+  const std::vector<std::string> got = lines_of(text);
+  REQUIRE(want.size() == got.size());
+  for (std::size_t k = 0; k < want.size(); ++k) CHECK(got[k] == want[k]);
+}
 }  // namespace
 
 TEST_CASE("golden scenario reproduces tests/golden/golden_scenario.txt bit for bit") {
   static GoldenRun run;
   REQUIRE(run_golden(&run));
-  const std::string expected = read_file(std::string(NASDQN_GOLDEN_DIR) + "/golden_scenario.txt");
-  REQUIRE_MESSAGE(!expected.empty(), "missing tests/golden/golden_scenario.txt (run tools/regen-golden)");
-  const std::vector<std::string> want = lines_of(expected);
-  const std::vector<std::string> got = lines_of(golden_text(run));
-  REQUIRE(want.size() == got.size());
-  for (std::size_t k = 0; k < want.size(); ++k) CHECK(got[k] == want[k]);
+  check_against("golden_scenario.txt", golden_text(run));
   MESSAGE("golden: " << hex64(run.combined));
 }
 
 TEST_CASE("the scenario on CartPole-v1 reproduces tests/golden/cartpole_golden.txt bit for bit") {
   static GoldenRun run;
   REQUIRE(run_golden(&run, nasdqn::PlantKind::kCartPole));
-  const std::string expected = read_file(std::string(NASDQN_GOLDEN_DIR) + "/cartpole_golden.txt");
-  REQUIRE_MESSAGE(!expected.empty(), "missing tests/golden/cartpole_golden.txt (run tools/regen-golden)");
-  const std::vector<std::string> want = lines_of(expected);
-  const std::vector<std::string> got = lines_of(cartpole_golden_text(run));
-  REQUIRE(want.size() == got.size());
-  for (std::size_t k = 0; k < want.size(); ++k) CHECK(got[k] == want[k]);
+  check_against("cartpole_golden.txt", cartpole_golden_text(run));
   CHECK(run.agents[0].switches >= 1u);  // nas switches on this plant too
   for (const auto& agent : run.agents) CHECK(agent.decisions == 3u);
   MESSAGE("cartpole golden: " << hex64(run.combined));
