@@ -19,6 +19,13 @@ ProbeSet trainer_probes(const Trainer& t) {
   return p;
 }
 
+void install_networks(Trainer& t, std::uint8_t slot, const MlpView& online, const MlpView& target) {
+  t.active_slot = slot;
+  t.online = online;
+  t.target = target;
+  adam_moments_reset(t.adam, param_count(online.arch));
+}
+
 DistillMemory trainer_distill_memory(const Trainer& t) {
   DistillMemory mem;
   mem.adam_m = t.distill_m;
@@ -81,10 +88,7 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
     return false;
   }
   copy_params(new_online.params, new_target.params, param_count(new_online.arch));
-  t.active_slot = slot;
-  t.online = new_online;
-  t.target = new_target;
-  adam_moments_reset(t.adam, param_count(new_online.arch));  // a new network's optimizer starts afresh
+  install_networks(t, slot, new_online, new_target);
   replay_keep_newest(t.replay, t.config.prune_keep_fraction);
   rec.replay_after = t.replay.size;
   t.switches += 1u;

@@ -18,6 +18,11 @@ ProbeSet trainer_probes(const Trainer& trainer);
 // transfer mode distils) and the probe box.
 DistillMemory trainer_distill_memory(const Trainer& trainer);
 
+// Makes the networks in pool slot `slot` the ones that act and learn: the
+// one place a switch (here) and a growth (grow_update.cpp) hand over, so a
+// new network also gets fresh optimizer moments (dqn.optimizer = adam).
+void install_networks(Trainer& trainer, std::uint8_t slot, const MlpView& online, const MlpView& target);
+
 // Runs the update (the interval must be complete), reports it to `sink`
 // (bracketed by on_switch_begin/end, then on_decision) and returns whether
 // the network was switched.

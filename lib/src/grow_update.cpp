@@ -41,10 +41,7 @@ void grow_one_rung(Trainer& t, DecisionRecord& rec) {
   rec.q_drift_mean_after = fit.mean_abs;
   rec.q_drift_rel_rmse_after = fit.rel_rmse;
   rec.greedy_agreement_after = fit.agreement;
-  t.active_slot = slot;
-  t.online = new_online;
-  t.target = new_target;
-  adam_moments_reset(t.adam, param_count(new_online.arch));  // a new network's optimizer starts afresh
+  install_networks(t, slot, new_online, new_target);
   t.current = next;
   const float boost = t.config.grow.epsilon_on_growth;
   t.epsilon = t.epsilon > boost ? t.epsilon : boost;
