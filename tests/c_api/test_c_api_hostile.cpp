@@ -173,6 +173,16 @@ nasdqn_trainer_config tiny_config() {
   return c;
 }
 
+// A policy loaded from `blob` into *storage, sized by nasdqn_policy_blob_info.
+nasdqn_policy* policy_of_blob(const std::vector<std::uint8_t>& blob, std::vector<unsigned char>* storage) {
+  std::size_t need = 0;
+  REQUIRE(nasdqn_policy_blob_info(blob.data(), blob.size(), nullptr, &need) == NASDQN_OK);
+  storage->assign(need, 0);
+  nasdqn_policy* policy = nullptr;
+  REQUIRE(nasdqn_policy_init_blob(storage->data(), storage->size(), blob.data(), blob.size(), &policy) == NASDQN_OK);
+  return policy;
+}
+
 // Trains to the end; the number of steps taken.
 int train_to_end(nasdqn_trainer* t) {
   int steps = 0;
@@ -941,12 +951,8 @@ TEST_CASE("trainer step, progress, q_values and policy_blob: NULL, after the end
     CHECK(out.guards_intact());
     std::memcpy(blob.data(), out.data(), blob_size);
   }
-  std::size_t policy_need = 0;
-  REQUIRE(nasdqn_policy_blob_info(blob.data(), blob.size(), nullptr, &policy_need) == NASDQN_OK);
-  std::vector<unsigned char> policy_storage(policy_need);
-  nasdqn_policy* policy = nullptr;
-  REQUIRE(nasdqn_policy_init_blob(policy_storage.data(), policy_storage.size(), blob.data(), blob.size(), &policy) ==
-          NASDQN_OK);
+  std::vector<unsigned char> policy_storage;
+  nasdqn_policy* policy = policy_of_blob(blob, &policy_storage);
 
   // q_values: NULLs, then every invalid class against the trainer's own
   // pendulum (max_speed 8), then the bounds, equal to the policy's bits.
@@ -1118,12 +1124,8 @@ TEST_CASE("a CartPole trainer through C: 4 observations, 2 actions, its box, its
   REQUIRE(nasdqn_trainer_policy_blob(t, nullptr, 0, &blob_size) == NASDQN_BUFFER_TOO_SMALL);
   std::vector<std::uint8_t> blob(blob_size);
   REQUIRE(nasdqn_trainer_policy_blob(t, blob.data(), blob.size(), &blob_size) == NASDQN_OK);
-  std::size_t policy_need = 0;
-  REQUIRE(nasdqn_policy_blob_info(blob.data(), blob.size(), nullptr, &policy_need) == NASDQN_OK);
-  std::vector<unsigned char> policy_storage(policy_need);
-  nasdqn_policy* policy = nullptr;
-  REQUIRE(nasdqn_policy_init_blob(policy_storage.data(), policy_storage.size(), blob.data(), blob.size(), &policy) ==
-          NASDQN_OK);
+  std::vector<unsigned char> policy_storage;
+  nasdqn_policy* policy = policy_of_blob(blob, &policy_storage);
   std::uint32_t kind = 7;
   const char* name = nullptr;
   REQUIRE(nasdqn_policy_plant(policy, &kind, &name) == NASDQN_OK);
