@@ -6,6 +6,7 @@ add_library(nasdqn STATIC
   src/c_api.cpp
   src/check_rollouts.cpp
   src/checkpoint.cpp
+  src/config_fields.cpp
   src/controller.cpp
   src/dmath_exp_log.cpp
   src/dmath_lanes.cpp

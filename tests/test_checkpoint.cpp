@@ -186,14 +186,15 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   // Another version with a valid CRC: refused as another version; the
   // earlier versions (before the transfer modes, grow, race, the
   // divergence check, the plant) by name.
-  REQUIRE(kCheckpointVersion == 6u);
+  REQUIRE(kCheckpointVersion == 7u);
   struct Refused {
     std::uint8_t version;
     const char* needle;
   };
   for (const Refused r : {Refused{1, "version 1 predates"}, Refused{2, "version 2 predates"},
                           Refused{3, "version 3 predates the race"}, Refused{4, "version 4 predates the divergence"},
-                          Refused{5, "version 5 predates the plant"}, Refused{7, "reads version 6"}}) {
+                          Refused{5, "version 5 predates the plant"},
+                          Refused{6, "version 6 orders its configuration"}, Refused{8, "reads version 7"}}) {
     CAPTURE(r.version);
     bad = good;
     bad[8] = r.version;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <new>
 
+#include "nasdqn/config_fields.h"
 #include "nasdqn/mcu_profile.h"
 #include "nasdqn/policy.h"
 #include "nasdqn/trainer.h"
@@ -108,6 +109,64 @@ int write_blob(const nasdqn::MlpView& net, const nasdqn::PlantConfig* plant, con
   return code(nasdqn::policy_blob_save(net, out, capacity, written, *plant));
 }
 
+// The scalar members of nasdqn_trainer_config are the field table's fields
+// with a C offset (nasdqn/config_fields.h); bool and enum fields are
+// uint32_t there. Into C++ only the fields the agent reads are copied, so a
+// zeroed tail of another agent's fields keeps their defaults; out of C++
+// every one is, so _paper and _mcu fill them all.
+void scalars_from_c(const nasdqn_trainer_config& c, nasdqn::TrainerConfig& t) {
+  std::size_t count = 0;
+  const nasdqn::ConfigField* fields = nasdqn::config_fields(&count);
+  const unsigned char* base = reinterpret_cast<const unsigned char*>(&c);
+  for (std::size_t k = 0; k < count; ++k) {
+    const nasdqn::ConfigField& f = fields[k];
+    if (f.c_offset < 0 || !nasdqn::config_field_used_by(f, t.agent)) continue;
+    const unsigned char* at = base + f.c_offset;
+    std::uint32_t word = 0;
+    switch (f.type) {
+      case nasdqn::FieldType::kF32: std::memcpy(&nasdqn::field_f32(f, t), at, sizeof(float)); break;
+      case nasdqn::FieldType::kU32: std::memcpy(&nasdqn::field_u32(f, t), at, sizeof(std::uint32_t)); break;
+      case nasdqn::FieldType::kU64: std::memcpy(&nasdqn::field_u64(f, t), at, sizeof(std::uint64_t)); break;
+      case nasdqn::FieldType::kBool:
+        std::memcpy(&word, at, sizeof word);
+        nasdqn::field_bool(f, t) = word != 0u;
+        break;
+      case nasdqn::FieldType::kEnum:  // range-checked by the caller, by name
+        std::memcpy(&word, at, sizeof word);
+        nasdqn::field_enum(f, t) = static_cast<std::uint8_t>(word);
+        break;
+      default: break;  // lists and shapes have their own C form
+    }
+  }
+}
+
+void scalars_to_c(const nasdqn::TrainerConfig& config, nasdqn_trainer_config& c) {
+  std::size_t count = 0;
+  const nasdqn::ConfigField* fields = nasdqn::config_fields(&count);
+  nasdqn::TrainerConfig& t = const_cast<nasdqn::TrainerConfig&>(config);  // the accessors serve both directions
+  unsigned char* base = reinterpret_cast<unsigned char*>(&c);
+  for (std::size_t k = 0; k < count; ++k) {
+    const nasdqn::ConfigField& f = fields[k];
+    if (f.c_offset < 0) continue;
+    unsigned char* at = base + f.c_offset;
+    std::uint32_t word = 0;
+    switch (f.type) {
+      case nasdqn::FieldType::kF32: std::memcpy(at, &nasdqn::field_f32(f, t), sizeof(float)); break;
+      case nasdqn::FieldType::kU32: std::memcpy(at, &nasdqn::field_u32(f, t), sizeof(std::uint32_t)); break;
+      case nasdqn::FieldType::kU64: std::memcpy(at, &nasdqn::field_u64(f, t), sizeof(std::uint64_t)); break;
+      case nasdqn::FieldType::kBool:
+        word = nasdqn::field_bool(f, t) ? 1u : 0u;
+        std::memcpy(at, &word, sizeof word);
+        break;
+      case nasdqn::FieldType::kEnum:
+        word = nasdqn::field_enum(f, t);
+        std::memcpy(at, &word, sizeof word);
+        break;
+      default: break;
+    }
+  }
+}
+
 // The C configuration onto the C++ one (defaults for everything it lacks).
 Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
   using nasdqn::make_error;
@@ -130,23 +189,14 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
     }
     acts[k] = static_cast<nasdqn::Activation>(c->activations[k]);
   }
+  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kPlantKindCount)) {
+    return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM or NASDQN_PLANT_CARTPOLE");
+  }
   nasdqn::TrainerConfig t;
   t.agent = static_cast<nasdqn::AgentKind>(c->agent);
   t.space = nasdqn::cartesian_search_space(c->layers, c->layer_count, c->units, c->unit_count, acts,
                                            c->activation_count);
   t.fixed_arch = t.space.configs[0];
-  t.seed = c->seed;
-  t.total_episodes = c->total_episodes;
-  t.interval_episodes = c->interval_episodes;
-  t.plant.pendulum.horizon = c->horizon;
-  t.dqn.replay_capacity = c->replay_capacity;
-  t.dqn.batch_size = c->batch_size;
-  t.dqn.learning_starts = c->learning_starts;
-  t.probe_states = c->probe_states;
-  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kPlantKindCount)) {
-    return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM or NASDQN_PLANT_CARTPOLE");
-  }
-  t.plant.kind = static_cast<nasdqn::PlantKind>(c->plant);
   if (t.agent == nasdqn::AgentKind::kGrow) {
     if (c->ladder_count < 1u || c->ladder_count > NASDQN_MAX_LADDER) {
       return make_error(StatusCode::kInvalidArgument, "grow ladder needs 1..8 shapes");
@@ -159,15 +209,8 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
     }
     ladder.size = static_cast<std::uint16_t>(c->ladder_count);
     t.grow.ladder = ladder;
-    t.grow.interval_episodes = c->grow_interval_episodes;
-    t.grow.eval_episodes = c->grow_eval_episodes;
-    t.grow.patience = c->grow_patience;
-    t.grow.plateau_tolerance = c->grow_plateau_tolerance;
-    t.grow.epsilon_on_growth = c->grow_epsilon_on_growth;
-    t.grow.stop_when_unhelped = c->grow_stop_when_unhelped != 0u;
-    t.deploy.smallest_within = c->deploy_smallest_within;
-    t.deploy.best_evaluated = c->deploy_best_evaluated != 0u;
   }
+  scalars_from_c(*c, t);
   NASDQN_RETURN_IF_ERROR(nasdqn::trainer_config_validate(t));
   *out = t;
   return nasdqn::ok_status();
@@ -187,25 +230,9 @@ std::uint32_t add_unique(T (&list)[N], std::uint32_t count, T value) {
 int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
   nasdqn_trainer_config out = {};
   out.agent = static_cast<std::uint32_t>(t.agent);
-  out.seed = t.seed;
-  out.total_episodes = t.total_episodes;
-  out.interval_episodes = t.interval_episodes;
-  out.horizon = t.plant.pendulum.horizon;
-  out.replay_capacity = t.dqn.replay_capacity;
-  out.batch_size = t.dqn.batch_size;
-  out.learning_starts = t.dqn.learning_starts;
-  out.probe_states = t.probe_states;
-  out.plant = static_cast<std::uint32_t>(t.plant.kind);
+  scalars_to_c(t, out);
   out.ladder_count = t.grow.ladder.size;
   for (std::uint16_t k = 0; k < t.grow.ladder.size; ++k) out.ladder[k] = from_arch(t.grow.ladder.rungs[k]);
-  out.grow_interval_episodes = t.grow.interval_episodes;
-  out.grow_eval_episodes = t.grow.eval_episodes;
-  out.grow_patience = t.grow.patience;
-  out.grow_plateau_tolerance = t.grow.plateau_tolerance;
-  out.grow_epsilon_on_growth = t.grow.epsilon_on_growth;
-  out.grow_stop_when_unhelped = t.grow.stop_when_unhelped ? 1u : 0u;
-  out.deploy_smallest_within = t.deploy.smallest_within;
-  out.deploy_best_evaluated = t.deploy.best_evaluated ? 1u : 0u;
   nasdqn::SearchSpace space = t.space;
   if (t.agent == nasdqn::AgentKind::kFixed) {
     space = nasdqn::SearchSpace{};

@@ -2,6 +2,7 @@
 
 #include "bytes.h"
 #include "checks.h"
+#include "nasdqn/config_fields.h"
 
 namespace nasdqn {
 namespace {
@@ -53,60 +54,48 @@ void io_arch(IO& io, ArchConfig& a) {
 }
 
 template <typename IO>
+void io_space(IO& io, SearchSpace& space) {
+  io.u16(space.size);
+  if (space.size > kMaxSearchSpace) {
+    io.fail();
+    space.size = 0;
+  }
+  for (std::uint16_t k = 0; k < space.size; ++k) io_arch(io, space.configs[k]);
+}
+
+template <typename IO>
+void io_ladder(IO& io, ArchLadder& ladder) {
+  io.u16(ladder.size);
+  if (ladder.size > kMaxLadderRungs) {
+    io.fail();
+    ladder.size = 0;
+  }
+  for (std::uint16_t r = 0; r < ladder.size; ++r) io_arch(io, ladder.rungs[r]);
+}
+
+// The configuration block: every stored field of the field table, in its
+// order (nasdqn/config_fields.h).
+template <typename IO>
 void io_config(IO& io, TrainerConfig& c) {
-  io_enum(io, c.agent);
-  io_arch(io, c.fixed_arch);
-  io.u16(c.space.size);
-  if (c.space.size > kMaxSearchSpace) {
-    io.fail();
-    c.space.size = 0;
+  std::size_t count = 0;
+  const ConfigField* fields = config_fields(&count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const ConfigField& f = fields[k];
+    if (!f.stored) continue;
+    switch (f.type) {
+      case FieldType::kF32: io.f32(field_f32(f, c)); break;
+      case FieldType::kU32: io.u32(field_u32(f, c)); break;
+      case FieldType::kU64: io.u64(field_u64(f, c)); break;
+      case FieldType::kBool: io.boolean(field_bool(f, c)); break;
+      case FieldType::kEnum: io.u8(field_enum(f, c)); break;
+      case FieldType::kArch: io_arch(io, *static_cast<ArchConfig*>(f.at(c))); break;
+      case FieldType::kSpace: io_space(io, *static_cast<SearchSpace*>(f.at(c))); break;
+      case FieldType::kLadder: io_ladder(io, *static_cast<ArchLadder*>(f.at(c))); break;
+      case FieldType::kSpaceLayers:
+      case FieldType::kSpaceUnits:
+      case FieldType::kSpaceActivations: break;  // views, never stored
+    }
   }
-  for (std::uint16_t k = 0; k < c.space.size; ++k) io_arch(io, c.space.configs[k]);
-  io.u64(c.seed);
-  io.u32(c.total_episodes);
-  io.u32(c.interval_episodes);
-  io.f32(c.prune_keep_fraction);
-  io.boolean(c.final_architecture_update);
-  io.u32(c.probe_states);
-  io.f32(c.probe_theta);
-  io.f32(c.probe_omega);
-  PendulumConfig& e = c.plant.pendulum;
-  io.f32(e.gravity); io.f32(e.mass); io.f32(e.length); io.f32(e.dt); io.f32(e.max_speed);
-  io.f32(e.max_torque); io.f32(e.torque_cost); io.u32(e.horizon); io.f32(e.init_theta); io.f32(e.init_omega);
-  DqnConfig& d = c.dqn;
-  io.f32(d.gamma); io.u32(d.batch_size); io.u32(d.replay_capacity); io.u32(d.learning_starts);
-  io.u32(d.target_sync_steps); io.f32(d.learning_rate); io.f32(d.grad_clip); io.f32(d.huber_delta);
-  io.f32(d.epsilon_start); io.f32(d.epsilon_decay); io.f32(d.epsilon_min); io.boolean(d.bootstrap_on_time_limit);
-  io.u32(d.finite_check_every);
-  ControllerConfig& k = c.controller;
-  io.f32(k.epsilon_start); io.f32(k.epsilon_decay); io.f32(k.epsilon_min); io.f32(k.temperature);
-  io.f32(k.zscore_epsilon); io.u32(k.top_k); io_enum(io, k.score_rule);
-  TransferConfig& x = c.transfer;
-  io_enum(io, x.mode); io.f32(x.distill_tolerance); io.f32(x.distill_agreement); io.u32(x.distill_max_steps);
-  io.u32(x.distill_check_every); io.f32(x.distill_learning_rate); io.f32(x.distill_grad_clip);
-  io.f32(x.distill_box_fraction); io.f32(x.distill_advantage_weight);
-  io.boolean(x.guard); io.f32(x.guard_max_relative_drift);
-  GrowConfig& g = c.grow;
-  io.u16(g.ladder.size);
-  if (g.ladder.size > kMaxLadderRungs) {
-    io.fail();
-    g.ladder.size = 0;
-  }
-  for (std::uint16_t r = 0; r < g.ladder.size; ++r) io_arch(io, g.ladder.rungs[r]);
-  io.u32(g.interval_episodes); io.u32(g.eval_episodes); io.u32(g.patience);
-  io.f32(g.plateau_tolerance); io.f32(g.epsilon_on_growth); io.boolean(g.stop_when_unhelped);
-  io.f32(c.deploy.smallest_within); io.boolean(c.deploy.best_evaluated);
-  RaceConfig& race = c.race;
-  io.u32(race.challengers); io.u32(race.interval_episodes); io.u32(race.eval_episodes);
-  io_enum(io, race.nomination); io_enum(io, race.restart);
-  io.f32(c.select.cost_weight);
-  // Version 6: the plant and CartPole's parameters (the pendulum's are above).
-  io_enum(io, c.plant.kind);
-  CartPoleConfig& cp = c.plant.cartpole;
-  io.f32(cp.gravity); io.f32(cp.cart_mass); io.f32(cp.pole_mass); io.f32(cp.half_length); io.f32(cp.force);
-  io.f32(cp.tau); io.boolean(cp.semi_implicit); io.f32(cp.x_threshold); io.f32(cp.theta_threshold);
-  io.f32(cp.init_range); io.u32(cp.horizon); io.f32(cp.probe_speed);
-  io_enum(io, d.optimizer);
 }
 
 // Candidates of a race configuration (0 for the other agents). Bounded by
@@ -341,19 +330,23 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
     // and the distillation stream, version 2 the grow and deploy
     // configuration, version 3 the race and select configuration, version
     // 4 dqn.finite_check_every and the episode's loss, version 5 the plant:
-    // resuming any of them would guess them.
+    // resuming any of them would guess them. Version 6 holds the same
+    // fields in another order; reading it would take a second list of them.
     return make_error(StatusCode::kVersionMismatch,
-                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 6; "
+                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 7; "
                                         "version 1 predates the transfer modes: rerun from the start)"
-                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 6; "
+                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 7; "
                                         "version 2 predates the grow agent: rerun from the start)"
-                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 6; "
+                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 7; "
                                         "version 3 predates the race agent: rerun from the start)"
-                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 6; "
+                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 7; "
                                         "version 4 predates the divergence check: rerun from the start)"
-                      : version == 5u ? "checkpoint format version 5 is not supported (this build reads version 6; "
+                      : version == 5u ? "checkpoint format version 5 is not supported (this build reads version 7; "
                                         "version 5 predates the plant in the configuration: rerun from the start)"
-                                      : "checkpoint format version is not supported (this build reads version 6)");
+                      : version == 6u ? "checkpoint format version 6 is not supported (this build reads version 7; "
+                                        "version 6 orders its configuration before the field table: rerun from the "
+                                        "start)"
+                                      : "checkpoint format version is not supported (this build reads version 7)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {

@@ -6,6 +6,15 @@
 
 namespace nasdqn {
 
+const char* score_rule_name(ScoreRule rule) {
+  switch (rule) {
+    case ScoreRule::kLatest: return "latest";
+    case ScoreRule::kMean: return "mean";
+    case ScoreRule::kBest: return "best";
+  }
+  return "latest";
+}
+
 Status controller_config_validate(const ControllerConfig& c) {
   NASDQN_RETURN_IF_ERROR(check_in_range(c.epsilon_start, 0.0f, 1.0f, "controller.epsilon_start must be in [0, 1]"));
   NASDQN_RETURN_IF_ERROR(check_in_range(c.epsilon_decay, 0.0f, 1.0f, "controller.epsilon_decay must be in [0, 1]"));

@@ -35,9 +35,10 @@ namespace nasdqn {
 // target network; version 5 dqn.finite_check_every and the running
 // episode's loss sum; version 6 the plant (its kind and CartPole's
 // parameters), the plant's state as its own number of values, and the
-// transitions at the plant's observation size. Versions 1 to 5 are refused
-// by name.
-constexpr std::uint32_t kCheckpointVersion = 6;
+// transitions at the plant's observation size; version 7 writes the
+// configuration as the field table lists it (nasdqn/config_fields.h).
+// Versions 1 to 6 are refused by name.
+constexpr std::uint32_t kCheckpointVersion = 7;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.

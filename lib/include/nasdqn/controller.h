@@ -38,6 +38,9 @@ constexpr int kControllerKindCount = 3;
 enum class ScoreRule : std::uint8_t { kLatest = 0, kMean = 1, kBest = 2 };
 constexpr int kScoreRuleCount = 3;
 
+// "latest", "mean", "best".
+const char* score_rule_name(ScoreRule rule);
+
 struct ControllerConfig {
   float epsilon_start = 1.0f;   // eps_0, [0, 1]
   float epsilon_decay = 0.95f;  // rho, (0, 1]

@@ -1,0 +1,283 @@
+#include "nasdqn/config_fields.h"
+
+#include <cstddef>
+
+#include "nasdqn/nasdqn.h"
+
+namespace nasdqn {
+namespace {
+
+// An enum field is read and written through its one byte.
+static_assert(sizeof(AgentKind) == 1 && sizeof(ScoreRule) == 1 && sizeof(TransferMode) == 1 &&
+                  sizeof(RaceNomination) == 1 && sizeof(RaceRestart) == 1 && sizeof(PlantKind) == 1 &&
+                  sizeof(DqnOptimizer) == 1,
+              "enum fields are one byte");
+
+constexpr std::uint8_t agent_bit(AgentKind a) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(a)); }
+constexpr std::uint8_t plant_bit(PlantKind p) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(p)); }
+
+constexpr std::uint8_t kGrowOnly = agent_bit(AgentKind::kGrow);
+constexpr std::uint8_t kRaceOnly = agent_bit(AgentKind::kRace);
+constexpr std::uint8_t kKeepers = kGrowOnly | kRaceOnly;  // agents that keep networks to deploy
+constexpr std::uint8_t kPendulum = plant_bit(PlantKind::kPendulum);
+constexpr std::uint8_t kCartPole = plant_bit(PlantKind::kCartPole);
+
+// A field as most are: settable, stored, always in config.json, read by
+// every agent, no C member.
+constexpr ConfigField field(const char* name, FieldType type, const char* help, void* (*at)(TrainerConfig&)) {
+  return ConfigField{name, type, help, at, nullptr, 0, true, true, FieldInFile::kAlways, 0, 0, "", -1};
+}
+
+// The modifiers of the few that differ.
+constexpr ConfigField named(ConfigField f, const char* (*enum_name)(std::uint8_t), int count) {
+  f.enum_name = enum_name;
+  f.enum_count = static_cast<std::uint8_t>(count);
+  return f;
+}
+constexpr ConfigField in_c(ConfigField f, std::size_t offset) {
+  f.c_offset = static_cast<std::int16_t>(offset);
+  return f;
+}
+constexpr ConfigField for_agents(ConfigField f, std::uint8_t agents) {
+  f.agents = agents;
+  return f;
+}
+constexpr ConfigField of_plant(ConfigField f, std::uint8_t plants, FieldInFile in_file) {
+  f.plants = plants;
+  f.in_file = in_file;
+  return f;
+}
+constexpr ConfigField in_file(ConfigField f, FieldInFile where) {
+  f.in_file = where;
+  return f;
+}
+constexpr ConfigField absent_means(ConfigField f, const char* value) {
+  f.absent_value = value;
+  return f;
+}
+// Decided by the agent preset, never by name.
+constexpr ConfigField preset(ConfigField f) {
+  f.settable = false;
+  f.in_file = FieldInFile::kNever;
+  return f;
+}
+// A view of another field: set and shown, not stored.
+constexpr ConfigField view(ConfigField f) {
+  f.stored = false;
+  return f;
+}
+
+#define AT(MEMBER) [](TrainerConfig& c) -> void* { return &c.MEMBER; }
+#define NAMES(TYPE, FN) [](std::uint8_t v) { return FN(static_cast<TYPE>(v)); }
+#define C_AT(MEMBER) offsetof(nasdqn_trainer_config, MEMBER)
+
+using T = FieldType;
+
+constexpr ConfigField kFields[] = {
+    preset(field("agent", T::kEnum, "the agent kind", AT(agent))),
+    preset(field("fixed_arch", T::kArch, "the fixed agent's shape", AT(fixed_arch))),
+    preset(field("space", T::kSpace, "the search space, every configuration", AT(space))),
+    in_c(field("episodes", T::kU32, "episodes per run", AT(total_episodes)), C_AT(total_episodes)),
+    in_c(field("interval", T::kU32, "M, episodes between architecture updates", AT(interval_episodes)),
+         C_AT(interval_episodes)),
+    in_file(in_c(field("seed", T::kU64, "master seed of one run (set per run by --seeds)", AT(seed)), C_AT(seed)),
+            FieldInFile::kNever),
+    field("prune_keep_fraction", T::kF32, "replay fraction kept on a switch, [0, 1]", AT(prune_keep_fraction)),
+    field("final_architecture_update", T::kBool, "run Algorithm 1's update after the last episode too",
+          AT(final_architecture_update)),
+    in_c(field("probe_states", T::kU32, "Q-drift probe states, 1..1024", AT(probe_states)), C_AT(probe_states)),
+    field("probe_theta", T::kF32, "pendulum probe theta range +-, rad", AT(probe_theta)),
+    field("probe_omega", T::kF32, "pendulum probe omega range +-, rad/s", AT(probe_omega)),
+    in_c(in_file(named(field("plant", T::kEnum, "the built-in plant a run trains on", AT(plant.kind)),
+                       NAMES(PlantKind, plant_name), kPlantKindCount),
+                 FieldInFile::kIfNotDefault),
+         C_AT(plant)),
+    of_plant(field("env.gravity", T::kF32, "pendulum g, m/s^2", AT(plant.pendulum.gravity)), kPendulum,
+             FieldInFile::kAlways),
+    of_plant(field("env.mass", T::kF32, "pendulum m, kg", AT(plant.pendulum.mass)), kPendulum, FieldInFile::kAlways),
+    of_plant(field("env.length", T::kF32, "pendulum l, m", AT(plant.pendulum.length)), kPendulum,
+             FieldInFile::kAlways),
+    of_plant(field("env.dt", T::kF32, "pendulum integration step, s", AT(plant.pendulum.dt)), kPendulum,
+             FieldInFile::kAlways),
+    of_plant(field("env.max_speed", T::kF32, "pendulum omega limit, rad/s", AT(plant.pendulum.max_speed)), kPendulum,
+             FieldInFile::kAlways),
+    of_plant(field("env.max_torque", T::kF32, "pendulum tau_max, N m", AT(plant.pendulum.max_torque)), kPendulum,
+             FieldInFile::kAlways),
+    of_plant(field("env.torque_cost", T::kF32, "pendulum lambda, the torque's share of the cost",
+                   AT(plant.pendulum.torque_cost)),
+             kPendulum, FieldInFile::kAlways),
+    in_c(of_plant(field("env.horizon", T::kU32, "pendulum T, steps per episode", AT(plant.pendulum.horizon)), kPendulum,
+                  FieldInFile::kAlways),
+         C_AT(horizon)),
+    of_plant(field("env.init_theta", T::kF32, "pendulum theta0 ~ U(+-x), rad", AT(plant.pendulum.init_theta)),
+             kPendulum, FieldInFile::kAlways),
+    of_plant(field("env.init_omega", T::kF32, "pendulum omega0 ~ U(+-x), rad/s", AT(plant.pendulum.init_omega)),
+             kPendulum, FieldInFile::kAlways),
+    of_plant(field("cartpole.gravity", T::kF32, "CartPole g, m/s^2", AT(plant.cartpole.gravity)), kCartPole,
+             FieldInFile::kIfPlant),
+    of_plant(field("cartpole.cart_mass", T::kF32, "CartPole cart mass, kg", AT(plant.cartpole.cart_mass)), kCartPole,
+             FieldInFile::kIfPlant),
+    of_plant(field("cartpole.pole_mass", T::kF32, "CartPole pole mass, kg", AT(plant.cartpole.pole_mass)), kCartPole,
+             FieldInFile::kIfPlant),
+    of_plant(field("cartpole.half_length", T::kF32, "CartPole half the pole's length, m",
+                   AT(plant.cartpole.half_length)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.force", T::kF32, "CartPole push of either action, N", AT(plant.cartpole.force)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.tau", T::kF32, "CartPole seconds per step", AT(plant.cartpole.tau)), kCartPole,
+             FieldInFile::kIfPlant),
+    of_plant(field("cartpole.semi_implicit", T::kBool, "CartPole semi-implicit Euler instead of explicit",
+                   AT(plant.cartpole.semi_implicit)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.x_threshold", T::kF32, "CartPole |x| that terminates, m", AT(plant.cartpole.x_threshold)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.theta_threshold", T::kF32, "CartPole |theta| that terminates, rad (12 degrees)",
+                   AT(plant.cartpole.theta_threshold)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.init_range", T::kF32, "CartPole start state U(+-x) on all four",
+                   AT(plant.cartpole.init_range)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.horizon", T::kU32, "CartPole steps before truncation", AT(plant.cartpole.horizon)),
+             kCartPole, FieldInFile::kIfPlant),
+    of_plant(field("cartpole.probe_speed", T::kF32, "CartPole velocity range of the synthetic probe states",
+                   AT(plant.cartpole.probe_speed)),
+             kCartPole, FieldInFile::kIfPlant),
+    field("dqn.gamma", T::kF32, "discount, [0, 1]", AT(dqn.gamma)),
+    in_c(field("dqn.batch_size", T::kU32, "minibatch, 1..4096", AT(dqn.batch_size)), C_AT(batch_size)),
+    in_file(named(field("dqn.optimizer", T::kEnum, "the learner's step on the clipped gradients (race: sgd only)",
+                        AT(dqn.optimizer)),
+                  NAMES(DqnOptimizer, dqn_optimizer_name), kDqnOptimizerCount),
+            FieldInFile::kIfNotDefault),
+    in_c(field("dqn.replay_capacity", T::kU32, "replay ring size, 1..2^24", AT(dqn.replay_capacity)),
+         C_AT(replay_capacity)),
+    in_c(field("dqn.learning_starts", T::kU32, "updates start at this replay size", AT(dqn.learning_starts)),
+         C_AT(learning_starts)),
+    field("dqn.target_sync_steps", T::kU32, "target sync period in env steps", AT(dqn.target_sync_steps)),
+    field("dqn.learning_rate", T::kF32, "alpha, the learner's step size", AT(dqn.learning_rate)),
+    field("dqn.grad_clip", T::kF32, "C, element-wise", AT(dqn.grad_clip)),
+    field("dqn.huber_delta", T::kF32, "Huber delta", AT(dqn.huber_delta)),
+    field("dqn.epsilon_start", T::kF32, "epsilon-greedy start", AT(dqn.epsilon_start)),
+    field("dqn.epsilon_decay", T::kF32, "per-episode factor", AT(dqn.epsilon_decay)),
+    field("dqn.epsilon_min", T::kF32, "floor", AT(dqn.epsilon_min)),
+    field("dqn.bootstrap_on_time_limit", T::kBool, "bootstrap through the time limit", AT(dqn.bootstrap_on_time_limit)),
+    absent_means(field("dqn.finite_check_every", T::kU32,
+                       "updates between scans of the parameters for NaN/Inf, >= 1 (also at every episode end)",
+                       AT(dqn.finite_check_every)),
+                 "1"),
+    field("controller.epsilon_start", T::kF32, "eps_0", AT(controller.epsilon_start)),
+    field("controller.epsilon_decay", T::kF32, "rho", AT(controller.epsilon_decay)),
+    field("controller.epsilon_min", T::kF32, "eps_min", AT(controller.epsilon_min)),
+    field("controller.temperature", T::kF32, "softmax tau", AT(controller.temperature)),
+    field("controller.zscore_epsilon", T::kF32, "z-score eps", AT(controller.zscore_epsilon)),
+    field("controller.top_k", T::kU32, "C_best size, 1..16", AT(controller.top_k)),
+    named(field("controller.score_rule", T::kEnum, "a configuration's score from its evaluations",
+                AT(controller.score_rule)),
+          NAMES(ScoreRule, score_rule_name), kScoreRuleCount),
+    named(field("transfer.mode", T::kEnum, "what a new network starts from on a switch (overlap: Algorithm 1)",
+                AT(transfer.mode)),
+          NAMES(TransferMode, transfer_mode_name), kTransferModeCount),
+    field("transfer.distill_tolerance", T::kF32, "stop at this relative Q RMSE on the probes",
+          AT(transfer.distill_tolerance)),
+    field("transfer.distill_agreement", T::kF32, "and this greedy agreement on the probes",
+          AT(transfer.distill_agreement)),
+    field("transfer.distill_max_steps", T::kU32, "distillation step cap", AT(transfer.distill_max_steps)),
+    field("transfer.distill_check_every", T::kU32, "steps between probe checks", AT(transfer.distill_check_every)),
+    field("transfer.distill_learning_rate", T::kF32, "Adam step size", AT(transfer.distill_learning_rate)),
+    field("transfer.distill_grad_clip", T::kF32, "element-wise gradient clip", AT(transfer.distill_grad_clip)),
+    field("transfer.distill_box_fraction", T::kF32, "share of distillation states drawn from the probe box",
+          AT(transfer.distill_box_fraction)),
+    field("transfer.distill_advantage_weight", T::kF32, "weight of the advantage term of the distillation loss",
+          AT(transfer.distill_advantage_weight)),
+    field("transfer.guard", T::kBool, "refuse switches that stay above the drift bound", AT(transfer.guard)),
+    field("transfer.guard_max_relative_drift", T::kF32, "the guard's bound on the relative Q RMSE",
+          AT(transfer.guard_max_relative_drift)),
+    view(field("space.layers", T::kSpaceLayers, "hidden layer counts", AT(space))),
+    view(field("space.units", T::kSpaceUnits, "units per layer", AT(space))),
+    view(field("space.activations", T::kSpaceActivations, "activations: relu, tanh, leaky_relu", AT(space))),
+    for_agents(field("grow.ladder", T::kLadder, "grow's shapes, smallest first, each step exact", AT(grow.ladder)),
+               kGrowOnly),
+    for_agents(in_c(field("grow.interval", T::kU32, "episodes between grow's checks", AT(grow.interval_episodes)),
+                    C_AT(grow_interval_episodes)),
+               kGrowOnly),
+    for_agents(in_c(field("grow.eval_episodes", T::kU32, "greedy episodes per check, 1..256", AT(grow.eval_episodes)),
+                    C_AT(grow_eval_episodes)),
+               kGrowOnly),
+    for_agents(in_c(field("grow.patience", T::kU32, "checks without improvement that make a plateau, 0..16",
+                          AT(grow.patience)),
+                    C_AT(grow_patience)),
+               kGrowOnly),
+    for_agents(in_c(field("grow.plateau_tolerance", T::kF32,
+                          "plateau/ceiling/helped tolerance, share of bound - random, [0, 1]",
+                          AT(grow.plateau_tolerance)),
+                    C_AT(grow_plateau_tolerance)),
+               kGrowOnly),
+    for_agents(in_c(field("grow.epsilon_on_growth", T::kF32, "epsilon-greedy raised to at least this on a growth",
+                          AT(grow.epsilon_on_growth)),
+                    C_AT(grow_epsilon_on_growth)),
+               kGrowOnly),
+    for_agents(in_c(field("grow.stop_when_unhelped", T::kBool, "stop growing once a growth did not help",
+                          AT(grow.stop_when_unhelped)),
+                    C_AT(grow_stop_when_unhelped)),
+               kGrowOnly),
+    for_agents(in_c(field("deploy.smallest_within", T::kF32,
+                          "grow, race: deploy the smallest kept network (race: final candidate) within X% of the "
+                          "best's gain over random, 0 = off",
+                          AT(deploy.smallest_within)),
+                    C_AT(deploy_smallest_within)),
+               kKeepers),
+    for_agents(in_c(field("deploy.best_evaluated", T::kBool,
+                          "grow, race: deploy the best-evaluated kept network (race: final candidate)",
+                          AT(deploy.best_evaluated)),
+                    C_AT(deploy_best_evaluated)),
+               kKeepers),
+    for_agents(field("race.challengers", T::kU32, "K, challengers racing beside the incumbent, 0..4",
+                     AT(race.challengers)),
+               kRaceOnly),
+    for_agents(field("race.interval", T::kU32, "episodes between the race's evaluations", AT(race.interval_episodes)),
+               kRaceOnly),
+    for_agents(field("race.eval_episodes", T::kU32, "greedy episodes per candidate and evaluation, 1..256",
+                     AT(race.eval_episodes)),
+               kRaceOnly),
+    for_agents(named(field("race.nomination", T::kEnum,
+                           "who nominates the challengers (the agent sets it: race learned, random-race uniform)",
+                           AT(race.nomination)),
+                     NAMES(RaceNomination, race_nomination_name), kRaceNominationCount),
+               kRaceOnly),
+    for_agents(named(field("race.restart", T::kEnum,
+                           "a nominee starts from the incumbent by preserve+distill, or fresh", AT(race.restart)),
+                     NAMES(RaceRestart, race_restart_name), kRaceRestartCount),
+               kRaceOnly),
+    for_agents(field("select.cost_weight", T::kF32,
+                     "race: return given up per 1,000 multiply-accumulates per action in a candidate's score, >= 0",
+                     AT(select.cost_weight)),
+               kRaceOnly),
+};
+
+#undef AT
+#undef NAMES
+#undef C_AT
+
+bool same_name(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return *a == *b;
+}
+
+}  // namespace
+
+const ConfigField* config_fields(std::size_t* count) {
+  *count = sizeof kFields / sizeof kFields[0];
+  return kFields;
+}
+
+const ConfigField* config_field_find(const char* name) {
+  if (name == nullptr) return nullptr;
+  for (const ConfigField& f : kFields) {
+    if (same_name(f.name, name)) return &f;
+  }
+  return nullptr;
+}
+
+}  // namespace nasdqn
