@@ -62,9 +62,11 @@ SummaryRuns committed_summary() {
 TEST_CASE("combine: only the new agents' parameters, agents and seeds may differ") {
   CHECK(is_new_agent_parameter("grow.ladder"));
   CHECK(is_new_agent_parameter("deploy.smallest_within"));
-  CHECK(is_new_agent_parameter("race.candidates"));
-  CHECK(is_new_agent_parameter("select.rule"));
-  CHECK_FALSE(is_new_agent_parameter("growth.rate"));   // a prefix is the name up to its dot
+  CHECK(is_new_agent_parameter("race.challengers"));
+  CHECK(is_new_agent_parameter("select.cost_weight"));
+  CHECK_FALSE(is_new_agent_parameter("race.candidates"));  // the field table's names only
+  CHECK_FALSE(is_new_agent_parameter("growth.rate"));
+  CHECK_FALSE(is_new_agent_parameter("transfer.mode"));   // every agent that switches reads it
   CHECK_FALSE(is_new_agent_parameter("dqn.gamma"));
   CHECK_FALSE(is_new_agent_parameter("agents"));
 
@@ -89,6 +91,24 @@ TEST_CASE("combine: only the new agents' parameters, agents and seeds may differ
   CHECK(config_conflict(grow_config(), missing) ==
         "env.horizon is absent from config.json (the runs) and 200 in summary.json");
   CHECK(config_conflict(grow_config(), {}).find("summary.json records no configuration") == 0);
+}
+
+TEST_CASE("combine: a field a file lacks is the value its field says absence means, and only that") {
+  // dqn.finite_check_every came after committed summaries; they ran with 1.
+  ConfigMembers checked = committed_config();
+  checked.emplace_back("dqn.finite_check_every", "1");
+  CHECK(config_conflict(checked, committed_config()) == "");
+  checked.back().second = "4";
+  CHECK(config_conflict(checked, committed_config()) ==
+        "dqn.finite_check_every is 4 in config.json (the runs) and absent from summary.json");
+  // dqn.optimizer is written only away from the default: absent is sgd.
+  ConfigMembers sgd = committed_config();
+  sgd.emplace_back("dqn.optimizer", "sgd");
+  CHECK(config_conflict(sgd, committed_config()) == "");
+  ConfigMembers adam = committed_config();
+  adam.emplace_back("dqn.optimizer", "adam");
+  CHECK(config_conflict(adam, committed_config()) ==
+        "dqn.optimizer is adam in config.json (the runs) and absent from summary.json");
 }
 
 TEST_CASE("combine: the summary's runs of agents neither run here nor named in config.json are kept") {
@@ -123,7 +143,7 @@ TEST_CASE("combine: a study adds seeds to an agent the summary holds, and replac
 
 TEST_CASE("combine: the combined configuration lists every agent and seed and keeps both sides' new parameters") {
   ConfigMembers summary_config = committed_config();
-  summary_config.emplace_back("race.candidates", "4");
+  summary_config.emplace_back("race.challengers", "4");
   std::vector<RunMetrics> all = committed_summary().runs;
   all.push_back(run("grow", 3, 180.0));
   const ConfigMembers c = combined_config(grow_config(), summary_config, all);
@@ -131,7 +151,7 @@ TEST_CASE("combine: the combined configuration lists every agent and seed and ke
   CHECK(c[0] == std::make_pair(std::string("agents"), std::string("nas,small,grow")));  // report order
   CHECK(c[1] == std::make_pair(std::string("seeds"), std::string("1,2,3")));
   CHECK(c[4] == std::make_pair(std::string("grow.ladder"), std::string("2x32-relu,3x64-relu")));
-  CHECK(c.back() == std::make_pair(std::string("race.candidates"), std::string("4")));
+  CHECK(c.back() == std::make_pair(std::string("race.challengers"), std::string("4")));
 }
 
 TEST_CASE("combine: the summary must be judged as the report judges") {

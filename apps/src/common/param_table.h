@@ -1,11 +1,13 @@
 // Every library hyperparameter by name, for `--set name=value` and for
-// DIR/config.json. One table, so the CLI, the config file and --help can
-// never disagree about what exists.
+// DIR/config.json: text forms of the library's field table
+// (nasdqn/config_fields.h), so the CLI, the config file, --help and the
+// checkpoint can never disagree about what exists.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "nasdqn/config_fields.h"
 #include "nasdqn/trainer.h"
 
 namespace nasdqn_app {
@@ -35,6 +37,9 @@ bool parse_activation(const std::string& s, nasdqn::Activation* out);
 
 // A shape by the name nasdqn::arch_name writes: "3x64-relu", "2x16-tanh".
 bool parse_arch_name(const std::string& s, nasdqn::ArchConfig* out);
+
+// Whether config.json holds `field` for a run of `config` (its in_file rule).
+bool param_in_file(const nasdqn::TrainerConfig& config, const nasdqn::ConfigField& field);
 
 // All parameters as "name": value JSON members (no braces), one per line.
 std::string params_json_members(const nasdqn::TrainerConfig& config, const std::string& indent);

@@ -62,4 +62,17 @@ std::string format_float(float v) {
   return buf;
 }
 
+std::string format_float_short(float v) {
+  char buf[32];
+  if (v == static_cast<float>(static_cast<long>(v)) && v > -1e7f && v < 1e7f) {
+    std::snprintf(buf, sizeof buf, "%ld", static_cast<long>(v));  // 10, not 1e+01
+    return buf;
+  }
+  for (int digits = 1; digits < 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
+    if (std::strtof(buf, nullptr) == v) return buf;
+  }
+  return format_float(v);
+}
+
 }  // namespace nasdqn_app

@@ -16,7 +16,10 @@ bool parse_bool(const std::string& text, bool* out);  // true/false/1/0/yes/no/o
 // Splits on ',' ; an empty item makes the list malformed.
 bool split_list(const std::string& text, std::vector<std::string>* out);
 
-// %.9g: the shortest form that round-trips every float.
+// %.9g: nine significant digits, which read back as v for every float.
 std::string format_float(float v);
+// The fewest significant digits that read back as v ("9.8" for 9.8f): for
+// people; files keep format_float's fixed nine.
+std::string format_float_short(float v);
 
 }  // namespace nasdqn_app

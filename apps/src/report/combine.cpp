@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "common/param_table.h"
+#include "nasdqn/config_fields.h"
 #include "report/report_agents.h"
 #include "report/report_format.h"
 #include "report/text_fields.h"
@@ -44,24 +46,29 @@ bool same_number(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::fm
 }  // namespace
 
 bool is_new_agent_parameter(const std::string& key) {
-  for (const char* prefix : {"grow.", "deploy.", "race.", "select."}) {
-    if (key.rfind(prefix, 0) == 0) return true;
-  }
-  return false;
+  const nasdqn::ConfigField* f = nasdqn::config_field_find(key.c_str());
+  return f != nullptr && f->agents != 0;
 }
 
-// Parameters added after summaries were committed, with the default every
-// run made before them used: absent on one side and at this value on the
-// other is no conflict.
-const char* later_parameter_default(const std::string& key) {
-  if (key == "dqn.finite_check_every") return "1";
-  return nullptr;
+namespace {
+
+// What a configuration that lacks `key` ran with: the value of runs made
+// before the field existed, or, for a field written only away from its
+// default, the default (null when absence says nothing).
+std::string absent_value(const std::string& key) {
+  const nasdqn::ConfigField* f = nasdqn::config_field_find(key.c_str());
+  if (f == nullptr) return "";
+  if (f->absent_value[0] != '\0') return f->absent_value;
+  if (f->in_file == nasdqn::FieldInFile::kIfNotDefault) return get_param(nasdqn::TrainerConfig{}, key);
+  return "";
 }
 
 bool absent_means_default(const std::string& key, const std::string& value) {
-  const char* d = later_parameter_default(key);
-  return d != nullptr && value == d;
+  const std::string d = absent_value(key);
+  return !d.empty() && value == d;
 }
+
+}  // namespace
 
 std::string config_conflict(const ConfigMembers& runs_config, const ConfigMembers& summary_config,
                             const std::string& runs_side) {

@@ -11,19 +11,34 @@
 namespace nasdqn_app {
 namespace {
 
+bool is_pendulum_field(const std::string& name) {
+  const nasdqn::ConfigField* f = nasdqn::config_field_find(name.c_str());
+  return f != nullptr && (f->plants >> static_cast<unsigned>(nasdqn::PlantKind::kPendulum) & 1u) != 0;
+}
+
 nasdqn::PendulumConfig pendulum_of(const ConfigParams& params) {
   nasdqn::TrainerConfig config;
   std::string ignored;
   for (const auto& kv : params) {
-    if (kv.first.compare(0, 4, "env.") == 0) set_param(config, kv.first, kv.second, &ignored);
+    if (is_pendulum_field(kv.first)) set_param(config, kv.first, kv.second, &ignored);
   }
   return config.plant.pendulum;
 }
 
+// Field by field, as the field table lists the pendulum's (their text is
+// exact: nine digits read back as the float).
 bool same_pendulum(const nasdqn::PendulumConfig& a, const nasdqn::PendulumConfig& b) {
-  return a.gravity == b.gravity && a.mass == b.mass && a.length == b.length && a.dt == b.dt &&
-         a.max_speed == b.max_speed && a.max_torque == b.max_torque && a.torque_cost == b.torque_cost &&
-         a.horizon == b.horizon && a.init_theta == b.init_theta && a.init_omega == b.init_omega;
+  nasdqn::TrainerConfig ca, cb;
+  ca.plant.pendulum = a;
+  cb.plant.pendulum = b;
+  std::size_t count = 0;
+  const nasdqn::ConfigField* fields = nasdqn::config_fields(&count);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (is_pendulum_field(fields[k].name) && get_param(ca, fields[k].name) != get_param(cb, fields[k].name)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 Yardstick solve_yardstick(const nasdqn::PendulumConfig& env) {
