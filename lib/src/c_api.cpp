@@ -7,6 +7,7 @@
 #include <cstring>
 #include <new>
 
+#include "nasdqn/agents.h"
 #include "nasdqn/config_fields.h"
 #include "nasdqn/mcu_profile.h"
 #include "nasdqn/policy.h"
@@ -60,7 +61,13 @@ constexpr std::size_t kTrainerHandleBytes = round_up(sizeof(nasdqn_trainer));
 
 int code(const Status& s) { return static_cast<int>(s.code); }
 constexpr int kNull = NASDQN_INVALID_ARGUMENT;
-constexpr std::uint32_t kMcuGrowAgentIndexForC = nasdqn::kMcuGrowAgentIndex;
+// The named agent (nasdqn/agents.h) each C agent is: FIXED is the medium
+// baseline.
+const char* preset_of_c_agent(std::uint32_t agent) {
+  static const char* const kNames[] = {"nas", "random", "medium", "grow"};
+  return kNames[agent];
+}
+
 
 // The Q-values of a refused call (nasdqn.h): those policy_act_checked writes.
 void refused_q(float* q_out, std::uint32_t actions = nasdqn::kActionCount) {
@@ -418,18 +425,15 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
 int nasdqn_trainer_config_paper(nasdqn_trainer_config* config, uint32_t agent) {
   if (config == nullptr || agent > NASDQN_AGENT_GROW) return kNull;
   nasdqn::TrainerConfig t;
-  t.agent = static_cast<nasdqn::AgentKind>(agent);
+  nasdqn::agent_preset_apply(*nasdqn::agent_preset_find(preset_of_c_agent(agent)), nasdqn::FixedShapes{}, t);
   return from_config(t, config);
 }
 
 int nasdqn_trainer_config_mcu(nasdqn_trainer_config* config, uint32_t agent) {
   if (config == nullptr || agent > NASDQN_AGENT_GROW) return kNull;
-  // mcu_profile_config's agents: 0 nas, 1 random, 2 small, 3 medium, 4 large,
-  // 6 grow.
-  const std::uint32_t profile_agent = agent == NASDQN_AGENT_FIXED  ? 3u
-                                      : agent == NASDQN_AGENT_GROW ? kMcuGrowAgentIndexForC
-                                                                   : agent;
-  return from_config(nasdqn::mcu_profile_config(profile_agent), config);
+  // mcu_profile_config takes the preset's index (golden.h's order).
+  const int profile_agent = nasdqn::agent_preset_index(preset_of_c_agent(agent));
+  return from_config(nasdqn::mcu_profile_config(static_cast<std::uint32_t>(profile_agent)), config);
 }
 
 int nasdqn_trainer_config_check(const nasdqn_trainer_config* config, const char** message) {

@@ -1,65 +1,53 @@
 #include "nasdqn/golden.h"
 
 #include "golden_run.h"
+#include "nasdqn/agents.h"
 #include "nasdqn/hash.h"
 
 namespace nasdqn {
 
 const char* golden_agent_name(std::uint32_t agent_index) {
-  static const char* const kNames[kGoldenAgentCount] = {"nas",    "random", "small", "medium",     "large",
-                                                        "nas-fp", "grow",   "race",  "random-race"};
-  return agent_index < kGoldenAgentCount ? kNames[agent_index] : "unknown";
+  std::size_t count = 0;
+  const AgentPreset* presets = agent_presets(&count);
+  return agent_index < kGoldenAgentCount ? presets[agent_index].name : "unknown";
 }
 
-void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchConfig& small,
-                        const ArchConfig& medium, const ArchConfig& large) {
-  switch (agent_index) {
-    case 0: c.agent = AgentKind::kNasDqn; break;
-    case 1: c.agent = AgentKind::kRandomNas; break;
-    case 2: c.agent = AgentKind::kFixed; c.fixed_arch = small; break;
-    case 3: c.agent = AgentKind::kFixed; c.fixed_arch = medium; break;
-    case 5:
-      c.agent = AgentKind::kNasDqn;
-      c.transfer.mode = TransferMode::kPreserveDistill;
-      c.transfer.distill_max_steps = 40;
-      c.transfer.distill_check_every = 10;
-      break;
-    case 6: {
-      // Three rungs, a check every 3 episodes on 4 start states, and every
-      // check a plateau (patience 0, tolerance 0), so the run grows 2x32 ->
-      // 2x64 at episode 3 and asks whether that helped at episode 6.
-      c.agent = AgentKind::kGrow;
-      ArchLadder ladder{};
-      ladder.rungs[0] = small;
-      ladder.rungs[1] = ArchConfig{small.layers, static_cast<std::uint16_t>(2u * small.units), small.activation};
-      ladder.rungs[2] = ArchConfig{static_cast<std::uint16_t>(small.layers + 1u),
-                                   static_cast<std::uint16_t>(2u * small.units), small.activation};
-      ladder.size = 3;
-      c.grow.ladder = ladder;
-      c.grow.interval_episodes = 3;
-      c.grow.eval_episodes = 4;
-      c.grow.patience = 0;
-      c.grow.plateau_tolerance = 0.0f;
-      c.grow.stop_when_unhelped = false;
-      break;
-    }
-    case 7:
-    case 8:
-      // Two challengers beside the incumbent, an evaluation every 3
-      // episodes on 4 start states, nominees distilled from the incumbent
-      // (capped at 40 steps as nas-fp's): two rounds of nominations and a
-      // final evaluation within the 9 episodes.
-      c.agent = AgentKind::kRace;
-      c.race.challengers = 2;
-      c.race.interval_episodes = 3;
-      c.race.eval_episodes = 4;
-      c.race.nomination = agent_index == 7 ? RaceNomination::kLearned : RaceNomination::kUniform;
-      c.race.restart = RaceRestart::kDistill;
-      c.transfer.distill_max_steps = 40;
-      c.transfer.distill_check_every = 10;
-      break;
-    default: c.agent = AgentKind::kFixed; c.fixed_arch = large; break;
-  }
+void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const FixedShapes& shapes) {
+  std::size_t count = 0;
+  const AgentPreset* presets = agent_presets(&count);
+  static_assert(kGoldenAgentCount <= 10, "the golden agents are the first presets");
+  const int large = agent_preset_index("large");
+  agent_preset_apply(presets[agent_index < kGoldenAgentCount ? agent_index : static_cast<std::uint32_t>(large)],
+                     shapes, c);
+  // Each setting below is read only by the agents it names, so it is set
+  // for all of them.
+  // nas-fp's switches and the race's nominees distil for at most 40 steps.
+  c.transfer.distill_max_steps = 40;
+  c.transfer.distill_check_every = 10;
+  // grow: three rungs, a check every 3 episodes on 4 start states, and
+  // every check a plateau (patience 0, tolerance 0), so the run grows 2x32
+  // -> 2x64 at episode 3 and asks whether that helped at episode 6.
+  const ArchConfig& small = shapes.small;
+  ArchLadder ladder{};
+  ladder.rungs[0] = small;
+  ladder.rungs[1] = ArchConfig{small.layers, static_cast<std::uint16_t>(2u * small.units), small.activation};
+  ladder.rungs[2] = ArchConfig{static_cast<std::uint16_t>(small.layers + 1u),
+                               static_cast<std::uint16_t>(2u * small.units), small.activation};
+  ladder.size = 3;
+  c.grow.ladder = ladder;
+  c.grow.interval_episodes = 3;
+  c.grow.eval_episodes = 4;
+  c.grow.patience = 0;
+  c.grow.plateau_tolerance = 0.0f;
+  c.grow.stop_when_unhelped = false;
+  // race and random-race: two challengers beside the incumbent, an
+  // evaluation every 3 episodes on 4 start states, nominees distilled from
+  // the incumbent: two rounds of nominations and a final evaluation within
+  // the 9 episodes.
+  c.race.challengers = 2;
+  c.race.interval_episodes = 3;
+  c.race.eval_episodes = 4;
+  c.race.restart = RaceRestart::kDistill;
 }
 
 void apply_golden_schedule(TrainerConfig& c) {
@@ -82,7 +70,7 @@ TrainerConfig golden_config(std::uint32_t agent_index, PlantKind plant) {
   TrainerConfig c;
   c.plant.kind = plant;
   if (plant == PlantKind::kCartPole) c.plant.cartpole.horizon = 40;
-  apply_golden_agent(c, agent_index, fixed_small(), fixed_medium(), fixed_large());
+  apply_golden_agent(c, agent_index, FixedShapes{});
   apply_golden_schedule(c);
   c.probe_states = 16;
   c.dqn.batch_size = 8;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "nasdqn/agents.h"
 #include "nasdqn/golden.h"
 #include "nasdqn/status.h"
 #include "nasdqn/trainer.h"
@@ -22,8 +23,7 @@ Status golden_run_config(const TrainerConfig& config, void* storage, std::size_t
 // architectures given, then nas-fp, then grow climbing from `small`, then
 // race and random-race over the configuration's space (index 4 and above
 // 8: large).
-void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const ArchConfig& small,
-                        const ArchConfig& medium, const ArchConfig& large);
+void apply_golden_agent(TrainerConfig& c, std::uint32_t agent_index, const FixedShapes& shapes);
 
 // The golden scenario's short schedule (seed 3, 9 episodes of 40 steps,
 // M = 3, learning from 50 transitions, target sync every 25 steps, fast

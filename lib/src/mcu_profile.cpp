@@ -6,7 +6,7 @@ namespace nasdqn {
 
 TrainerConfig mcu_profile_config(std::uint32_t agent_index) {
   TrainerConfig c;
-  apply_golden_agent(c, agent_index, mcu_fixed_small(), mcu_fixed_medium(), mcu_fixed_large());
+  apply_golden_agent(c, agent_index, FixedShapes{mcu_fixed_small(), mcu_fixed_medium(), mcu_fixed_large()});
   // Fixed agents ignore `space` (their storage follows from fixed_arch
   // alone); it is set for all five so that the configs differ only in agent.
   c.space = mcu_search_space();

@@ -106,7 +106,7 @@ bool parse_experiment_option(Args& args, ExperimentOptions* o, bool* handled, st
     }
     for (const std::string& a : o->agents) {
       if (!is_known_agent(a)) {
-        *error = "unknown agent '" + a + "' (nas, random, small, medium, large, nas-fp, random-fp, grow, race, random-race)";
+        *error = "unknown agent '" + a + "' (" + known_agent_names() + ")";
         return false;
       }
     }

@@ -3,36 +3,20 @@
 namespace nasdqn_app {
 
 bool apply_agent(const std::string& name, nasdqn::TrainerConfig* c) {
-  if (name == "nas") {
-    c->agent = nasdqn::AgentKind::kNasDqn;
-  } else if (name == "random") {
-    c->agent = nasdqn::AgentKind::kRandomNas;
-  } else if (name == "nas-fp" || name == "random-fp") {
-    // The same agents with switches that keep what was learned.
-    c->agent = name == "nas-fp" ? nasdqn::AgentKind::kNasDqn : nasdqn::AgentKind::kRandomNas;
-    c->transfer.mode = nasdqn::TransferMode::kPreserveDistill;
-  } else if (name == "grow") {
-    // Grows along grow.ladder when learning stalls (nasdqn/grow.h).
-    c->agent = nasdqn::AgentKind::kGrow;
-  } else if (name == "race" || name == "random-race") {
-    // Candidates trained side by side on one replay memory, compared on
-    // common start states (nasdqn/race.h); random-race nominates uniformly.
-    c->agent = nasdqn::AgentKind::kRace;
-    c->race.nomination = name == "race" ? nasdqn::RaceNomination::kLearned : nasdqn::RaceNomination::kUniform;
-  } else if (name == "small" || name == "medium" || name == "large") {
-    c->agent = nasdqn::AgentKind::kFixed;
-    c->fixed_arch = name == "small"    ? nasdqn::fixed_small()
-                    : name == "medium" ? nasdqn::fixed_medium()
-                                       : nasdqn::fixed_large();
-  } else {
-    return false;
-  }
+  const nasdqn::AgentPreset* preset = nasdqn::agent_preset_find(name.c_str());
+  if (preset == nullptr) return false;
+  nasdqn::agent_preset_apply(*preset, nasdqn::FixedShapes{}, *c);
   return true;
 }
 
-bool is_known_agent(const std::string& name) {
-  nasdqn::TrainerConfig c;
-  return apply_agent(name, &c);
+bool is_known_agent(const std::string& name) { return nasdqn::agent_preset_find(name.c_str()) != nullptr; }
+
+std::string known_agent_names() {
+  std::size_t count = 0;
+  const nasdqn::AgentPreset* presets = nasdqn::agent_presets(&count);
+  std::string out;
+  for (std::size_t k = 0; k < count; ++k) out += (k ? ", " : "") + std::string(presets[k].name);
+  return out;
 }
 
 double agent_cost(const nasdqn::TrainerConfig& c) {

@@ -1,18 +1,14 @@
-// The agents, by name: the paper's protocol's nas (NAS-DQN), random
-// (Random-NAS), small/medium/large (fixed 2x32, 3x64, 4x128 ReLU); and
-// nas-fp / random-fp, NAS-DQN and Random-NAS whose switches use the
-// preserve+distill transfer (nasdqn/transfer.h) instead of the paper's
-// overlap copy; grow, a network that grows along grow.ladder when its
-// learning stalls (nasdqn/grow.h); race and random-race, race.challengers
-// + 1 candidates trained side by side and compared at the same moment,
-// nominated by the learned controller or uniformly (nasdqn/race.h). The
-// other agents take transfer.mode from --set (grow always grows exactly;
-// the race uses only the distillation settings, for race.restart=distill).
+// The agents by name, from the library's table of presets
+// (nasdqn/agents.h): nas, random, small, medium, large, nas-fp, random-fp,
+// grow, race and random-race. The agents that do not set transfer.mode take
+// it from --set (grow always grows exactly; the race uses only the
+// distillation settings, for race.restart=distill).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "nasdqn/agents.h"
 #include "nasdqn/trainer.h"
 
 namespace nasdqn_app {
@@ -21,6 +17,9 @@ namespace nasdqn_app {
 bool apply_agent(const std::string& name, nasdqn::TrainerConfig* config);
 
 bool is_known_agent(const std::string& name);
+
+// "nas, random, small, ...": every agent's name, in the table's order.
+std::string known_agent_names();
 
 // Relative cost of one run (weights touched per step, averaged over the
 // search space for the NAS agents, times the candidates for the race):

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "nasdqn/agents.h"
 #include "report/switch_cost.h"
 
 namespace nasdqn_app {
@@ -31,7 +32,8 @@ std::string switch_summary_text(const RunData& run) {
   std::string out;
   // A race's switch is a promotion: the promoted network keeps its weights,
   // and the row's transfer columns describe the nominees' restarts instead.
-  const bool race = run.agent == "race" || run.agent == "random-race";
+  const nasdqn::AgentPreset* preset = nasdqn::agent_preset_find(run.agent.c_str());
+  const bool race = preset != nullptr && preset->kind == nasdqn::AgentKind::kRace;
   for (const DecisionRow& d : run.decisions) {
     if (!d.switched && !d.refused) continue;
     out += "  episode " + std::to_string(d.episode) + ": " + d.previous + " -> " + d.chosen;
