@@ -1,7 +1,9 @@
 # The nasdqn static library: pure computation, no I/O, no heap after init.
 add_library(nasdqn STATIC
   src/adam.cpp
+  src/agent_pool.cpp
   src/agent_presets.cpp
+  src/agent_table.cpp
   src/arch.cpp
   src/architecture_update.cpp
   src/c_api.cpp

@@ -1,9 +1,8 @@
 #include "architecture_update.h"
 
+#include "agent_table.h"
 #include "distill.h"
-#include "grow_update.h"
 #include "params_copy.h"
-#include "race_update.h"
 #include "sink_notify.h"
 
 namespace nasdqn {
@@ -97,36 +96,9 @@ bool switch_architecture(Trainer& t, std::uint16_t new_index, DecisionRecord& re
 
 }  // namespace
 
-bool update_architecture(Trainer& t, const TrainerSink* sink) {
-  // The sink's bracket covers all of it (controller, build, transfer,
-  // distillation, prune) so a host can time what an update costs.
-  notify_update_begin(sink);
-  t.arch_updates += 1u;
-  DecisionRecord rec;
-  rec.update = t.arch_updates;
-  rec.episode = t.episodes_done;
-  rec.previous_index = t.current;
-  rec.interval_episodes = t.interval_episodes;
-  rec.transfer_mode = t.config.transfer.mode;
-  // Line 20: S(c_current) = mean(R_interval).
-  rec.interval_score = t.interval_return_sum / static_cast<float>(t.interval_episodes);
-  if (t.config.agent == AgentKind::kGrow) {
-    // grow replaces lines 21-30 with its check (nasdqn/grow.h): no
-    // controller, no prune, and a growth keeps everything learned.
-    rec.replay_before = t.replay.size;
-    rec.replay_after = t.replay.size;
-    rec.sample.chosen = t.current;
-    rec.switched = grow_check(t, rec);
-    rec.sample.chosen = t.current;
-  } else if (t.config.agent == AgentKind::kRace) {
-    // The race replaces lines 21-30 with its evaluation (nasdqn/race.h):
-    // a promotion transfers nothing and prunes nothing.
-    rec.replay_before = t.replay.size;
-    rec.replay_after = t.replay.size;
-    rec.switched = race_check(t, rec);
-  } else {
+bool search_update(Trainer& t, DecisionRecord& rec, bool update_score) {
   // Line 21: UpdateScore, skipped for Random-NAS.
-  if (t.config.agent != AgentKind::kRandomNas) {
+  if (update_score) {
     controller_update_score(t.controller, t.current, rec.interval_score);
     rec.score_updated = true;
   }
@@ -149,7 +121,24 @@ bool update_architecture(Trainer& t, const TrainerSink* sink) {
     // Line 30: c_current = c_new.
     t.current = c_new;
   }
-  }
+  return rec.switched;
+}
+
+bool update_architecture(Trainer& t, const TrainerSink* sink) {
+  // The sink's bracket covers all of it (controller, build, transfer,
+  // distillation, prune) so a host can time what an update costs.
+  notify_update_begin(sink);
+  t.arch_updates += 1u;
+  DecisionRecord rec;
+  rec.update = t.arch_updates;
+  rec.episode = t.episodes_done;
+  rec.previous_index = t.current;
+  rec.interval_episodes = t.interval_episodes;
+  rec.transfer_mode = t.config.transfer.mode;
+  // Line 20: S(c_current) = mean(R_interval).
+  rec.interval_score = t.interval_return_sum / static_cast<float>(t.interval_episodes);
+  // Lines 21-30, or the agent's own check instead (agent_table.h).
+  rec.switched = agent_ops(t.config.agent).update(t, rec);
   // Line 31: reset the interval.
   t.interval_return_sum = 0.0f;
   t.interval_episodes = 0;

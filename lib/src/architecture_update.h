@@ -23,6 +23,12 @@ DistillMemory trainer_distill_memory(const Trainer& trainer);
 // new network also gets fresh optimizer moments (dqn.optimizer = adam).
 void install_networks(Trainer& trainer, std::uint8_t slot, const MlpView& online, const MlpView& target);
 
+// Lines 21-30 of Algorithm 1 for the agents that search the pool's space
+// (nas, random, fixed): UpdateScore (unless `update_score` is false, as for
+// Random-NAS), SampleArchitecture and the switch. Fills `rec`; returns
+// whether the network was switched.
+bool search_update(Trainer& trainer, DecisionRecord& rec, bool update_score);
+
 // Runs the update (the interval must be complete), reports it to `sink`
 // (bracketed by on_switch_begin/end, then on_decision) and returns whether
 // the network was switched.

@@ -116,6 +116,12 @@ int write_blob(const nasdqn::MlpView& net, const nasdqn::PlantConfig* plant, con
   return code(nasdqn::policy_blob_save(net, out, capacity, written, *plant));
 }
 
+// Whether agents of `agent`'s kind read the field `name` (the field table
+// says which agents read what).
+bool reads(const char* name, nasdqn::AgentKind agent) {
+  return nasdqn::config_field_used_by(*nasdqn::config_field_find(name), agent);
+}
+
 // The scalar members of nasdqn_trainer_config are the field table's fields
 // with a C offset (nasdqn/config_fields.h); bool and enum fields are
 // uint32_t there. Into C++ only the fields the agent reads are copied, so a
@@ -204,7 +210,7 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
   t.space = nasdqn::cartesian_search_space(c->layers, c->layer_count, c->units, c->unit_count, acts,
                                            c->activation_count);
   t.fixed_arch = t.space.configs[0];
-  if (t.agent == nasdqn::AgentKind::kGrow) {
+  if (reads("grow.ladder", t.agent)) {
     if (c->ladder_count < 1u || c->ladder_count > NASDQN_MAX_LADDER) {
       return make_error(StatusCode::kInvalidArgument, "grow ladder needs 1..8 shapes");
     }
@@ -240,8 +246,13 @@ int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
   scalars_to_c(t, out);
   out.ladder_count = t.grow.ladder.size;
   for (std::uint16_t k = 0; k < t.grow.ladder.size; ++k) out.ladder[k] = from_arch(t.grow.ladder.rungs[k]);
+  // The lists hold the space the agent searches, or the fixed agent's one
+  // shape; for an agent that reads neither (grow climbs its ladder) they
+  // hold the configuration's space as it is, unchecked.
+  const bool searches = reads("space", t.agent);
+  const bool fixed = reads("fixed_arch", t.agent);
   nasdqn::SearchSpace space = t.space;
-  if (t.agent == nasdqn::AgentKind::kFixed) {
+  if (fixed) {
     space = nasdqn::SearchSpace{};
     space.configs[0] = t.fixed_arch;
     space.size = 1;
@@ -253,10 +264,11 @@ int from_config(const nasdqn::TrainerConfig& t, nasdqn_trainer_config* c) {
     out.activation_count = add_unique(out.activations, out.activation_count, static_cast<std::uint8_t>(a.activation));
   }
   nasdqn::TrainerConfig check;
-  if (!to_config(&out, &check).ok() || (t.agent != nasdqn::AgentKind::kGrow && check.space.size != space.size)) {
+  const bool checked = searches || fixed;
+  if (!to_config(&out, &check).ok() || (checked && check.space.size != space.size)) {
     return NASDQN_FAILED_PRECONDITION;
   }
-  if (t.agent == nasdqn::AgentKind::kGrow) {
+  if (!checked) {
     *c = out;
     return NASDQN_OK;
   }

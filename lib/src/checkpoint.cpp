@@ -1,6 +1,8 @@
 #include "nasdqn/checkpoint.h"
 
 #include "bytes.h"
+#include "checkpoint_io.h"
+#include "agent_table.h"
 #include "checks.h"
 #include "nasdqn/config_fields.h"
 
@@ -12,45 +14,6 @@ constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8;
 // A stored transition: state, next state, reward (floats), action, end.
 constexpr std::size_t transition_bytes(std::uint32_t observation_size) {
   return (2u * static_cast<std::size_t>(observation_size) + 1u) * 4u + 2u;
-}
-
-// One description of the field order, used for both directions: WriteIO
-// emits each field, ReadIO fills it. Keeping the order in one place is what
-// makes save -> load -> save byte-identical.
-struct WriteIO {
-  ByteWriter w;
-  void u8(std::uint8_t& v) { w.u8(v); }
-  void u16(std::uint16_t& v) { w.u16(v); }
-  void u32(std::uint32_t& v) { w.u32(v); }
-  void u64(std::uint64_t& v) { w.u64(v); }
-  void f32(float& v) { w.f32(v); }
-  void boolean(bool& v) { w.boolean(v); }
-  void fail() {}
-};
-
-struct ReadIO {
-  ByteReader r;
-  void u8(std::uint8_t& v) { v = r.u8(); }
-  void u16(std::uint16_t& v) { v = r.u16(); }
-  void u32(std::uint32_t& v) { v = r.u32(); }
-  void u64(std::uint64_t& v) { v = r.u64(); }
-  void f32(float& v) { v = r.f32(); }
-  void boolean(bool& v) { v = r.boolean(); }
-  void fail() { r.failed = true; }
-};
-
-template <typename E, typename IO>
-void io_enum(IO& io, E& e) {
-  std::uint8_t v = static_cast<std::uint8_t>(e);
-  io.u8(v);
-  e = static_cast<E>(v);
-}
-
-template <typename IO>
-void io_arch(IO& io, ArchConfig& a) {
-  io.u16(a.layers);
-  io.u16(a.units);
-  io_enum(io, a.activation);
 }
 
 template <typename IO>
@@ -98,16 +61,13 @@ void io_config(IO& io, TrainerConfig& c) {
   }
 }
 
-// Candidates of a race configuration (0 for the other agents). Bounded by
-// the validated configuration, never by the data.
-std::uint32_t race_slots(const TrainerConfig& c) {
-  return c.agent == AgentKind::kRace ? c.race.challengers + 1u : 0u;
-}
-
 template <typename IO>
 void io_rng(IO& io, Rng& r) {
   for (std::uint32_t& w : r.s) io.u32(w);
 }
+
+void agent_state_io(WriteIO& io, Trainer& t) { agent_checkpoint_ops(t.config.agent).write_state(t, io.w); }
+void agent_state_io(ReadIO& io, Trainer& t) { agent_checkpoint_ops(t.config.agent).read_state(t, io.r); }
 
 // The scalar state. Loops are bounded by the trainer's own (validated)
 // search-space size; the one count read from the data is checked at once.
@@ -157,36 +117,8 @@ void io_state(IO& io, Trainer& t) {
   io.u32(t.switches);
   io.boolean(t.deploy_previous);
   io.u16(t.previous_index);
-  // grow's state (its kept networks follow the weights). Bounded by the
-  // trainer's own ladder; empty for the other agents.
-  if (t.config.agent == AgentKind::kGrow) {
-    GrowState& g = t.grow;
-    for (std::uint16_t k = 0; k < t.space.size; ++k) {
-      io.boolean(g.snapshot_kept[k]);
-      io.f32(g.snapshot_eval[k]);
-    }
-    for (float& b : g.best_history) io.f32(b);
-    io.u32(g.checks_on_rung);
-    io.u32(g.checks);
-    io.u32(g.growths);
-    io.boolean(g.frozen);
-  }
-  // The race's state (its candidates' weights follow). Its start states and
-  // random-policy return follow from the configuration at init.
-  if (t.config.agent == AgentKind::kRace) {
-    RaceState& r = t.race;
-    for (std::uint32_t s = 0; s < race_slots(t.config); ++s) {
-      io.u16(r.config[s]);
-      io.boolean(r.evaluated[s]);
-      io.f32(r.eval_mean[s]);
-      io.f32(r.eval_std[s]);
-      io.f32(r.score[s]);
-    }
-    io.u8(r.incumbent);
-    io.u32(r.checks);
-    io.u32(r.promotions);
-    io.u32(r.nominations);
-  }
+  // The agent's own state (its networks follow the weights).
+  agent_state_io(io, t);
   // The learner's Adam: its bias correction (its moments follow the weights).
   if (t.config.dqn.optimizer == DqnOptimizer::kAdam) {
     io.f32(t.adam.beta1_power);
@@ -199,24 +131,6 @@ void io_state(IO& io, Trainer& t) {
 std::size_t adam_param_count(const Trainer& t) {
   if (t.config.dqn.optimizer != DqnOptimizer::kAdam) return 0;
   return 2u * param_count(t.space.configs[t.current]);
-}
-
-// Floats of the race's candidates in a state, online and target each (0
-// for the other agents).
-std::size_t race_param_count(const Trainer& t) {
-  std::size_t n = 0;
-  for (std::uint32_t s = 0; s < race_slots(t.config); ++s) n += 2u * param_count(t.space.configs[t.race.config[s]]);
-  return n;
-}
-
-// Floats of grow's kept networks in a state (0 for the other agents).
-std::size_t kept_param_count(const Trainer& t) {
-  if (t.config.agent != AgentKind::kGrow) return 0;
-  std::size_t n = 0;
-  for (std::uint16_t k = 0; k < t.space.size; ++k) {
-    if (t.grow.snapshot_kept[k]) n += param_count(t.space.configs[k]);
-  }
-  return n;
 }
 
 template <typename IO>
@@ -272,28 +186,9 @@ void write_payload(const Trainer& t, ByteWriter& w) {
   io_dims(io, dims);
   Trainer& mut = const_cast<Trainer&>(t);  // WriteIO only reads through the references
   io_state(io, mut);
-  // A race stores every candidate, the incumbent among them, in slot order;
-  // the other agents their online and target network.
-  for (std::uint32_t s = 0; s < race_slots(t.config); ++s) {
-    const std::size_t m = param_count(t.space.configs[t.race.config[s]]);
-    for (std::size_t k = 0; k < m; ++k) io.w.f32(t.race.online[s][k]);
-    for (std::size_t k = 0; k < m; ++k) io.w.f32(t.race.target[s][k]);
-  }
-  const std::size_t n = t.config.agent == AgentKind::kRace ? 0u : param_count(t.online.arch);
-  for (std::size_t k = 0; k < n; ++k) io.w.f32(t.online.params[k]);
-  for (std::size_t k = 0; k < n; ++k) io.w.f32(t.target.params[k]);
-  if (t.deploy_previous) {
-    const MlpView previous = trainer_trained_network(t);
-    const std::size_t m = param_count(previous.arch);
-    for (std::size_t k = 0; k < m; ++k) io.w.f32(previous.params[k]);
-  }
-  if (t.config.agent == AgentKind::kGrow) {
-    for (std::uint16_t r = 0; r < t.space.size; ++r) {
-      if (!t.grow.snapshot_kept[r]) continue;
-      const std::size_t m = param_count(t.space.configs[r]);
-      for (std::size_t k = 0; k < m; ++k) io.w.f32(t.grow.snapshots[r][k]);
-    }
-  }
+  // The agent's networks: online and target (and a finished run's
+  // deployed one, grow's kept ones), or every race candidate.
+  agent_checkpoint_ops(t.config.agent).write_params(t, io.w);
   const std::size_t moments = adam_param_count(t) / 2u;
   for (std::size_t k = 0; k < moments; ++k) io.w.f32(t.adam.m[k]);
   for (std::size_t k = 0; k < moments; ++k) io.w.f32(t.adam.v[k]);
@@ -393,29 +288,7 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   for (std::uint32_t k = 0; bad == nullptr && k < s.controller.best_count; ++k) {
     if (s.controller.best_index[k] >= s.space.size) bad = "checkpoint C_best names a configuration outside the space";
   }
-  if (bad == nullptr && c.agent == AgentKind::kGrow) {
-    if (s.grow.growths != s.current || s.switches != s.grow.growths || s.grow.checks > s.arch_updates ||
-        s.grow.checks_on_rung > s.grow.checks)
-      bad = "checkpoint grow counters are inconsistent";
-    for (std::uint16_t k = 0; bad == nullptr && k < s.space.size; ++k) {
-      if (s.grow.snapshot_kept[k] && (k > s.current || !is_finite(s.grow.snapshot_eval[k])))
-        bad = "checkpoint keeps a network for a rung the run has not reached";
-    }
-  }
-  if (bad == nullptr && c.agent == AgentKind::kRace) {
-    const RaceState& r = s.race;
-    const std::uint32_t slots = race_slots(c);
-    bool racing[kMaxSearchSpace] = {};
-    for (std::uint32_t k = 0; bad == nullptr && k < slots; ++k) {
-      if (r.config[k] >= s.space.size || racing[r.config[k]]) bad = "checkpoint race candidates are not distinct configurations of the space";
-      else racing[r.config[k]] = true;
-    }
-    if (bad == nullptr && (r.incumbent >= slots || s.current != r.config[r.incumbent]))
-      bad = "checkpoint race incumbent is not one of its candidates";
-    else if (bad == nullptr && (r.checks > s.arch_updates || r.promotions > r.checks || s.switches != r.promotions ||
-                                s.deploy_previous))
-      bad = "checkpoint race counters are inconsistent";
-  }
+  if (bad == nullptr) bad = agent_checkpoint_ops(c.agent).check_state(s);
   for (float o : s.observation) {
     if (bad == nullptr && !is_finite(o)) bad = "checkpoint observation is not finite";
   }
@@ -440,7 +313,16 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   // and a full ring.
   Trainer probe;
   probe.config = config;
-  probe.controller.space_size = config.agent == AgentKind::kFixed ? 1 : config.space.size;
+  {
+    // The agent's state, constructed and sized as init would (nothing is
+    // carved: a measuring arena).
+    Arena measure;
+    TrainerFootprint unused;
+    probe.space = trainer_space(config);
+    agent_ops(config.agent).carve(config, probe.space, plant_spec(config.plant).state_size, measure, probe.grow,
+                                  probe.race, unused);
+  }
+  probe.controller.space_size = probe.space.size;
   probe.controller.config = config.controller;
   probe.controller.best_count = config.controller.top_k;
   ByteWriter w;
@@ -453,19 +335,12 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
     io_state(io, probe);
     w = io.w;
   }
-  // grow keeps one network per rung beside them.
-  std::size_t kept = 0;
-  if (config.agent == AgentKind::kGrow) {
-    const PlantSpec plant = plant_spec(config.plant);
-    for (std::uint16_t k = 0; k < config.grow.ladder.size; ++k) {
-      kept += param_count(arch_for_sizes(config.grow.ladder.rungs[k], plant.observation_size, plant.action_count));
-    }
-  }
-  // A race stores every candidate's online and target network.
-  kept += 2u * race_slots(config) * fp.max_params;
+  // The agent's networks: online, target and a deployed one, grow's kept
+  // ones, a race's candidates.
+  std::size_t kept = agent_checkpoint_ops(config.agent).capacity_params(config, fp.max_params);
   // The learner's Adam its two moments.
   if (config.dqn.optimizer == DqnOptimizer::kAdam) kept += 2u * fp.max_params;
-  *bytes = kHeaderBytes + w.pos + 3u * fp.max_params * 4u + kept * 4u +
+  *bytes = kHeaderBytes + w.pos + kept * 4u +
            static_cast<std::size_t>(config.dqn.replay_capacity) * transition_bytes(plant_spec(config.plant).observation_size) +
            4u;
   return ok_status();
@@ -578,18 +453,15 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   // 4. Variable-length parts: weights, then the ring; exact length, and
   // every transition's action and flag in range.
   const std::size_t weights_at = io.r.pos;
-  const std::size_t previous_count =
-      staged.deploy_previous ? param_count(staged.space.configs[staged.previous_index]) : 0u;
-  const std::size_t kept_count = kept_param_count(staged);
-  const bool race = staged.config.agent == AgentKind::kRace;
-  const std::size_t own_count = race ? race_param_count(staged) : 2u * param_count(arch);
+  const AgentCheckpointOps& agent = agent_checkpoint_ops(staged.config.agent);
+  const std::size_t own_count = agent.stored_params(staged);
   // A non-finite weight or transition value is refused: a trainer that
   // loaded it would only report, at its first step, a divergence that came
   // with the file. checkpoint_save refuses a trainer once it is known to
   // have diverged, so such a file is damaged, edited, or saved between two
   // of the divergence scans (dqn.finite_check_every > 1).
   const std::size_t adam_count = adam_param_count(staged);
-  const std::size_t weight_count = own_count + previous_count + kept_count + adam_count;
+  const std::size_t weight_count = own_count + adam_count;
   if (!io.r.skip(weight_count * 4u)) {
     return make_error(StatusCode::kCorruptData, "checkpoint weights are truncated");
   }
@@ -615,33 +487,10 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   }
   if (io.r.pos != io.r.size) return make_error(StatusCode::kCorruptData, "checkpoint has trailing bytes");
 
-  // 5. Everything checked: apply. The online network goes to pool slot 0;
-  // a race's candidates to their slots, the incumbent acting.
+  // 5. Everything checked: apply, the agent's networks where the trainer
+  // keeps them (the acting one in pool slot 0, a race's in their slots).
   ByteReader w{payload.data, payload.size, weights_at, false};
-  for (std::uint32_t s = 0; s < race_slots(staged.config); ++s) {
-    const std::size_t m = param_count(staged.space.configs[staged.race.config[s]]);
-    for (std::size_t k = 0; k < m; ++k) staged.race.online[s][k] = w.f32();
-    for (std::size_t k = 0; k < m; ++k) staged.race.target[s][k] = w.f32();
-  }
-  staged.active_slot = 0;
-  if (race) {
-    staged.online = MlpView{arch, staged.race.online[staged.race.incumbent]};
-    staged.target = MlpView{arch, staged.race.target[staged.race.incumbent]};
-  } else {
-    staged.online = MlpView{arch, staged.slot_params[0][0]};
-    staged.target = MlpView{arch, staged.slot_params[0][1]};
-  }
-  const std::size_t n = race ? 0u : param_count(arch);
-  for (std::size_t k = 0; k < n; ++k) staged.online.params[k] = w.f32();
-  for (std::size_t k = 0; k < n; ++k) staged.target.params[k] = w.f32();
-  // The network a finished run deploys (trainer_trained_network) goes to
-  // the idle slot, where the trainer left it.
-  for (std::size_t k = 0; k < previous_count; ++k) staged.slot_params[1][0][k] = w.f32();
-  for (std::uint16_t r = 0; r < staged.space.size && kept_count > 0u; ++r) {
-    if (!staged.grow.snapshot_kept[r]) continue;
-    const std::size_t m = param_count(staged.space.configs[r]);
-    for (std::size_t k = 0; k < m; ++k) staged.grow.snapshots[r][k] = w.f32();
-  }
+  agent.read_params(staged, arch, w);
   for (std::size_t k = 0; k < adam_count / 2u; ++k) staged.adam.m[k] = w.f32();
   for (std::size_t k = 0; k < adam_count / 2u; ++k) staged.adam.v[k] = w.f32();
   ReadIO ring{ByteReader{payload.data, payload.size, replay_at_pos, false}};

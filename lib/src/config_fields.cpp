@@ -19,6 +19,9 @@ constexpr std::uint8_t plant_bit(PlantKind p) { return static_cast<std::uint8_t>
 constexpr std::uint8_t kGrowOnly = agent_bit(AgentKind::kGrow);
 constexpr std::uint8_t kRaceOnly = agent_bit(AgentKind::kRace);
 constexpr std::uint8_t kKeepers = kGrowOnly | kRaceOnly;  // agents that keep networks to deploy
+constexpr std::uint8_t kFixedOnly = agent_bit(AgentKind::kFixed);
+constexpr std::uint8_t kSearchers =  // the agents whose networks come from `space`
+    agent_bit(AgentKind::kNasDqn) | agent_bit(AgentKind::kRandomNas) | kRaceOnly;
 constexpr std::uint8_t kPendulum = plant_bit(PlantKind::kPendulum);
 constexpr std::uint8_t kCartPole = plant_bit(PlantKind::kCartPole);
 
@@ -75,8 +78,8 @@ using T = FieldType;
 
 constexpr ConfigField kFields[] = {
     preset(field("agent", T::kEnum, "the agent kind", AT(agent))),
-    preset(field("fixed_arch", T::kArch, "the fixed agent's shape", AT(fixed_arch))),
-    preset(field("space", T::kSpace, "the search space, every configuration", AT(space))),
+    for_agents(preset(field("fixed_arch", T::kArch, "the fixed agent's shape", AT(fixed_arch))), kFixedOnly),
+    for_agents(preset(field("space", T::kSpace, "the search space, every configuration", AT(space))), kSearchers),
     in_c(field("episodes", T::kU32, "episodes per run", AT(total_episodes)), C_AT(total_episodes)),
     in_c(field("interval", T::kU32, "M, episodes between architecture updates", AT(interval_episodes)),
          C_AT(interval_episodes)),

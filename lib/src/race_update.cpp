@@ -1,10 +1,15 @@
 #include "race_update.h"
 
+#include <new>
+
+#include "agent_table.h"
 #include "architecture_update.h"
+#include "checkpoint_io.h"
 #include "check_rollouts.h"
 #include "checks.h"
 #include "distill.h"
 #include "params_copy.h"
+#include "pool_agent.h"
 
 namespace nasdqn {
 namespace {
@@ -285,5 +290,201 @@ int race_deployed_slot(const Trainer& t) {
   const int pick = deploy_pick(t.config.deploy, evals, kept, r.candidates, r.random_return);
   return pick < 0 ? -1 : order[pick];
 }
+
+// --- the race's operations (agent_table.h) ---
+namespace {
+namespace race_agent {
+
+// Candidates of a race configuration, bounded by the validated
+// configuration, never by data.
+std::uint32_t slots_of(const TrainerConfig& c) { return c.race.challengers + 1u; }
+
+Status validate(const TrainerConfig& c) {
+  NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
+  if (c.dqn.optimizer != DqnOptimizer::kSgd) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "dqn.optimizer adam is not available to race (each candidate would need its own moments)");
+  }
+  NASDQN_RETURN_IF_ERROR(race_config_validate(c.race));
+  if (c.race.challengers >= c.space.size) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "race.challengers must be below the search space's size (each candidate races its own "
+                      "configuration)");
+  }
+  return ok_status();
+}
+
+SearchSpace shapes(const TrainerConfig& c) { return c.space; }
+
+void start(Trainer& t) { race_start(t); }
+DqnLearnResult learn(Trainer& t) { return race_learn(t); }
+void sync_targets(Trainer& t) { race_sync_targets(t); }
+bool params_finite(const Trainer& t) { return race_params_finite(t); }
+
+// It nominates by the learned controller; random-race draws uniformly
+// itself and feeds nothing back.
+ControllerKind controller(const TrainerConfig& c) {
+  return c.race.nomination == RaceNomination::kLearned ? ControllerKind::kLearned : ControllerKind::kRandom;
+}
+
+std::uint32_t interval(const TrainerConfig& c) { return c.race.interval_episodes; }
+
+// A nominee restarted by distillation from the incumbent.
+bool carves_distill_moments(const TrainerConfig& c, const SearchSpace&) {
+  return c.race.restart == RaceRestart::kDistill && c.race.challengers > 0u;
+}
+
+// K + 1 (online, target) pairs at the space's largest size, in place of the
+// pool, and the evaluation's start states.
+void carve(const TrainerConfig& c, const SearchSpace& space, std::size_t state_size, Arena& arena, GrowState&,
+           RaceState& race, TrainerFootprint& fp) {
+  ::new (static_cast<void*>(&race)) RaceState();  // the trainer's state union now holds the race's
+  const std::size_t mark = arena.used;
+  const std::size_t max_params = max_param_count(space);
+  for (std::uint32_t k = 0; k < slots_of(c); ++k) {
+    race.online[k] = arena_take<float>(arena, max_params);
+    race.target[k] = arena_take<float>(arena, max_params);
+  }
+  race.eval_starts = arena_take<float>(arena, state_size * static_cast<std::size_t>(c.race.eval_episodes));
+  fp.race = arena.used - mark;
+}
+
+// The race replaces lines 21-30 with its evaluation (nasdqn/race.h): a
+// promotion transfers nothing and prunes nothing.
+bool update(Trainer& t, DecisionRecord& rec) {
+  rec.replay_before = t.replay.size;
+  rec.replay_after = t.replay.size;
+  return race_check(t, rec);
+}
+
+MlpView deployed(const Trainer& t) {
+  const int slot = race_deployed_slot(t);
+  if (slot < 0) return t.online;
+  return online_of(t, static_cast<std::uint32_t>(slot));
+}
+
+std::uint32_t candidate_count(const Trainer& t) { return t.race.candidates; }
+
+TrainerCandidate candidate(const Trainer& t, std::uint32_t k) {
+  if (k >= t.race.candidates) return TrainerCandidate{};
+  TrainerCandidate c;
+  c.network = online_of(t, k);
+  c.acting = k == t.race.incumbent;
+  c.evaluated = t.race.evaluated[k];
+  c.evaluation = t.race.eval_mean[k];
+  return c;
+}
+
+float random_return(const Trainer& t) { return t.race.random_return; }
+
+// Its start states and random-policy return follow from the configuration
+// at init; its candidates' weights follow the state.
+template <typename IO>
+void io_state(IO& io, Trainer& t) {
+  RaceState& r = t.race;
+  for (std::uint32_t s = 0; s < slots_of(t.config); ++s) {
+    io.u16(r.config[s]);
+    io.boolean(r.evaluated[s]);
+    io.f32(r.eval_mean[s]);
+    io.f32(r.eval_std[s]);
+    io.f32(r.score[s]);
+  }
+  io.u8(r.incumbent);
+  io.u32(r.checks);
+  io.u32(r.promotions);
+  io.u32(r.nominations);
+}
+
+void write_state(const Trainer& t, ByteWriter& w) {
+  WriteIO io{w};
+  io_state(io, const_cast<Trainer&>(t));  // WriteIO only reads through the references
+  w = io.w;
+}
+
+void read_state(Trainer& t, ByteReader& r) {
+  ReadIO io{r};
+  io_state(io, t);
+  r = io.r;
+}
+
+const char* check_state(const Trainer& s) {
+  const RaceState& r = s.race;
+  const std::uint32_t slots = slots_of(s.config);
+  bool racing[kMaxSearchSpace] = {};
+  for (std::uint32_t k = 0; k < slots; ++k) {
+    if (r.config[k] >= s.space.size || racing[r.config[k]]) {
+      return "checkpoint race candidates are not distinct configurations of the space";
+    }
+    racing[r.config[k]] = true;
+  }
+  if (r.incumbent >= slots || s.current != r.config[r.incumbent]) return "checkpoint race incumbent is not one of its candidates";
+  if (r.checks > s.arch_updates || r.promotions > r.checks || s.switches != r.promotions || s.deploy_previous)
+    return "checkpoint race counters are inconsistent";
+  return nullptr;
+}
+
+// Every candidate, the incumbent among them, in slot order: online, then
+// target.
+std::size_t stored_params(const Trainer& t) {
+  std::size_t n = 0;
+  for (std::uint32_t s = 0; s < slots_of(t.config); ++s) n += 2u * param_count(t.space.configs[t.race.config[s]]);
+  return n;
+}
+
+void write_params(const Trainer& t, ByteWriter& w) {
+  for (std::uint32_t s = 0; s < slots_of(t.config); ++s) {
+    const std::size_t m = param_count(t.space.configs[t.race.config[s]]);
+    for (std::size_t k = 0; k < m; ++k) w.f32(t.race.online[s][k]);
+    for (std::size_t k = 0; k < m; ++k) w.f32(t.race.target[s][k]);
+  }
+}
+
+void read_params(Trainer& t, const ArchConfig& arch, ByteReader& r) {
+  for (std::uint32_t s = 0; s < slots_of(t.config); ++s) {
+    const std::size_t m = param_count(t.space.configs[t.race.config[s]]);
+    for (std::size_t k = 0; k < m; ++k) t.race.online[s][k] = r.f32();
+    for (std::size_t k = 0; k < m; ++k) t.race.target[s][k] = r.f32();
+  }
+  t.active_slot = 0;
+  t.online = MlpView{arch, t.race.online[t.race.incumbent]};
+  t.target = MlpView{arch, t.race.target[t.race.incumbent]};
+}
+
+std::size_t capacity_params(const TrainerConfig& c, std::size_t max_params) {
+  return pool_agent::capacity_params(c, max_params) + 2u * slots_of(c) * max_params;
+}
+
+}  // namespace race_agent
+}  // namespace
+
+extern const AgentOps kRaceOps = {
+    race_agent::validate,
+    race_agent::shapes,
+    race_agent::controller,
+    race_agent::interval,
+    true,  // updates_after_final_episode
+    false,  // uses_pool
+    race_agent::carves_distill_moments,
+    race_agent::carve,
+    race_agent::start,
+    race_agent::learn,
+    race_agent::sync_targets,
+    race_agent::params_finite,
+    race_agent::update,
+    race_agent::deployed,
+    race_agent::candidate_count,
+    race_agent::candidate,
+    race_agent::random_return,
+};
+
+extern const AgentCheckpointOps kRaceCheckpointOps = {
+    race_agent::write_state,
+    race_agent::read_state,
+    race_agent::check_state,
+    race_agent::stored_params,
+    race_agent::write_params,
+    race_agent::read_params,
+    race_agent::capacity_params,
+};
 
 }  // namespace nasdqn

@@ -2,31 +2,22 @@
 
 #include <new>
 
+#include "agent_table.h"
 #include "architecture_update.h"
 #include "arena.h"
 #include "checks.h"
 #include "dassert.h"
 #include "epsilon.h"
-#include "grow_update.h"
 #include "params_copy.h"
-#include "race_update.h"
 #include "sink_notify.h"
 
 namespace nasdqn {
 namespace {
 
-// The shapes the agent trains, each between the plant's sizes.
-SearchSpace effective_space(const TrainerConfig& cfg) {
-  SearchSpace s{};
-  if (cfg.agent == AgentKind::kGrow) {
-    for (std::uint16_t k = 0; k < cfg.grow.ladder.size; ++k) s.configs[k] = cfg.grow.ladder.rungs[k];
-    s.size = cfg.grow.ladder.size;
-  } else if (cfg.agent != AgentKind::kFixed) {
-    s = cfg.space;
-  } else {
-    s.configs[0] = cfg.fixed_arch;
-    s.size = 1;
-  }
+}  // namespace
+
+SearchSpace trainer_space(const TrainerConfig& cfg) {
+  SearchSpace s = agent_ops(cfg.agent).shapes(cfg);
   const PlantSpec plant = plant_spec(cfg.plant);
   for (std::uint16_t k = 0; k < s.size; ++k) {
     s.configs[k] = arch_for_sizes(s.configs[k], plant.observation_size, plant.action_count);
@@ -34,25 +25,7 @@ SearchSpace effective_space(const TrainerConfig& cfg) {
   return s;
 }
 
-ControllerKind controller_kind(const TrainerConfig& cfg) {
-  switch (cfg.agent) {
-    case AgentKind::kNasDqn: return ControllerKind::kLearned;
-    case AgentKind::kRandomNas: return ControllerKind::kRandom;
-    case AgentKind::kFixed: return ControllerKind::kFixed;
-    case AgentKind::kGrow: return ControllerKind::kFixed;  // grows by its own tests, rung 0 first
-    case AgentKind::kRace:  // nominates; random-race draws uniformly itself and feeds nothing back
-      return cfg.race.nomination == RaceNomination::kLearned ? ControllerKind::kLearned : ControllerKind::kRandom;
-  }
-  return ControllerKind::kFixed;
-}
-
-// Adam's moments: for a switch that distils, or a race that restarts its
-// nominees by distillation (and has challengers to restart).
-bool carves_distill_moments(const TrainerConfig& cfg, const SearchSpace& space) {
-  if (cfg.agent == AgentKind::kGrow) return false;
-  if (cfg.agent == AgentKind::kRace) return cfg.race.restart == RaceRestart::kDistill && cfg.race.challengers > 0u;
-  return transfer_distills(cfg.transfer.mode) && space.size > 1u;
-}
+namespace {
 
 // The Trainer members that point into the storage block, under the same
 // names: measuring a footprint carves into this (a few hundred bytes of
@@ -70,8 +43,11 @@ struct CarvedPointers {
   float* distill_m = nullptr;
   float* distill_v = nullptr;
   AdamMoments adam;
-  GrowState grow;
-  RaceState race;
+  union {  // as the Trainer's: the agent's carve constructs its own
+    GrowState grow;
+    RaceState race;
+  };
+  CarvedPointers() : grow() {}
 };
 
 // Carves the block (or measures it when arena.base is null) into `t`, a
@@ -88,13 +64,11 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   const PlantSpec plant = plant_spec(cfg.plant);
   const std::size_t inputs = plant.observation_size;
   const std::size_t outputs = plant.action_count;
-  const std::size_t state_size = plant.state_size;  // grow's and race's start states
   fp.max_params = max_params;
 
-  // The race keeps its candidates in its own slots instead of the pool.
-  const bool race = cfg.agent == AgentKind::kRace;
+  const AgentOps& agent = agent_ops(cfg.agent);
   std::size_t mark = arena.used;
-  for (int slot = 0; slot < 2 && !race; ++slot) {
+  for (int slot = 0; slot < 2 && agent.uses_pool; ++slot) {
     for (int role = 0; role < 2; ++role) t.slot_params[slot][role] = arena_take<float>(arena, max_params);
   }
   fp.networks = arena.used - mark;
@@ -133,7 +107,7 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   fp.probes = arena.used - mark;
 
   mark = arena.used;
-  if (carves_distill_moments(cfg, space)) {
+  if (agent.carves_distill_moments(cfg, space)) {
     t.distill_m = arena_take<float>(arena, max_params);
     t.distill_v = arena_take<float>(arena, max_params);
   }
@@ -146,24 +120,8 @@ void carve(const TrainerConfig& cfg, const SearchSpace& space, Arena& arena, Poi
   }
   fp.optimizer = arena.used - mark;
 
-  mark = arena.used;
-  if (cfg.agent == AgentKind::kGrow) {
-    for (std::uint16_t k = 0; k < space.size; ++k) {
-      t.grow.snapshots[k] = arena_take<float>(arena, param_count(space.configs[k]));
-    }
-    t.grow.eval_starts = arena_take<float>(arena, state_size * static_cast<std::size_t>(cfg.grow.eval_episodes));
-  }
-  fp.kept = arena.used - mark;
-
-  mark = arena.used;
-  if (race) {
-    for (std::uint32_t k = 0; k <= cfg.race.challengers; ++k) {
-      t.race.online[k] = arena_take<float>(arena, max_params);
-      t.race.target[k] = arena_take<float>(arena, max_params);
-    }
-    t.race.eval_starts = arena_take<float>(arena, state_size * static_cast<std::size_t>(cfg.race.eval_episodes));
-  }
-  fp.race = arena.used - mark;
+  // The agent's own: grow's kept networks, the race's candidates.
+  agent.carve(cfg, space, plant.state_size, arena, t.grow, t.race, fp);
 
   fp.total = arena.used;
 }
@@ -183,10 +141,7 @@ void start_episode(Trainer& t) {
 
 // The learning networks' parameters: the acting one, and every race
 // candidate.
-bool learning_params_finite(const Trainer& t) {
-  if (t.config.agent == AgentKind::kRace) return race_params_finite(t);
-  return params_finite(t.online.params, param_count(t.online.arch));
-}
+bool learning_params_finite(const Trainer& t) { return agent_ops(t.config.agent).params_finite(t); }
 
 void mark_diverged(Trainer& t, DivergenceKind kind) {
   t.divergence.kind = kind;
@@ -230,11 +185,10 @@ void store_and_learn(Trainer& t, float reward, const float* next_observation, bo
   t.episode_return = t.episode_return + reward;
   t.episode_step += 1u;
   t.total_steps += 1u;
-  const bool race = cfg.agent == AgentKind::kRace;
+  const AgentOps& agent = agent_ops(cfg.agent);
   if (t.replay.size >= cfg.dqn.learning_starts) {
     // One minibatch; in a race every candidate learns on it.
-    const DqnLearnResult learned =
-        race ? race_learn(t) : dqn_update(cfg.dqn, t.online, t.target, t.replay, t.replay_rng, t.work, &t.adam);
+    const DqnLearnResult learned = agent.learn(t);
     t.total_updates += 1u;
     t.episode_updates += 1u;
     t.episode_loss_sum = t.episode_loss_sum + learned.mean_loss;
@@ -244,13 +198,7 @@ void store_and_learn(Trainer& t, float reward, const float* next_observation, bo
       mark_diverged(t, DivergenceKind::kParameters);
     }
   }
-  if (t.total_steps % cfg.dqn.target_sync_steps == 0u) {
-    if (race) {
-      race_sync_targets(t);
-    } else {
-      copy_params(t.online.params, t.target.params, param_count(t.online.arch));
-    }
-  }
+  if (t.total_steps % cfg.dqn.target_sync_steps == 0u) agent.sync_targets(t);
 }
 
 // Lines 15-17: report the episode, decay epsilon-greedy's epsilon (once per
@@ -279,7 +227,7 @@ void end_episode(Trainer& t, const TrainerSink* sink) {
 // episode, so that the network a run ends with is evaluated and kept; the
 // race likewise, so that its deployed incumbent won the final evaluation.
 bool interval_complete(Trainer& t) {
-  if (t.config.agent == AgentKind::kGrow || t.config.agent == AgentKind::kRace) {
+  if (agent_ops(t.config.agent).updates_after_final_episode) {
     return t.interval_episodes >= trainer_interval_episodes(t.config) || trainer_finished(t);
   }
   if (t.interval_episodes < t.config.interval_episodes) return false;
@@ -293,35 +241,13 @@ bool interval_complete(Trainer& t) {
 
 }  // namespace
 
-std::uint32_t trainer_interval_episodes(const TrainerConfig& c) {
-  if (c.agent == AgentKind::kGrow) return c.grow.interval_episodes;
-  if (c.agent == AgentKind::kRace) return c.race.interval_episodes;
-  return c.interval_episodes;
-}
+std::uint32_t trainer_interval_episodes(const TrainerConfig& c) { return agent_ops(c.agent).interval(c); }
 
 Status trainer_config_validate(const TrainerConfig& c) {
   if (static_cast<int>(c.agent) >= kAgentKindCount) {
     return make_error(StatusCode::kInvalidArgument, "agent must be nas, random, fixed, grow or race");
   }
-  if (c.agent == AgentKind::kFixed) {
-    NASDQN_RETURN_IF_ERROR(arch_validate(c.fixed_arch));
-  } else if (c.agent == AgentKind::kGrow) {
-    NASDQN_RETURN_IF_ERROR(grow_config_validate(c.grow));
-  } else {
-    NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
-  }
-  if (c.agent == AgentKind::kRace && c.dqn.optimizer != DqnOptimizer::kSgd) {
-    return make_error(StatusCode::kInvalidArgument,
-                      "dqn.optimizer adam is not available to race (each candidate would need its own moments)");
-  }
-  if (c.agent == AgentKind::kRace) {
-    NASDQN_RETURN_IF_ERROR(race_config_validate(c.race));
-    if (c.race.challengers >= c.space.size) {
-      return make_error(StatusCode::kInvalidArgument,
-                        "race.challengers must be below the search space's size (each candidate races its own "
-                        "configuration)");
-    }
-  }
+  NASDQN_RETURN_IF_ERROR(agent_ops(c.agent).validate(c));
   if (c.total_episodes < 1u) {
     return make_error(StatusCode::kInvalidArgument, "total_episodes must be >= 1");
   }
@@ -353,7 +279,7 @@ Status trainer_footprint(const TrainerConfig& config, TrainerFootprint* out) {
   Arena measure;
   CarvedPointers unused;  // receives null pointers only
   TrainerFootprint fp;
-  carve(config, effective_space(config), measure, unused, fp);
+  carve(config, trainer_space(config), measure, unused, fp);
   *out = fp;
   return ok_status();
 }
@@ -383,7 +309,7 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
   // the stack first (2.7 KiB of the Cortex-M4F's worst-case stack).
   ::new (static_cast<void*>(t)) Trainer();
   t->config = config;
-  t->space = effective_space(config);
+  t->space = trainer_space(config);
   Arena arena;
   arena.base = static_cast<std::uint8_t*>(storage);
   arena.capacity = storage_bytes;
@@ -406,24 +332,11 @@ Status trainer_init(Trainer* t, const TrainerConfig& config, void* storage, std:
     plant_synthetic_observation(config.plant, box, probe_rng, t->probe_x + p * plant.observation_size);
   }
 
-  NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, controller_kind(config),
+  NASDQN_RETURN_IF_ERROR(controller_init(&t->controller, agent_ops(config.agent).controller(config),
                                          config.controller, t->space.size, 0));
 
   t->epsilon = config.dqn.epsilon_start;
-  if (config.agent == AgentKind::kRace) {
-    race_start(*t);  // the smallest configuration acts; K challengers beside it
-    return ok_status();
-  }
-  // Algorithm 1, lines 1-4: sample c_current, build Q_w and Q_w- (the target
-  // starts as a copy of the online network), empty interval.
-  t->current = controller_sample(t->controller, t->controller_rng, nullptr);
-  t->active_slot = 0;
-  t->online = MlpView{t->space.configs[t->current], t->slot_params[0][0]};
-  t->target = MlpView{t->space.configs[t->current], t->slot_params[0][1]};
-  mlp_init(t->online, t->init_rng);
-  copy_params(t->online.params, t->target.params, param_count(t->online.arch));
-  adam_moments_reset(t->adam, param_count(t->online.arch));
-  if (config.agent == AgentKind::kGrow) grow_start(*t);
+  agent_ops(config.agent).start(*t);  // Algorithm 1's lines 1-4, or the agent's own start
   return ok_status();
 }
 
@@ -544,19 +457,21 @@ const char* divergence_kind_text(DivergenceKind kind) {
   return "none";  // GCOVR_EXCL_LINE: the switch covers every kind
 }
 
-MlpView trainer_trained_network(const Trainer& t) {
-  if (t.config.agent == AgentKind::kRace) {
-    const int slot = race_deployed_slot(t);
-    if (slot < 0) return t.online;
-    return MlpView{t.space.configs[t.race.config[slot]], t.race.online[slot]};
-  }
-  if (t.config.agent == AgentKind::kGrow) {
-    const int rung = grow_deployed_rung(t);
-    if (rung < 0) return t.online;
-    return MlpView{t.space.configs[rung], t.grow.snapshots[rung]};
-  }
-  if (!t.deploy_previous) return t.online;
-  return MlpView{t.space.configs[t.previous_index], t.slot_params[1u - t.active_slot][0]};
+MlpView trainer_trained_network(const Trainer& t) { return agent_ops(t.config.agent).deployed(t); }
+
+std::uint32_t trainer_candidate_count(const Trainer& t) {
+  if (t.online.params == nullptr) return 0;
+  return agent_ops(t.config.agent).candidate_count(t);
+}
+
+TrainerCandidate trainer_candidate(const Trainer& t, std::uint32_t k) {
+  if (k >= trainer_candidate_count(t)) return TrainerCandidate{};
+  return agent_ops(t.config.agent).candidate(t, k);
+}
+
+float trainer_random_return(const Trainer& t) {
+  if (t.online.params == nullptr) return 0.0f;
+  return agent_ops(t.config.agent).random_return(t);
 }
 
 void trainer_q_values(Trainer& t, const float* observation, float* q_out) {

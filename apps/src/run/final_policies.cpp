@@ -37,31 +37,31 @@ bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const 
   return true;
 }
 
-// A race's final candidates, smallest first (by arch_macs, then slot), as
-// kept policies: each with the final evaluation that ranked it and the
-// report's evaluation, so that any deployment rule (and the return-cost
-// trade-off of every candidate) can be read off the run afterwards.
-bool save_race_candidates(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
-                          FinalPolicies* out, std::string* error) {
+// The networks the agent kept (grow: one per rung, in rung order; a race:
+// its final candidates), smallest first (by arch_macs, then the agent's
+// order), as kept policies: each with the trainer's evaluation that chose
+// or ranked it and the report's, so that any deployment rule (and the
+// return-cost trade-off of every one) can be read off the run afterwards.
+// Beside them the network the run ended with.
+bool save_kept_policies(const RunSpec& spec, const std::string& stem, const nasdqn::Trainer& t,
+                        FinalPolicies* out, std::string* error) {
+  const std::uint32_t count = nasdqn::trainer_candidate_count(t);
+  if (count == 0u) return true;
   std::string blob;
-  out->random_return = t.race.random_return;
-  const int incumbent = t.race.incumbent;
-  out->final_arch = t.space.configs[t.race.config[incumbent]];
-  if (!policy_blob_and_greedy(spec, stem, nasdqn::MlpView{out->final_arch, t.race.online[incumbent]}, &blob,
-                              &out->final_greedy, error)) {
-    return false;
-  }
-  std::vector<int> order;
-  for (int k = 0; k < t.race.candidates; ++k) order.push_back(k);
-  std::stable_sort(order.begin(), order.end(), [&t](int a, int b) {
-    return nasdqn::arch_macs(t.space.configs[t.race.config[a]]) < nasdqn::arch_macs(t.space.configs[t.race.config[b]]);
+  out->random_return = nasdqn::trainer_random_return(t);
+  out->final_arch = t.online.arch;
+  if (!policy_blob_and_greedy(spec, stem, t.online, &blob, &out->final_greedy, error)) return false;
+  std::vector<nasdqn::TrainerCandidate> kept;
+  for (std::uint32_t k = 0; k < count; ++k) kept.push_back(nasdqn::trainer_candidate(t, k));
+  std::stable_sort(kept.begin(), kept.end(), [](const nasdqn::TrainerCandidate& a, const nasdqn::TrainerCandidate& b) {
+    return nasdqn::arch_macs(a.network.arch) < nasdqn::arch_macs(b.network.arch);
   });
-  for (const int slot : order) {
+  for (const nasdqn::TrainerCandidate& c : kept) {
     KeptPolicy k;
-    k.arch = t.space.configs[t.race.config[slot]];
-    k.train_eval = t.race.eval_mean[slot];
-    const unsigned position = static_cast<unsigned>(out->kept.size());
-    if (!policy_blob_and_greedy(spec, stem, nasdqn::MlpView{k.arch, t.race.online[slot]}, &blob, &k.greedy, error) ||
+    k.arch = c.network.arch;
+    k.train_eval = c.evaluation;
+    const unsigned position = static_cast<unsigned>(out->kept.size());  // its place in run.json's lists
+    if (!policy_blob_and_greedy(spec, stem, c.network, &blob, &k.greedy, error) ||
         !nasdqn_host::write_file_atomic(kept_policy_path(spec.out_dir, stem, position), blob, error)) {
       return false;
     }
@@ -82,25 +82,7 @@ bool save_final_policy(const RunSpec& spec, const std::string& stem, const nasdq
       !nasdqn_host::write_file_atomic(policy_path(spec.out_dir, stem), blob, error)) {
     return false;
   }
-  if (t.config.agent == nasdqn::AgentKind::kGrow) {
-    out->random_return = t.grow.random_return;
-    out->final_arch = t.online.arch;
-    if (!policy_blob_and_greedy(spec, stem, t.online, &blob, &out->final_greedy, error)) return false;
-    for (std::uint16_t r = 0; r < t.space.size; ++r) {
-      if (!t.grow.snapshot_kept[r]) continue;
-      KeptPolicy k;
-      k.arch = t.space.configs[r];
-      k.train_eval = t.grow.snapshot_eval[r];
-      const nasdqn::MlpView net{k.arch, t.grow.snapshots[r]};
-      const unsigned position = static_cast<unsigned>(out->kept.size());  // its place in run.json's lists
-      if (!policy_blob_and_greedy(spec, stem, net, &blob, &k.greedy, error) ||
-          !nasdqn_host::write_file_atomic(kept_policy_path(spec.out_dir, stem, position), blob, error)) {
-        return false;
-      }
-      out->kept.push_back(k);
-    }
-  }
-  if (t.config.agent == nasdqn::AgentKind::kRace && !save_race_candidates(spec, stem, t, out, error)) return false;
+  if (!save_kept_policies(spec, stem, t, out, error)) return false;
   out->final_switch = t.deploy_previous;
   if (!t.deploy_previous) return true;
   return policy_blob_and_greedy(spec, stem, t.online, &blob, &out->post_update, error) &&

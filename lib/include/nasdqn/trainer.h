@@ -137,6 +137,8 @@ struct Divergence {
 };
 
 struct Trainer {
+  Trainer() : grow() {}
+
   TrainerConfig config;
   SearchSpace space;            // effective space ({fixed_arch} for kFixed)
   Controller controller;
@@ -163,9 +165,13 @@ struct Trainer {
   float* distill_v = nullptr;
   AdamMoments adam;             // dqn.optimizer = adam only: the online network's moments
 
-  GrowState grow;               // kGrow only
-
-  RaceState race;               // kRace only
+  // The agent's own state: grow's or the race's, never both (the other
+  // agents use neither). Only the member of the trainer's agent is alive;
+  // read it through trainer_candidate() and trainer_random_return().
+  union {
+    GrowState grow;  // kGrow
+    RaceState race;  // kRace (the race's carve constructs it in place of grow's)
+  };
 
   Rng env_rng, explore_rng, replay_rng, init_rng, controller_rng, distill_rng;
 
@@ -277,5 +283,27 @@ MlpView trainer_trained_network(const Trainer& trainer);
 // Episodes between architecture updates: M, grow.interval_episodes or
 // race.interval_episodes.
 std::uint32_t trainer_interval_episodes(const TrainerConfig& config);
+
+// A network the agent keeps beside the one it acts with, from which
+// config.deploy may pick: grow's best-evaluated network of each rung it
+// has reached, a race's candidates.
+struct TrainerCandidate {
+  MlpView network;          // its shape and parameters, in the trainer's memory
+  bool acting = false;      // it is the network being trained and acted with
+  bool evaluated = false;   // the agent has evaluated it as it is now
+  float evaluation = 0.0f;  // that evaluation: the mean greedy return from the agent's start states
+};
+
+// The kept networks: grow's in rung order, a race's in slot order; 0 for
+// the agents that keep none.
+std::uint32_t trainer_candidate_count(const Trainer& trainer);
+
+// The k-th kept network (k < trainer_candidate_count), or an empty one.
+TrainerCandidate trainer_candidate(const Trainer& trainer, std::uint32_t k);
+
+// The mean return of uniformly random actions from the agent's start
+// states (grow, race: the zero of config.deploy's and the tolerances'
+// scale), or 0.
+float trainer_random_return(const Trainer& trainer);
 
 }  // namespace nasdqn
