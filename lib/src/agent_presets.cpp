@@ -1,5 +1,7 @@
 #include "nasdqn/agents.h"
 
+#include "names_equal.h"
+
 namespace nasdqn {
 namespace {
 
@@ -21,14 +23,6 @@ constexpr AgentPreset kPresets[] = {
     {"random-fp", "Random-NAS (preserve+distill)", K::kRandomNas, S::kNone, true, kLearned, 3, "#56B4E9"},
 };
 
-bool same_name(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
-
 }  // namespace
 
 const AgentPreset* agent_presets(std::size_t* count) {
@@ -39,7 +33,7 @@ const AgentPreset* agent_presets(std::size_t* count) {
 int agent_preset_index(const char* name) {
   if (name == nullptr) return -1;
   for (std::size_t k = 0; k < sizeof kPresets / sizeof kPresets[0]; ++k) {
-    if (same_name(kPresets[k].name, name)) return static_cast<int>(k);
+    if (names_equal(kPresets[k].name, name)) return static_cast<int>(k);
   }
   return -1;
 }

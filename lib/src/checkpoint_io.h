@@ -8,6 +8,7 @@
 
 #include "bytes.h"
 #include "nasdqn/arch.h"
+#include "nasdqn/trainer.h"
 
 namespace nasdqn {
 
@@ -45,6 +46,22 @@ void io_arch(IO& io, ArchConfig& a) {
   io.u16(a.layers);
   io.u16(a.units);
   io_enum(io, a.activation);
+}
+
+// A part of a trainer's state described once by Describe<IO>, written and
+// read through it (an agent's state: agent_table.h).
+template <void (*Describe)(WriteIO&, Trainer&)>
+void write_described(const Trainer& t, ByteWriter& w) {
+  WriteIO io{w};
+  Describe(io, const_cast<Trainer&>(t));  // WriteIO only reads through the references
+  w = io.w;
+}
+
+template <void (*Describe)(ReadIO&, Trainer&)>
+void read_described(Trainer& t, ByteReader& r) {
+  ReadIO io{r};
+  Describe(io, t);
+  r = io.r;
 }
 
 }  // namespace nasdqn

@@ -1,5 +1,7 @@
 #include "nasdqn/config_fields.h"
 
+#include "names_equal.h"
+
 #include <cstddef>
 
 #include "nasdqn/nasdqn.h"
@@ -58,6 +60,10 @@ constexpr ConfigField absent_means(ConfigField f, const char* value) {
   f.absent_value = value;
   return f;
 }
+// A parameter of the pendulum (in every run's file, as before other plants
+// existed) or of CartPole (in a CartPole run's file only).
+constexpr ConfigField pendulum(ConfigField f) { return of_plant(f, kPendulum, FieldInFile::kAlways); }
+constexpr ConfigField cartpole(ConfigField f) { return of_plant(f, kCartPole, FieldInFile::kIfPlant); }
 // Decided by the agent preset, never by name.
 constexpr ConfigField preset(ConfigField f) {
   f.settable = false;
@@ -95,56 +101,35 @@ constexpr ConfigField kFields[] = {
                        NAMES(PlantKind, plant_name), kPlantKindCount),
                  FieldInFile::kIfNotDefault),
          C_AT(plant)),
-    of_plant(field("env.gravity", T::kF32, "pendulum g, m/s^2", AT(plant.pendulum.gravity)), kPendulum,
-             FieldInFile::kAlways),
-    of_plant(field("env.mass", T::kF32, "pendulum m, kg", AT(plant.pendulum.mass)), kPendulum, FieldInFile::kAlways),
-    of_plant(field("env.length", T::kF32, "pendulum l, m", AT(plant.pendulum.length)), kPendulum,
-             FieldInFile::kAlways),
-    of_plant(field("env.dt", T::kF32, "pendulum integration step, s", AT(plant.pendulum.dt)), kPendulum,
-             FieldInFile::kAlways),
-    of_plant(field("env.max_speed", T::kF32, "pendulum omega limit, rad/s", AT(plant.pendulum.max_speed)), kPendulum,
-             FieldInFile::kAlways),
-    of_plant(field("env.max_torque", T::kF32, "pendulum tau_max, N m", AT(plant.pendulum.max_torque)), kPendulum,
-             FieldInFile::kAlways),
-    of_plant(field("env.torque_cost", T::kF32, "pendulum lambda, the torque's share of the cost",
-                   AT(plant.pendulum.torque_cost)),
-             kPendulum, FieldInFile::kAlways),
-    in_c(of_plant(field("env.horizon", T::kU32, "pendulum T, steps per episode", AT(plant.pendulum.horizon)), kPendulum,
-                  FieldInFile::kAlways),
+    pendulum(field("env.gravity", T::kF32, "pendulum g, m/s^2", AT(plant.pendulum.gravity))),
+    pendulum(field("env.mass", T::kF32, "pendulum m, kg", AT(plant.pendulum.mass))),
+    pendulum(field("env.length", T::kF32, "pendulum l, m", AT(plant.pendulum.length))),
+    pendulum(field("env.dt", T::kF32, "pendulum integration step, s", AT(plant.pendulum.dt))),
+    pendulum(field("env.max_speed", T::kF32, "pendulum omega limit, rad/s", AT(plant.pendulum.max_speed))),
+    pendulum(field("env.max_torque", T::kF32, "pendulum tau_max, N m", AT(plant.pendulum.max_torque))),
+    pendulum(field("env.torque_cost", T::kF32, "pendulum lambda, the torque's share of the cost",
+                   AT(plant.pendulum.torque_cost))),
+    in_c(pendulum(field("env.horizon", T::kU32, "pendulum T, steps per episode", AT(plant.pendulum.horizon))),
          C_AT(horizon)),
-    of_plant(field("env.init_theta", T::kF32, "pendulum theta0 ~ U(+-x), rad", AT(plant.pendulum.init_theta)),
-             kPendulum, FieldInFile::kAlways),
-    of_plant(field("env.init_omega", T::kF32, "pendulum omega0 ~ U(+-x), rad/s", AT(plant.pendulum.init_omega)),
-             kPendulum, FieldInFile::kAlways),
-    of_plant(field("cartpole.gravity", T::kF32, "CartPole g, m/s^2", AT(plant.cartpole.gravity)), kCartPole,
-             FieldInFile::kIfPlant),
-    of_plant(field("cartpole.cart_mass", T::kF32, "CartPole cart mass, kg", AT(plant.cartpole.cart_mass)), kCartPole,
-             FieldInFile::kIfPlant),
-    of_plant(field("cartpole.pole_mass", T::kF32, "CartPole pole mass, kg", AT(plant.cartpole.pole_mass)), kCartPole,
-             FieldInFile::kIfPlant),
-    of_plant(field("cartpole.half_length", T::kF32, "CartPole half the pole's length, m",
-                   AT(plant.cartpole.half_length)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.force", T::kF32, "CartPole push of either action, N", AT(plant.cartpole.force)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.tau", T::kF32, "CartPole seconds per step", AT(plant.cartpole.tau)), kCartPole,
-             FieldInFile::kIfPlant),
-    of_plant(field("cartpole.semi_implicit", T::kBool, "CartPole semi-implicit Euler instead of explicit",
-                   AT(plant.cartpole.semi_implicit)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.x_threshold", T::kF32, "CartPole |x| that terminates, m", AT(plant.cartpole.x_threshold)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.theta_threshold", T::kF32, "CartPole |theta| that terminates, rad (12 degrees)",
-                   AT(plant.cartpole.theta_threshold)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.init_range", T::kF32, "CartPole start state U(+-x) on all four",
-                   AT(plant.cartpole.init_range)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.horizon", T::kU32, "CartPole steps before truncation", AT(plant.cartpole.horizon)),
-             kCartPole, FieldInFile::kIfPlant),
-    of_plant(field("cartpole.probe_speed", T::kF32, "CartPole velocity range of the synthetic probe states",
-                   AT(plant.cartpole.probe_speed)),
-             kCartPole, FieldInFile::kIfPlant),
+    pendulum(field("env.init_theta", T::kF32, "pendulum theta0 ~ U(+-x), rad", AT(plant.pendulum.init_theta))),
+    pendulum(field("env.init_omega", T::kF32, "pendulum omega0 ~ U(+-x), rad/s", AT(plant.pendulum.init_omega))),
+    cartpole(field("cartpole.gravity", T::kF32, "CartPole g, m/s^2", AT(plant.cartpole.gravity))),
+    cartpole(field("cartpole.cart_mass", T::kF32, "CartPole cart mass, kg", AT(plant.cartpole.cart_mass))),
+    cartpole(field("cartpole.pole_mass", T::kF32, "CartPole pole mass, kg", AT(plant.cartpole.pole_mass))),
+    cartpole(field("cartpole.half_length", T::kF32, "CartPole half the pole's length, m",
+                   AT(plant.cartpole.half_length))),
+    cartpole(field("cartpole.force", T::kF32, "CartPole push of either action, N", AT(plant.cartpole.force))),
+    cartpole(field("cartpole.tau", T::kF32, "CartPole seconds per step", AT(plant.cartpole.tau))),
+    cartpole(field("cartpole.semi_implicit", T::kBool, "CartPole semi-implicit Euler instead of explicit",
+                   AT(plant.cartpole.semi_implicit))),
+    cartpole(field("cartpole.x_threshold", T::kF32, "CartPole |x| that terminates, m", AT(plant.cartpole.x_threshold))),
+    cartpole(field("cartpole.theta_threshold", T::kF32, "CartPole |theta| that terminates, rad (12 degrees)",
+                   AT(plant.cartpole.theta_threshold))),
+    cartpole(field("cartpole.init_range", T::kF32, "CartPole start state U(+-x) on all four",
+                   AT(plant.cartpole.init_range))),
+    cartpole(field("cartpole.horizon", T::kU32, "CartPole steps before truncation", AT(plant.cartpole.horizon))),
+    cartpole(field("cartpole.probe_speed", T::kF32, "CartPole velocity range of the synthetic probe states",
+                   AT(plant.cartpole.probe_speed))),
     field("dqn.gamma", T::kF32, "discount, [0, 1]", AT(dqn.gamma)),
     in_c(field("dqn.batch_size", T::kU32, "minibatch, 1..4096", AT(dqn.batch_size)), C_AT(batch_size)),
     in_file(named(field("dqn.optimizer", T::kEnum, "the learner's step on the clipped gradients (race: sgd only)",
@@ -260,14 +245,6 @@ constexpr ConfigField kFields[] = {
 #undef NAMES
 #undef C_AT
 
-bool same_name(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
-
 }  // namespace
 
 const ConfigField* config_fields(std::size_t* count) {
@@ -278,7 +255,7 @@ const ConfigField* config_fields(std::size_t* count) {
 const ConfigField* config_field_find(const char* name) {
   if (name == nullptr) return nullptr;
   for (const ConfigField& f : kFields) {
-    if (same_name(f.name, name)) return &f;
+    if (names_equal(f.name, name)) return &f;
   }
   return nullptr;
 }

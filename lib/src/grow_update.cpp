@@ -203,17 +203,8 @@ void io_state(IO& io, Trainer& t) {
   io.boolean(g.frozen);
 }
 
-void write_state(const Trainer& t, ByteWriter& w) {
-  WriteIO io{w};
-  io_state(io, const_cast<Trainer&>(t));  // WriteIO only reads through the references
-  w = io.w;
-}
-
-void read_state(Trainer& t, ByteReader& r) {
-  ReadIO io{r};
-  io_state(io, t);
-  r = io.r;
-}
+void write_state(const Trainer& t, ByteWriter& w) { write_described<io_state<WriteIO>>(t, w); }
+void read_state(Trainer& t, ByteReader& r) { read_described<io_state<ReadIO>>(t, r); }
 
 const char* check_state(const Trainer& s) {
   if (s.grow.growths != s.current || s.switches != s.grow.growths || s.grow.checks > s.arch_updates ||

@@ -1,6 +1,7 @@
 #include "plant_table.h"
 
 #include "dassert.h"
+#include "names_equal.h"
 
 namespace nasdqn {
 namespace {
@@ -12,14 +13,6 @@ const PlantOps* const kPlants[kPlantKindCount] = {
 };
 
 bool known(PlantKind kind) { return static_cast<int>(kind) < kPlantKindCount; }
-
-bool same_text(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
 
 }  // namespace
 
@@ -33,7 +26,7 @@ const char* plant_name(PlantKind kind) { return known(kind) ? plant_ops(kind).na
 bool plant_from_name(const char* name, PlantKind* kind) {
   if (name == nullptr || kind == nullptr) return false;
   for (int k = 0; k < kPlantKindCount; ++k) {
-    if (same_text(name, kPlants[k]->name)) {
+    if (names_equal(name, kPlants[k]->name)) {
       *kind = static_cast<PlantKind>(k);
       return true;
     }

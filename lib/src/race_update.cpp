@@ -395,17 +395,8 @@ void io_state(IO& io, Trainer& t) {
   io.u32(r.nominations);
 }
 
-void write_state(const Trainer& t, ByteWriter& w) {
-  WriteIO io{w};
-  io_state(io, const_cast<Trainer&>(t));  // WriteIO only reads through the references
-  w = io.w;
-}
-
-void read_state(Trainer& t, ByteReader& r) {
-  ReadIO io{r};
-  io_state(io, t);
-  r = io.r;
-}
+void write_state(const Trainer& t, ByteWriter& w) { write_described<io_state<WriteIO>>(t, w); }
+void read_state(Trainer& t, ByteReader& r) { read_described<io_state<ReadIO>>(t, r); }
 
 const char* check_state(const Trainer& s) {
   const RaceState& r = s.race;
