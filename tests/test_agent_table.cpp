@@ -63,6 +63,7 @@ TEST_CASE("agent table: a race's candidates are its slots, the incumbent acting"
     }
   }
   CHECK(acting == 1u);
+  CHECK(trainer_candidate(t, trainer_candidate_count(t)).network.params == nullptr);
   CHECK(trainer_random_return(t) == t.race.random_return);
   // The default deployment is the incumbent.
   CHECK(trainer_trained_network(t).params == t.online.params);

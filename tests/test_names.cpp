@@ -6,6 +6,7 @@
 #include <string>
 
 #include "nasdqn/arch.h"
+#include "nasdqn/controller.h"
 #include "nasdqn/race.h"
 #include "nasdqn/status.h"
 #include "nasdqn/trainer.h"
@@ -34,6 +35,10 @@ TEST_CASE("names: every status code, transfer mode, activation and race option h
   CHECK(std::string(activation_name(Activation::kRelu)) == "relu");
   CHECK(std::string(activation_name(Activation::kTanh)) == "tanh");
   CHECK(std::string(activation_name(Activation::kLeakyRelu)) == "leaky_relu");
+
+  CHECK(std::string(score_rule_name(ScoreRule::kLatest)) == "latest");
+  CHECK(std::string(score_rule_name(ScoreRule::kMean)) == "mean");
+  CHECK(std::string(score_rule_name(ScoreRule::kBest)) == "best");
 
   CHECK(std::string(race_nomination_name(RaceNomination::kLearned)) == "learned");
   CHECK(std::string(race_nomination_name(RaceNomination::kUniform)) == "uniform");

@@ -53,7 +53,8 @@ struct AgentOps {
   bool (*update)(Trainer& trainer, DecisionRecord& rec);
   // The network to deploy (trainer_trained_network).
   MlpView (*deployed)(const Trainer& trainer);
-  // The networks it keeps beside the acting one (trainer_candidate).
+  // The networks it keeps beside the acting one (trainer_candidate): an
+  // empty one for k at or beyond the count.
   std::uint32_t (*candidate_count)(const Trainer& trainer);
   TrainerCandidate (*candidate)(const Trainer& trainer, std::uint32_t k);
   float (*random_return)(const Trainer& trainer);

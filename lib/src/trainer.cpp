@@ -465,8 +465,8 @@ std::uint32_t trainer_candidate_count(const Trainer& t) {
 }
 
 TrainerCandidate trainer_candidate(const Trainer& t, std::uint32_t k) {
-  if (k >= trainer_candidate_count(t)) return TrainerCandidate{};
-  return agent_ops(t.config.agent).candidate(t, k);
+  if (t.online.params == nullptr) return TrainerCandidate{};
+  return agent_ops(t.config.agent).candidate(t, k);  // an empty one beyond the count
 }
 
 float trainer_random_return(const Trainer& t) {
