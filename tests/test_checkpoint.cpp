@@ -186,7 +186,7 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   // Another version with a valid CRC: refused as another version; the
   // earlier versions (before the transfer modes, grow, race, the
   // divergence check, the plant) by name.
-  REQUIRE(kCheckpointVersion == 7u);
+  REQUIRE(kCheckpointVersion == 8u);
   struct Refused {
     std::uint8_t version;
     const char* needle;
@@ -194,7 +194,8 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
   for (const Refused r : {Refused{1, "version 1 predates"}, Refused{2, "version 2 predates"},
                           Refused{3, "version 3 predates the race"}, Refused{4, "version 4 predates the divergence"},
                           Refused{5, "version 5 predates the plant"},
-                          Refused{6, "version 6 orders its configuration"}, Refused{8, "reads version 7"}}) {
+                          Refused{6, "version 6 orders its configuration"},
+                          Refused{7, "version 7 predates the field table's fingerprint"}, Refused{9, "reads version 8"}}) {
     CAPTURE(r.version);
     bad = good;
     bad[8] = r.version;
@@ -204,6 +205,19 @@ TEST_CASE("wrong magic, version, configuration or dimensions are refused with a 
     CHECK(s.code == StatusCode::kVersionMismatch);
     CHECK(std::string(s.message).find(r.needle) != std::string::npos);
   }
+
+  // A build whose field table lists other fields: refused by the
+  // fingerprint that opens the payload (after the 24-byte header), by name,
+  // by the load and by the configuration reader alike.
+  bad = good;
+  bad[24] = static_cast<std::uint8_t>(bad[24] ^ 0x01u);
+  const std::uint32_t crc = crc32(bad.data(), bad.size() - 4);
+  for (int k = 0; k < 4; ++k) bad[bad.size() - 4 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+  const Status fields = checkpoint_load(*t, bad.data(), bad.size());
+  CHECK(fields.code == StatusCode::kVersionMismatch);
+  CHECK(std::string(fields.message).find("other configuration fields") != std::string::npos);
+  TrainerConfig other_fields;
+  CHECK(checkpoint_read_config(bad.data(), bad.size(), &other_fields).code == StatusCode::kVersionMismatch);
 
   // Another seed, or another replay capacity: refused by the configuration check.
   TrainerConfig other_seed = c;

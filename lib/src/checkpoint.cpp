@@ -177,9 +177,47 @@ Dims dims_of(const Trainer& t) {
   return d;
 }
 
+// Compares the fields it is given with the next bytes of `r`, as WriteIO
+// would write them: a configuration against a stored one, without a copy.
+struct CompareIO {
+  ByteReader r;
+  bool differs = false;
+  template <typename Write>
+  void compare(Write write) {
+    std::uint8_t bytes[8];
+    ByteWriter w{bytes, 0};
+    write(w);
+    for (std::size_t k = 0; k < w.pos; ++k) {
+      if (!r.can_read(1) || r.u8() != bytes[k]) differs = true;
+    }
+  }
+  void u8(std::uint8_t& v) { compare([&](ByteWriter& w) { w.u8(v); }); }
+  void u16(std::uint16_t& v) { compare([&](ByteWriter& w) { w.u16(v); }); }
+  void u32(std::uint32_t& v) { compare([&](ByteWriter& w) { w.u32(v); }); }
+  void u64(std::uint64_t& v) { compare([&](ByteWriter& w) { w.u64(v); }); }
+  void f32(float& v) { compare([&](ByteWriter& w) { w.f32(v); }); }
+  void boolean(bool& v) { compare([&](ByteWriter& w) { w.boolean(v); }); }
+  void fail() { differs = true; }
+};
+
+// The payload starts with the field table's fingerprint: a build whose
+// table lists other fields refuses the checkpoint by name instead of
+// misreading its configuration.
+Status check_fingerprint(ByteReader& r) {
+  const std::uint64_t stored = r.u64();
+  if (r.failed) return make_error(StatusCode::kCorruptData, "checkpoint configuration is truncated");
+  if (stored != config_fields_fingerprint()) {
+    return make_error(StatusCode::kVersionMismatch,
+                      "checkpoint was written by a build with other configuration fields (its field table "
+                      "differs from this build's): rerun from the start");
+  }
+  return ok_status();
+}
+
 // Writes the payload (or counts it when w.out is null).
 void write_payload(const Trainer& t, ByteWriter& w) {
   WriteIO io{w};
+  io.w.u64(config_fields_fingerprint());
   TrainerConfig config = t.config;
   io_config(io, config);
   Dims dims = dims_of(t);
@@ -228,20 +266,22 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
     // resuming any of them would guess them. Version 6 holds the same
     // fields in another order; reading it would take a second list of them.
     return make_error(StatusCode::kVersionMismatch,
-                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 7; "
+                      version == 1u   ? "checkpoint format version 1 is not supported (this build reads version 8; "
                                         "version 1 predates the transfer modes: rerun from the start)"
-                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 7; "
+                      : version == 2u ? "checkpoint format version 2 is not supported (this build reads version 8; "
                                         "version 2 predates the grow agent: rerun from the start)"
-                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 7; "
+                      : version == 3u ? "checkpoint format version 3 is not supported (this build reads version 8; "
                                         "version 3 predates the race agent: rerun from the start)"
-                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 7; "
+                      : version == 4u ? "checkpoint format version 4 is not supported (this build reads version 8; "
                                         "version 4 predates the divergence check: rerun from the start)"
-                      : version == 5u ? "checkpoint format version 5 is not supported (this build reads version 7; "
+                      : version == 5u ? "checkpoint format version 5 is not supported (this build reads version 8; "
                                         "version 5 predates the plant in the configuration: rerun from the start)"
-                      : version == 6u ? "checkpoint format version 6 is not supported (this build reads version 7; "
+                      : version == 6u ? "checkpoint format version 6 is not supported (this build reads version 8; "
                                         "version 6 orders its configuration before the field table: rerun from the "
                                         "start)"
-                                      : "checkpoint format version is not supported (this build reads version 7)");
+                      : version == 7u ? "checkpoint format version 7 is not supported (this build reads version 8; "
+                                        "version 7 predates the field table's fingerprint: rerun from the start)"
+                                      : "checkpoint format version is not supported (this build reads version 8)");
   }
   if (reserved != 0u) return make_error(StatusCode::kCorruptData, "checkpoint header reserved field is not 0");
   if (length != size - kHeaderBytes - 4) {
@@ -255,13 +295,6 @@ Status open_frame(const std::uint8_t* data, std::size_t size, ByteReader* payloa
   }
   *payload = ByteReader{data + kHeaderBytes, static_cast<std::size_t>(length), 0, false};
   return ok_status();
-}
-
-bool bytes_equal(const std::uint8_t* a, const std::uint8_t* b, std::size_t n) {
-  for (std::size_t k = 0; k < n; ++k) {
-    if (a[k] != b[k]) return false;
-  }
-  return true;
 }
 
 // Range checks of the scalar state read from a checkpoint (the CRC guards
@@ -328,6 +361,7 @@ Status checkpoint_capacity(const TrainerConfig& config, std::size_t* bytes) {
   ByteWriter w;
   {
     WriteIO io{w};
+    io.w.u64(config_fields_fingerprint());
     TrainerConfig c = config;
     io_config(io, c);
     Dims d;
@@ -384,6 +418,7 @@ Status checkpoint_save(const Trainer& t, std::uint8_t* out, std::size_t capacity
 Status checkpoint_read_config(const std::uint8_t* data, std::size_t size, TrainerConfig* config) {
   ByteReader payload;
   NASDQN_RETURN_IF_ERROR(open_frame(data, size, &payload));
+  NASDQN_RETURN_IF_ERROR(check_fingerprint(payload));
   ReadIO io{payload};
   TrainerConfig c;
   io_config(io, c);
@@ -401,30 +436,20 @@ Status checkpoint_load(Trainer& trainer, const std::uint8_t* data, std::size_t s
   NASDQN_RETURN_IF_ERROR(open_frame(data, size, &payload));
 
   // 1. The configuration must be the trainer's, byte for byte.
+  NASDQN_RETURN_IF_ERROR(check_fingerprint(payload));
   ReadIO io{payload};
-  const std::size_t config_start = io.r.pos;
-  TrainerConfig stored;
-  io_config(io, stored);
-  if (io.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint configuration is truncated");
-  const std::size_t config_len = io.r.pos - config_start;
-  std::uint8_t mine[1024];
-  ByteWriter mw{nullptr, 0};
   {
-    WriteIO count{mw};
-    TrainerConfig c = trainer.config;
-    io_config(count, c);
-    mw = count.w;
-  }
-  if (mw.pos != config_len || mw.pos > sizeof mine) {
-    return make_error(StatusCode::kInvalidArgument, "checkpoint was made with another configuration (search space differs)");
-  }
-  {
-    WriteIO fill{ByteWriter{mine, 0}};
-    TrainerConfig c = trainer.config;
-    io_config(fill, c);
-  }
-  if (!bytes_equal(mine, payload.data + config_start, config_len)) {
-    return make_error(StatusCode::kInvalidArgument, "checkpoint was made with another configuration or seed");
+    TrainerConfig stored;
+    ReadIO length{io.r};
+    io_config(length, stored);
+    if (length.r.failed) return make_error(StatusCode::kCorruptData, "checkpoint configuration is truncated");
+    CompareIO same{io.r};
+    TrainerConfig mine = trainer.config;
+    io_config(same, mine);
+    if (same.differs || same.r.pos != length.r.pos) {
+      return make_error(StatusCode::kInvalidArgument, "checkpoint was made with another configuration or seed");
+    }
+    io.r = length.r;
   }
 
   // 2. Dimensions.

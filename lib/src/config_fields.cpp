@@ -252,6 +252,19 @@ const ConfigField* config_fields(std::size_t* count) {
   return kFields;
 }
 
+std::uint64_t config_fields_fingerprint() {
+  // FNV-1a over each stored field's name, a 0 and its type.
+  std::uint64_t h = 14695981039346656037ull;
+  const auto add = [&h](std::uint8_t byte) { h = (h ^ byte) * 1099511628211ull; };
+  for (const ConfigField& f : kFields) {
+    if (!f.stored) continue;
+    for (const char* c = f.name; *c != '\0'; ++c) add(static_cast<std::uint8_t>(*c));
+    add(0);
+    add(static_cast<std::uint8_t>(f.type));
+  }
+  return h;
+}
+
 const ConfigField* config_field_find(const char* name) {
   if (name == nullptr) return nullptr;
   for (const ConfigField& f : kFields) {

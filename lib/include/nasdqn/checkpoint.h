@@ -36,9 +36,11 @@ namespace nasdqn {
 // episode's loss sum; version 6 the plant (its kind and CartPole's
 // parameters), the plant's state as its own number of values, and the
 // transitions at the plant's observation size; version 7 writes the
-// configuration as the field table lists it (nasdqn/config_fields.h).
-// Versions 1 to 6 are refused by name.
-constexpr std::uint32_t kCheckpointVersion = 7;
+// configuration as the field table lists it (nasdqn/config_fields.h);
+// version 8 starts the payload with the table's fingerprint, so that a
+// build with other fields refuses a checkpoint by name (adding a field
+// needs no new version). Versions 1 to 7 are refused by name.
+constexpr std::uint32_t kCheckpointVersion = 8;
 
 // Bytes a checkpoint of any state of a trainer with `config` can need: the
 // size to reserve once. Fails for an invalid configuration.

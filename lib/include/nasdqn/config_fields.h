@@ -68,6 +68,10 @@ struct ConfigField {
 // config.json and of the checkpoint's configuration block).
 const ConfigField* config_fields(std::size_t* count);
 
+// A 64-bit fingerprint of the stored fields (names, types and order): what
+// a checkpoint records so that a build with another table refuses it.
+std::uint64_t config_fields_fingerprint();
+
 // The field called `name`, or null.
 const ConfigField* config_field_find(const char* name);
 
