@@ -29,6 +29,7 @@ add_library(nasdqn STATIC
   src/mcu_profile.cpp
   src/mlp.cpp
   src/plant_cartpole.cpp
+  src/plant_mountain_car.cpp
   src/plant_pendulum.cpp
   src/plant_table.cpp
   src/pendulum.cpp

@@ -26,6 +26,7 @@ constexpr std::uint8_t kSearchers =  // the agents whose networks come from `spa
     agent_bit(AgentKind::kNasDqn) | agent_bit(AgentKind::kRandomNas) | kRaceOnly;
 constexpr std::uint8_t kPendulum = plant_bit(PlantKind::kPendulum);
 constexpr std::uint8_t kCartPole = plant_bit(PlantKind::kCartPole);
+constexpr std::uint8_t kMountainCar = plant_bit(PlantKind::kMountainCar);
 
 // A field as most are: settable, stored, always in config.json, read by
 // every agent, no C member.
@@ -61,9 +62,10 @@ constexpr ConfigField absent_means(ConfigField f, const char* value) {
   return f;
 }
 // A parameter of the pendulum (in every run's file, as before other plants
-// existed) or of CartPole (in a CartPole run's file only).
+// existed) or of another plant (in that plant's runs' files only).
 constexpr ConfigField pendulum(ConfigField f) { return of_plant(f, kPendulum, FieldInFile::kAlways); }
 constexpr ConfigField cartpole(ConfigField f) { return of_plant(f, kCartPole, FieldInFile::kIfPlant); }
+constexpr ConfigField mountain_car(ConfigField f) { return of_plant(f, kMountainCar, FieldInFile::kIfPlant); }
 // Decided by the agent preset, never by name.
 constexpr ConfigField preset(ConfigField f) {
   f.settable = false;
@@ -130,6 +132,21 @@ constexpr ConfigField kFields[] = {
     cartpole(field("cartpole.horizon", T::kU32, "CartPole steps before truncation", AT(plant.cartpole.horizon))),
     cartpole(field("cartpole.probe_speed", T::kF32, "CartPole velocity range of the synthetic probe states",
                    AT(plant.cartpole.probe_speed))),
+    mountain_car(field("mountaincar.min_position", T::kF32, "MountainCar left wall, m", AT(plant.mountain_car.min_position))),
+    mountain_car(field("mountaincar.max_position", T::kF32, "MountainCar right end, m", AT(plant.mountain_car.max_position))),
+    mountain_car(field("mountaincar.max_speed", T::kF32, "MountainCar speed limit, m per step", AT(plant.mountain_car.max_speed))),
+    mountain_car(field("mountaincar.goal_position", T::kF32, "MountainCar position of the flag, m",
+                       AT(plant.mountain_car.goal_position))),
+    mountain_car(field("mountaincar.goal_velocity", T::kF32, "MountainCar speed the car must have at the flag",
+                       AT(plant.mountain_car.goal_velocity))),
+    mountain_car(field("mountaincar.force", T::kF32, "MountainCar push of actions 0 and 2", AT(plant.mountain_car.force))),
+    mountain_car(field("mountaincar.gravity", T::kF32, "MountainCar pull of the slope, times cos(3 p)",
+                       AT(plant.mountain_car.gravity))),
+    mountain_car(field("mountaincar.init_low", T::kF32, "MountainCar start position's lower end, m",
+                       AT(plant.mountain_car.init_low))),
+    mountain_car(field("mountaincar.init_high", T::kF32, "MountainCar start position's upper end, m",
+                       AT(plant.mountain_car.init_high))),
+    mountain_car(field("mountaincar.horizon", T::kU32, "MountainCar steps before truncation", AT(plant.mountain_car.horizon))),
     field("dqn.gamma", T::kF32, "discount, [0, 1]", AT(dqn.gamma)),
     in_c(field("dqn.batch_size", T::kU32, "minibatch, 1..4096", AT(dqn.batch_size)), C_AT(batch_size)),
     in_file(named(field("dqn.optimizer", T::kEnum, "the learner's step on the clipped gradients (race: sgd only)",

@@ -55,6 +55,8 @@ PlantSpec cartpole_plant_spec(const PlantConfig& p) {
   s.reward_min = 1.0f;
   s.reward_max = 1.0f;
   s.horizon = c.horizon;
+  s.gymnasium_id = "CartPole-v1";
+  s.solved_return = 475.0f;  // gymnasium/envs/__init__.py
   return s;
 }
 

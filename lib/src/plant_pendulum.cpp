@@ -1,5 +1,7 @@
 // The paper's pendulum as a table entry: its state is (theta, omega), its
 // observation (cos theta, sin theta, omega), its horizon a time limit.
+#include <limits>
+
 #include "checks.h"
 #include "nasdqn/dmath.h"
 #include "plant_table.h"
@@ -43,6 +45,7 @@ PlantSpec pendulum_plant_spec(const PlantConfig& c) {
   s.reward_max = 1.0f;
   s.reward_min = -1.0f - c.pendulum.torque_cost * (tau * tau);
   s.horizon = c.pendulum.horizon;
+  s.solved_return = std::numeric_limits<float>::quiet_NaN();  // judged against its optimum
   return s;
 }
 

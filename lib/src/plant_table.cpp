@@ -10,6 +10,7 @@ namespace {
 const PlantOps* const kPlants[kPlantKindCount] = {
     &kPendulumPlant,
     &kCartPolePlant,
+    &kMountainCarPlant,
 };
 
 bool known(PlantKind kind) { return static_cast<int>(kind) < kPlantKindCount; }

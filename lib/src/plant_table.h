@@ -20,6 +20,7 @@ struct PlantOps {
 // One per plant file.
 extern const PlantOps kPendulumPlant;
 extern const PlantOps kCartPolePlant;
+extern const PlantOps kMountainCarPlant;
 
 // The entry of a kind; plant_validate has checked it is in the table.
 const PlantOps& plant_ops(PlantKind kind);

@@ -91,8 +91,9 @@ int cmd_simulate(int argc, char** argv, int first) {
         "library's own float arithmetic and prints CSV t,theta,omega,action,reward: one row\n"
         "per step with the state before the action, then a final row with the last state.\n"
         "\n"
-        "With --plant (pendulum or cartpole), steps that plant from the state given\n"
-        "(cartpole: x,x_dot,theta,theta_dot; pendulum: theta,omega) and prints\n"
+        "With --plant (pendulum, cartpole or mountaincar), steps that plant from the state\n"
+        "given (cartpole: x,x_dot,theta,theta_dot; mountaincar: position,velocity;\n"
+        "pendulum: theta,omega) and prints\n"
         "t,<observation...>,action,reward,terminated,truncated: one row per step with the\n"
         "observation before the action, then the final observation. Actions after the\n"
         "episode has ended are refused.\n",
@@ -115,7 +116,7 @@ int cmd_simulate(int argc, char** argv, int first) {
       have_omega = true;
     } else if (args.option("--plant", &v, &missing)) {
       if (missing || !nasdqn::plant_from_name(v.c_str(), &config.plant.kind)) {
-        return usage_error("simulate", "--plant takes pendulum or cartpole, got '" + v + "'");
+        return usage_error("simulate", "--plant takes " + param_words("plant") + ", got '" + v + "'");
       }
       have_plant = true;
     } else if (args.option("--state", &v, &missing)) {

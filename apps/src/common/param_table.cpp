@@ -117,6 +117,11 @@ std::string join(const std::vector<T>& v) {
 
 }  // namespace
 
+std::string param_words(const std::string& name) {
+  const ConfigField* f = find(name);
+  return f != nullptr && f->type == FieldType::kEnum ? enum_words(*f, " or ") : "";
+}
+
 std::vector<ParamInfo> list_params() {
   TrainerConfig defaults;
   std::vector<ParamInfo> out;

@@ -31,6 +31,10 @@ bool apply_set_arg(nasdqn::TrainerConfig& config, const std::string& arg, std::s
 // The current value of a parameter as text (exact float round trip).
 std::string get_param(const nasdqn::TrainerConfig& config, const std::string& name);
 
+// The words an enum parameter takes, as "a, b or c" ("pendulum, cartpole or
+// mountaincar" for "plant"); "" for a parameter that is not an enum.
+std::string param_words(const std::string& name);
+
 // An activation by its name in --set and config.json: relu, tanh,
 // leaky_relu (or lrelu).
 bool parse_activation(const std::string& s, nasdqn::Activation* out);

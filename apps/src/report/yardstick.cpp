@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "common/param_table.h"
+#include "nasdqn/config_fields.h"
 #include "optimal/optimal_return.h"
 #include "report/report_format.h"
 
@@ -79,6 +80,23 @@ std::string plant_of(const ConfigParams& params) {
   return "pendulum";
 }
 
+// The plant a run recorded, with its recorded parameters (those that do
+// not parse keep their defaults; an invalid one, the defaults).
+nasdqn::PlantSpec plant_spec_of(const ConfigParams& params) {
+  nasdqn::TrainerConfig config;
+  std::string ignored;
+  for (const auto& kv : params) {
+    const nasdqn::ConfigField* f = nasdqn::config_field_find(kv.first.c_str());
+    if (f != nullptr && (f->plants != 0 || kv.first == "plant")) set_param(config, kv.first, kv.second, &ignored);
+  }
+  if (!nasdqn::plant_validate(config.plant).ok()) {
+    const nasdqn::PlantKind kind = config.plant.kind;
+    config.plant = nasdqn::PlantConfig{};
+    config.plant.kind = kind;
+  }
+  return nasdqn::plant_spec(config.plant);
+}
+
 }  // namespace
 
 bool is_pendulum_run(const ConfigParams& params) { return plant_of(params) == "pendulum"; }
@@ -114,10 +132,16 @@ bool is_paper_pendulum(const ConfigParams& params) {
 }
 
 void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, ReportOptions* options) {
-  if (plant_of(params) == "cartpole") {
-    options->metrics.threshold = kCartPoleRewardThreshold;
-    options->threshold_note = "The threshold is Gymnasium's reward threshold for CartPole-v1, 475 (of the 500 "
-                              "a time-limited episode can earn).";
+  if (!is_pendulum_run(params)) {
+    // A Gymnasium plant: its reward threshold, as the plant describes it.
+    const nasdqn::PlantSpec spec = plant_spec_of(params);
+    if (!std::isfinite(spec.solved_return)) return;
+    options->metrics.threshold = static_cast<double>(spec.solved_return);
+    std::string note = "The threshold is Gymnasium's reward threshold for " + std::string(spec.gymnasium_id) + ", " +
+                       fmt_num(static_cast<double>(spec.solved_return));
+    const double best = static_cast<double>(spec.horizon) * static_cast<double>(spec.reward_max);
+    if (best > 0.0) note += " (of the " + fmt_num(best) + " a time-limited episode can earn)";
+    options->threshold_note = note + ".";
     return;
   }
   if (is_paper_pendulum(params) || !yardstick.known || !(yardstick.optimal > 0.0)) return;

@@ -30,8 +30,6 @@ struct Yardstick {
 };
 
 constexpr double kThresholdFractionOfOptimal = 0.75;
-// Gymnasium's reward_threshold of CartPole-v1 (gymnasium/envs/__init__.py).
-constexpr double kCartPoleRewardThreshold = 475.0;
 
 // Whether a run's recorded parameters are a pendulum run's (no "plant" key,
 // or plant = pendulum).
@@ -51,7 +49,8 @@ unsigned long yardstick_solves();
 // absent): the report then keeps the paper's threshold without a DP solve.
 bool is_paper_pendulum(const ConfigParams& params);
 
-// On CartPole: sets the threshold to Gymnasium's 475. On a pendulum that is
+// On a Gymnasium plant: sets the threshold to its reward threshold
+// (PlantSpec::solved_return: CartPole-v1 475, MountainCar-v0 -110). On a pendulum that is
 // not the paper's and a known yardstick: sets the threshold to 75% of its
 // optimal return. Either says so in options->threshold_note. Otherwise (the paper's pendulum, an unknown
 // yardstick, or an optimum that is not positive, where a fraction of it

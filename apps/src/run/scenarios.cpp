@@ -23,6 +23,16 @@ const std::vector<Scenario>& scenarios() {
                "CartPole-v1 (Gymnasium's rules), SGD at 0.01, Huber band and clip 10, bootstrap at the time limit",
                {"plant=cartpole", "dqn.learning_rate=0.01", "dqn.huber_delta=10", "dqn.grad_clip=10",
                 "dqn.bootstrap_on_time_limit=true"}},
+      // rl-baselines3-zoo's MountainCar-v0 DQN settings (hyperparams/dqn.yml)
+      // where the learner has them: gamma 0.98, a 10,000-transition replay,
+      // batch 128, the target every 600 steps, epsilon to 0.07 over its
+      // first 24,000 steps (0.978 per 200-step episode); CartPole's SGD band.
+      Scenario{"mountaincar",
+               "MountainCar-v0 (Gymnasium's rules), rl-baselines3-zoo's gamma, replay, batch, target and epsilon",
+               {"plant=mountaincar", "dqn.gamma=0.98", "dqn.replay_capacity=10000", "dqn.batch_size=128",
+                "dqn.target_sync_steps=600", "dqn.epsilon_decay=0.978", "dqn.epsilon_min=0.07",
+                "dqn.learning_rate=0.01", "dqn.huber_delta=10", "dqn.grad_clip=10",
+                "dqn.bootstrap_on_time_limit=true"}},
   };
   return kAll;
 }

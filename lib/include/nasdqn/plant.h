@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "nasdqn/cartpole.h"
+#include "nasdqn/mountain_car.h"
 #include "nasdqn/pendulum.h"
 #include "nasdqn/rng.h"
 #include "nasdqn/status.h"
@@ -23,8 +24,9 @@ namespace nasdqn {
 enum class PlantKind : std::uint8_t {
   kPendulum = 0,  // the paper's inverted pendulum (nasdqn/pendulum.h)
   kCartPole = 1,  // CartPole-v1 (nasdqn/cartpole.h)
+  kMountainCar = 2,  // MountainCar-v0 (nasdqn/mountain_car.h)
 };
-constexpr int kPlantKindCount = 2;
+constexpr int kPlantKindCount = 3;
 
 // Library bounds on a plant's sizes: they size the fixed records (a step's
 // observation, a plant's state); the memory a trainer takes follows from
@@ -38,6 +40,7 @@ struct PlantConfig {
   PlantKind kind = PlantKind::kPendulum;
   PendulumConfig pendulum;
   CartPoleConfig cartpole;
+  MountainCarConfig mountain_car;
 };
 
 // The pendulum with these parameters as a plant configuration.
@@ -64,6 +67,12 @@ struct PlantSpec {
   float reward_min = 0.0f;          // per step
   float reward_max = 0.0f;          // per step: grow's bound is horizon x reward_max
   std::uint32_t horizon = 0;        // steps before the time limit truncates an episode
+  // The Gymnasium environment it follows ("CartPole-v1"; "" for the
+  // paper's pendulum) and the mean return that counts as solving it there
+  // (Gymnasium's reward_threshold); NaN when it has none (the pendulum is
+  // judged against its optimum).
+  const char* gymnasium_id = "";
+  float solved_return = 0.0f;
 };
 
 // A built-in plant's state: `state_size` floats in the plant's own
@@ -87,7 +96,8 @@ struct ProbeBox {
   float omega = 0.0f;  // rad/s
 };
 
-// "pendulum", "cartpole"; "unknown" for a kind outside the table.
+// "pendulum", "cartpole", "mountaincar"; "unknown" for a kind outside the
+// table.
 const char* plant_name(PlantKind kind);
 
 // The kind of a plant name; false (and *kind untouched) for an unknown name.
