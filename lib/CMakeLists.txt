@@ -28,6 +28,7 @@ add_library(nasdqn STATIC
   src/kernels_ref.cpp
   src/mcu_profile.cpp
   src/mlp.cpp
+  src/plant_acrobot.cpp
   src/plant_cartpole.cpp
   src/plant_mountain_car.cpp
   src/plant_pendulum.cpp

@@ -99,6 +99,7 @@ TEST_CASE("config fields: every member of every Config struct is one stored fiel
   CHECK(fields_within(c, c.plant.pendulum) == member_count<PendulumConfig>());
   CHECK(fields_within(c, c.plant.cartpole) == member_count<CartPoleConfig>());
   CHECK(fields_within(c, c.plant.mountain_car) == member_count<MountainCarConfig>());
+  CHECK(fields_within(c, c.plant.acrobot) == member_count<AcrobotConfig>());
   CHECK(fields_within(c, c.dqn) == member_count<DqnConfig>());
   CHECK(fields_within(c, c.controller) == member_count<ControllerConfig>());
   CHECK(fields_within(c, c.transfer) == member_count<TransferConfig>());
@@ -108,7 +109,8 @@ TEST_CASE("config fields: every member of every Config struct is one stored fiel
   CHECK(fields_within(c, c.select) == member_count<SelectConfig>());
   // PlantConfig: its kind and each plant's struct.
   CHECK(fields_within(c, c.plant) ==
-        1u + member_count<PendulumConfig>() + member_count<CartPoleConfig>() + member_count<MountainCarConfig>());
+        1u + member_count<PendulumConfig>() + member_count<CartPoleConfig>() + member_count<MountainCarConfig>() +
+            member_count<AcrobotConfig>());
   CHECK(member_count<PlantConfig>() == 1u + kPlantKindCount);
   // TrainerConfig's own scalars: its members less the nine structs above
   // (plant, dqn, controller, transfer, grow, deploy, race, select) and the
@@ -192,11 +194,14 @@ TEST_CASE("config fields: the agents and plants a field belongs to") {
     const std::size_t pb = part_offset(c, c.plant.pendulum);
     const std::size_t cb = part_offset(c, c.plant.cartpole);
     const std::size_t mb = part_offset(c, c.plant.mountain_car);
+    const std::size_t ab = part_offset(c, c.plant.acrobot);
     const bool in_pendulum = p.offset >= pb && p.offset < pb + sizeof(PendulumConfig);
     const bool in_cartpole = p.offset >= cb && p.offset < cb + sizeof(CartPoleConfig);
     CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kPendulum)) == in_pendulum);
     CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kCartPole)) == in_cartpole);
     const bool in_mountain_car = p.offset >= mb && p.offset < mb + sizeof(MountainCarConfig);
     CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kMountainCar)) == in_mountain_car);
+    const bool in_acrobot = p.offset >= ab && p.offset < ab + sizeof(AcrobotConfig);
+    CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kAcrobot)) == in_acrobot);
   }
 }

@@ -43,7 +43,8 @@ static_assert(NASDQN_RELU == static_cast<int>(nasdqn::Activation::kRelu) &&
               "C activations follow Activation");
 static_assert(NASDQN_PLANT_PENDULUM == static_cast<int>(nasdqn::PlantKind::kPendulum) &&
                   NASDQN_PLANT_CARTPOLE == static_cast<int>(nasdqn::PlantKind::kCartPole) &&
-                  NASDQN_PLANT_MOUNTAINCAR == static_cast<int>(nasdqn::PlantKind::kMountainCar),
+                  NASDQN_PLANT_MOUNTAINCAR == static_cast<int>(nasdqn::PlantKind::kMountainCar) &&
+                  NASDQN_PLANT_ACROBOT == static_cast<int>(nasdqn::PlantKind::kAcrobot),
               "C plants follow PlantKind");
 static_assert(NASDQN_AGENT_NAS == static_cast<int>(nasdqn::AgentKind::kNasDqn) &&
                   NASDQN_AGENT_RANDOM == static_cast<int>(nasdqn::AgentKind::kRandomNas) &&
@@ -204,7 +205,7 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
     acts[k] = static_cast<nasdqn::Activation>(c->activations[k]);
   }
   if (c->plant >= static_cast<std::uint32_t>(nasdqn::kPlantKindCount)) {
-    return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM, _CARTPOLE or _MOUNTAINCAR");
+    return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM, _CARTPOLE, _MOUNTAINCAR or _ACROBOT");
   }
   nasdqn::TrainerConfig t;
   t.agent = static_cast<nasdqn::AgentKind>(c->agent);

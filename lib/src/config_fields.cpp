@@ -27,6 +27,7 @@ constexpr std::uint8_t kSearchers =  // the agents whose networks come from `spa
 constexpr std::uint8_t kPendulum = plant_bit(PlantKind::kPendulum);
 constexpr std::uint8_t kCartPole = plant_bit(PlantKind::kCartPole);
 constexpr std::uint8_t kMountainCar = plant_bit(PlantKind::kMountainCar);
+constexpr std::uint8_t kAcrobot = plant_bit(PlantKind::kAcrobot);
 
 // A field as most are: settable, stored, always in config.json, read by
 // every agent, no C member.
@@ -66,6 +67,7 @@ constexpr ConfigField absent_means(ConfigField f, const char* value) {
 constexpr ConfigField pendulum(ConfigField f) { return of_plant(f, kPendulum, FieldInFile::kAlways); }
 constexpr ConfigField cartpole(ConfigField f) { return of_plant(f, kCartPole, FieldInFile::kIfPlant); }
 constexpr ConfigField mountain_car(ConfigField f) { return of_plant(f, kMountainCar, FieldInFile::kIfPlant); }
+constexpr ConfigField acrobot(ConfigField f) { return of_plant(f, kAcrobot, FieldInFile::kIfPlant); }
 // Decided by the agent preset, never by name.
 constexpr ConfigField preset(ConfigField f) {
   f.settable = false;
@@ -147,6 +149,21 @@ constexpr ConfigField kFields[] = {
     mountain_car(field("mountaincar.init_high", T::kF32, "MountainCar start position's upper end, m",
                        AT(plant.mountain_car.init_high))),
     mountain_car(field("mountaincar.horizon", T::kU32, "MountainCar steps before truncation", AT(plant.mountain_car.horizon))),
+    acrobot(field("acrobot.dt", T::kF32, "Acrobot seconds per step (one RK4 step)", AT(plant.acrobot.dt))),
+    acrobot(field("acrobot.link_length_1", T::kF32, "Acrobot l1, m", AT(plant.acrobot.link_length_1))),
+    acrobot(field("acrobot.link_mass_1", T::kF32, "Acrobot m1, kg", AT(plant.acrobot.link_mass_1))),
+    acrobot(field("acrobot.link_mass_2", T::kF32, "Acrobot m2, kg", AT(plant.acrobot.link_mass_2))),
+    acrobot(field("acrobot.link_com_1", T::kF32, "Acrobot lc1, the first link's centre of mass, m",
+                  AT(plant.acrobot.link_com_1))),
+    acrobot(field("acrobot.link_com_2", T::kF32, "Acrobot lc2, m", AT(plant.acrobot.link_com_2))),
+    acrobot(field("acrobot.link_moi", T::kF32, "Acrobot I1 = I2, kg m^2", AT(plant.acrobot.link_moi))),
+    acrobot(field("acrobot.max_vel_1", T::kF32, "Acrobot dtheta1 limit, rad/s", AT(plant.acrobot.max_vel_1))),
+    acrobot(field("acrobot.max_vel_2", T::kF32, "Acrobot dtheta2 limit, rad/s", AT(plant.acrobot.max_vel_2))),
+    acrobot(field("acrobot.torque", T::kF32, "Acrobot torque of actions 0 and 2, N m", AT(plant.acrobot.torque))),
+    acrobot(field("acrobot.gravity", T::kF32, "Acrobot g, m/s^2", AT(plant.acrobot.gravity))),
+    acrobot(field("acrobot.nips", T::kBool, "Acrobot the NIPS dynamics instead of the book's", AT(plant.acrobot.nips))),
+    acrobot(field("acrobot.init_range", T::kF32, "Acrobot start state U(+-x) on all four", AT(plant.acrobot.init_range))),
+    acrobot(field("acrobot.horizon", T::kU32, "Acrobot steps before truncation", AT(plant.acrobot.horizon))),
     field("dqn.gamma", T::kF32, "discount, [0, 1]", AT(dqn.gamma)),
     in_c(field("dqn.batch_size", T::kU32, "minibatch, 1..4096", AT(dqn.batch_size)), C_AT(batch_size)),
     in_file(named(field("dqn.optimizer", T::kEnum, "the learner's step on the clipped gradients (race: sgd only)",

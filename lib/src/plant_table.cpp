@@ -11,6 +11,7 @@ const PlantOps* const kPlants[kPlantKindCount] = {
     &kPendulumPlant,
     &kCartPolePlant,
     &kMountainCarPlant,
+    &kAcrobotPlant,
 };
 
 bool known(PlantKind kind) { return static_cast<int>(kind) < kPlantKindCount; }

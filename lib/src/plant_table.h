@@ -21,6 +21,7 @@ struct PlantOps {
 extern const PlantOps kPendulumPlant;
 extern const PlantOps kCartPolePlant;
 extern const PlantOps kMountainCarPlant;
+extern const PlantOps kAcrobotPlant;
 
 // The entry of a kind; plant_validate has checked it is in the table.
 const PlantOps& plant_ops(PlantKind kind);

@@ -43,7 +43,7 @@ TEST_CASE("study: bad input is one line, exit 2, nothing written") {
     CHECK_FALSE(fs::exists(dir + "/s"));
   }
   const Outcome unknown = run_cli("study --scenarios upside --out s", dir);
-  CHECK(contains(unknown.err, "unknown scenario 'upside' (balance, recover, swingup, cartpole, mountaincar)"));
+  CHECK(contains(unknown.err, "unknown scenario 'upside' (balance, recover, swingup, cartpole, mountaincar, acrobot)"));
 }
 
 TEST_CASE("study: a scenario x agent x seed grid, one run directory per scenario, then the reports") {

@@ -91,9 +91,9 @@ int cmd_simulate(int argc, char** argv, int first) {
         "library's own float arithmetic and prints CSV t,theta,omega,action,reward: one row\n"
         "per step with the state before the action, then a final row with the last state.\n"
         "\n"
-        "With --plant (pendulum, cartpole or mountaincar), steps that plant from the state\n"
-        "given (cartpole: x,x_dot,theta,theta_dot; mountaincar: position,velocity;\n"
-        "pendulum: theta,omega) and prints\n"
+        "With --plant (pendulum, cartpole, mountaincar or acrobot), steps that plant from\n"
+        "the state given (cartpole: x,x_dot,theta,theta_dot; mountaincar: position,velocity;\n"
+        "acrobot: theta1,theta2,dtheta1,dtheta2; pendulum: theta,omega) and prints\n"
         "t,<observation...>,action,reward,terminated,truncated: one row per step with the\n"
         "observation before the action, then the final observation. Actions after the\n"
         "episode has ended are refused.\n",

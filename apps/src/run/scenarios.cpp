@@ -33,6 +33,14 @@ const std::vector<Scenario>& scenarios() {
                 "dqn.target_sync_steps=600", "dqn.epsilon_decay=0.978", "dqn.epsilon_min=0.07",
                 "dqn.learning_rate=0.01", "dqn.huber_delta=10", "dqn.grad_clip=10",
                 "dqn.bootstrap_on_time_limit=true"}},
+      // rl-baselines3-zoo's Acrobot-v1 DQN settings where the learner has
+      // them: batch 128, the target every 250 steps, epsilon to 0.1 over its
+      // first 12,000 steps (0.909 per 500-step episode); CartPole's SGD band.
+      Scenario{"acrobot",
+               "Acrobot-v1 (Gymnasium's rules), rl-baselines3-zoo's batch, target and epsilon",
+               {"plant=acrobot", "dqn.batch_size=128", "dqn.target_sync_steps=250", "dqn.epsilon_decay=0.909",
+                "dqn.epsilon_min=0.1", "dqn.learning_rate=0.01", "dqn.huber_delta=10", "dqn.grad_clip=10",
+                "dqn.bootstrap_on_time_limit=true"}},
   };
   return kAll;
 }

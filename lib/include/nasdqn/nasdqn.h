@@ -205,7 +205,12 @@ enum nasdqn_agent { NASDQN_AGENT_NAS = 0, NASDQN_AGENT_RANDOM = 1, NASDQN_AGENT_
 /* The built-in plants (nasdqn/plant.h): the observation size and action
  * count a trainer and a policy take are the plant's (pendulum 3 and 3,
  * cartpole 4 and 2). */
-enum nasdqn_plant { NASDQN_PLANT_PENDULUM = 0, NASDQN_PLANT_CARTPOLE = 1, NASDQN_PLANT_MOUNTAINCAR = 2 };
+enum nasdqn_plant {
+  NASDQN_PLANT_PENDULUM = 0,
+  NASDQN_PLANT_CARTPOLE = 1,
+  NASDQN_PLANT_MOUNTAINCAR = 2,
+  NASDQN_PLANT_ACROBOT = 3
+};
 
 #define NASDQN_MAX_LIST 8
 #define NASDQN_MAX_LADDER 8

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 
+#include "nasdqn/acrobot.h"
 #include "nasdqn/cartpole.h"
 #include "nasdqn/mountain_car.h"
 #include "nasdqn/pendulum.h"
@@ -25,8 +26,9 @@ enum class PlantKind : std::uint8_t {
   kPendulum = 0,  // the paper's inverted pendulum (nasdqn/pendulum.h)
   kCartPole = 1,  // CartPole-v1 (nasdqn/cartpole.h)
   kMountainCar = 2,  // MountainCar-v0 (nasdqn/mountain_car.h)
+  kAcrobot = 3,      // Acrobot-v1 (nasdqn/acrobot.h)
 };
-constexpr int kPlantKindCount = 3;
+constexpr int kPlantKindCount = 4;
 
 // Library bounds on a plant's sizes: they size the fixed records (a step's
 // observation, a plant's state); the memory a trainer takes follows from
@@ -41,6 +43,7 @@ struct PlantConfig {
   PendulumConfig pendulum;
   CartPoleConfig cartpole;
   MountainCarConfig mountain_car;
+  AcrobotConfig acrobot;
 };
 
 // The pendulum with these parameters as a plant configuration.
@@ -96,8 +99,8 @@ struct ProbeBox {
   float omega = 0.0f;  // rad/s
 };
 
-// "pendulum", "cartpole", "mountaincar"; "unknown" for a kind outside the
-// table.
+// "pendulum", "cartpole", "mountaincar", "acrobot"; "unknown" for a kind
+// outside the table.
 const char* plant_name(PlantKind kind);
 
 // The kind of a plant name; false (and *kind untouched) for an unknown name.
