@@ -17,6 +17,7 @@ add_library(nasdqn_app_core STATIC
   # live progress on stderr
   src/cli/cli_common.cpp
   src/cli/cmd_bench.cpp
+  src/cli/cmd_act.cpp
   src/cli/cmd_evaluate.cpp
   src/cli/cmd_export.cpp
   src/cli/cmd_optimal.cpp

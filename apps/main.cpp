@@ -21,6 +21,7 @@ const char* const kHelp =
     "  params     every parameter settable with --set name=value\n"
     "  export     a finished run's final policy as a blob or a C++ header\n"
     "  evaluate   greedy rollouts of a policy blob: mean/std/min/max return\n"
+    "  act        a policy blob answering observations from standard input, one per line\n"
     "  optimal    the pendulum's optimal expected return by dynamic programming\n";
 }  // namespace
 
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   if (command == "params") return cmd_params(argc, argv, 2);
   if (command == "export") return cmd_export(argc, argv, 2);
   if (command == "evaluate") return cmd_evaluate(argc, argv, 2);
+  if (command == "act") return cmd_act(argc, argv, 2);
   if (command == "optimal") return cmd_optimal(argc, argv, 2);
   std::fprintf(stderr, "nasdqn: unknown command '%s' (see nasdqn --help)\n", command.c_str());
   return kExitUsage;

@@ -32,6 +32,24 @@ double monotonic_seconds() {
 
 void sleep_milliseconds(unsigned ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
+bool read_stdin_line(std::string* line) {
+  line->clear();
+  int c = 0;
+  bool any = false;
+  while ((c = std::fgetc(stdin)) != EOF) {
+    any = true;
+    if (c == '\n') break;
+    line->push_back(static_cast<char>(c));
+  }
+  if (!any) return false;
+  if (!line->empty() && line->back() == '\r') line->pop_back();
+  return true;
+}
+
+bool write_stdout_line(const std::string& line) {
+  return std::fputs(line.c_str(), stdout) >= 0 && std::fputc('\n', stdout) != EOF && std::fflush(stdout) == 0;
+}
+
 bool get_env(const char* name, std::string* value) {
   const char* text = std::getenv(name);
   if (text == nullptr) return false;

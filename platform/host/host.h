@@ -145,6 +145,14 @@ void raise_interrupt();
 
 bool stderr_is_terminal();
 
+// The next line of standard input, without its end of line (a '\r' before
+// it is dropped too); false at the end of input or on a read error.
+bool read_stdin_line(std::string* line);
+
+// `line` and an end of line to standard output, flushed at once: the other
+// end of a pipe waits for each answer.
+bool write_stdout_line(const std::string& line);
+
 // Peak resident set size of this process, MiB.
 double peak_rss_mib();
 // The anonymous part of the current resident set, MiB, exactly (from

@@ -41,14 +41,15 @@ inline int line_count(const std::string& s) {
 }
 
 // Runs `nasdqn <args>` through the shell; stderr and stdout to files.
-// `env` ("NAME=value ..."), if given, is set for the command only.
+// `env` ("NAME=value ..."), if given, is set for the command only;
+// standard input is `input` (a file), /dev/null by default.
 inline Outcome run_cli(const std::string& args, const std::string& work = NASDQN_TEST_TMP,
-                       const std::string& env = "") {
+                       const std::string& env = "", const std::string& input = "/dev/null") {
   std::filesystem::create_directories(work);
   const std::string out = work + "/.stdout", err = work + "/.stderr";
   const std::string cmd = "cd '" + work + "' && " + env + (env.empty() ? "" : " ") + "'" +
                           std::string(NASDQN_APP_BINARY) + "' " + args + " >'" + out +
-                          "' 2>'" + err + "' </dev/null";
+                          "' 2>'" + err + "' <'" + input + "'";
   const int status = std::system(cmd.c_str());
   Outcome o;
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -78,7 +78,7 @@ TEST_CASE("bad input: one line naming the problem, exit code 2, nothing written"
 }
 
 TEST_CASE("--help works on every subcommand") {
-  for (const char* cmd : {"run", "train", "report", "simulate", "selftest", "bench", "footprint", "params"}) {
+  for (const char* cmd : {"run", "train", "report", "simulate", "selftest", "bench", "footprint", "params", "act"}) {
     CAPTURE(cmd);
     const Outcome o = run_cli(std::string(cmd) + " --help");
     CHECK(o.exit_code == 0);

@@ -15,6 +15,7 @@ int cmd_footprint(int argc, char** argv, int first);
 int cmd_params(int argc, char** argv, int first);
 int cmd_export(int argc, char** argv, int first);
 int cmd_evaluate(int argc, char** argv, int first);
+int cmd_act(int argc, char** argv, int first);
 int cmd_optimal(int argc, char** argv, int first);
 
 }  // namespace nasdqn_app
