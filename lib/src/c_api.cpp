@@ -124,6 +124,35 @@ bool reads(const char* name, nasdqn::AgentKind agent) {
   return nasdqn::config_field_used_by(*nasdqn::config_field_find(name), agent);
 }
 
+// One scalar field between its C member and its C++ one, in either
+// direction: floats and integers as they are, bool and enum as uint32_t.
+void copy_scalar(const nasdqn::ConfigField& f, nasdqn::TrainerConfig& t, unsigned char* c_member, bool to_c) {
+  const auto move = [&](void* cpp, std::size_t bytes) {
+    if (to_c) {
+      std::memcpy(c_member, cpp, bytes);
+    } else {
+      std::memcpy(cpp, c_member, bytes);
+    }
+  };
+  std::uint32_t word = 0;
+  switch (f.type) {
+    case nasdqn::FieldType::kF32: move(&nasdqn::field_f32(f, t), sizeof(float)); break;
+    case nasdqn::FieldType::kU32: move(&nasdqn::field_u32(f, t), sizeof(std::uint32_t)); break;
+    case nasdqn::FieldType::kU64: move(&nasdqn::field_u64(f, t), sizeof(std::uint64_t)); break;
+    case nasdqn::FieldType::kBool:
+      word = nasdqn::field_bool(f, t) ? 1u : 0u;
+      move(&word, sizeof word);
+      nasdqn::field_bool(f, t) = word != 0u;
+      break;
+    case nasdqn::FieldType::kEnum:  // range-checked by the caller, by name
+      word = nasdqn::field_enum(f, t);
+      move(&word, sizeof word);
+      nasdqn::field_enum(f, t) = static_cast<std::uint8_t>(word);
+      break;
+    default: break;  // lists and shapes have their own C form
+  }
+}
+
 // The scalar members of nasdqn_trainer_config are the field table's fields
 // with a C offset (nasdqn/config_fields.h); bool and enum fields are
 // uint32_t there. Into C++ only the fields the agent reads are copied, so a
@@ -132,53 +161,22 @@ bool reads(const char* name, nasdqn::AgentKind agent) {
 void scalars_from_c(const nasdqn_trainer_config& c, nasdqn::TrainerConfig& t) {
   std::size_t count = 0;
   const nasdqn::ConfigField* fields = nasdqn::config_fields(&count);
-  const unsigned char* base = reinterpret_cast<const unsigned char*>(&c);
+  nasdqn_trainer_config copy = c;  // copy_scalar reads it through a mutable pointer
+  unsigned char* base = reinterpret_cast<unsigned char*>(&copy);
   for (std::size_t k = 0; k < count; ++k) {
     const nasdqn::ConfigField& f = fields[k];
     if (f.c_offset < 0 || !nasdqn::config_field_used_by(f, t.agent)) continue;
-    const unsigned char* at = base + f.c_offset;
-    std::uint32_t word = 0;
-    switch (f.type) {
-      case nasdqn::FieldType::kF32: std::memcpy(&nasdqn::field_f32(f, t), at, sizeof(float)); break;
-      case nasdqn::FieldType::kU32: std::memcpy(&nasdqn::field_u32(f, t), at, sizeof(std::uint32_t)); break;
-      case nasdqn::FieldType::kU64: std::memcpy(&nasdqn::field_u64(f, t), at, sizeof(std::uint64_t)); break;
-      case nasdqn::FieldType::kBool:
-        std::memcpy(&word, at, sizeof word);
-        nasdqn::field_bool(f, t) = word != 0u;
-        break;
-      case nasdqn::FieldType::kEnum:  // range-checked by the caller, by name
-        std::memcpy(&word, at, sizeof word);
-        nasdqn::field_enum(f, t) = static_cast<std::uint8_t>(word);
-        break;
-      default: break;  // lists and shapes have their own C form
-    }
+    copy_scalar(f, t, base + f.c_offset, false);
   }
 }
 
 void scalars_to_c(const nasdqn::TrainerConfig& config, nasdqn_trainer_config& c) {
   std::size_t count = 0;
   const nasdqn::ConfigField* fields = nasdqn::config_fields(&count);
-  nasdqn::TrainerConfig& t = const_cast<nasdqn::TrainerConfig&>(config);  // the accessors serve both directions
+  nasdqn::TrainerConfig t = config;  // the accessors take a mutable configuration
   unsigned char* base = reinterpret_cast<unsigned char*>(&c);
   for (std::size_t k = 0; k < count; ++k) {
-    const nasdqn::ConfigField& f = fields[k];
-    if (f.c_offset < 0) continue;
-    unsigned char* at = base + f.c_offset;
-    std::uint32_t word = 0;
-    switch (f.type) {
-      case nasdqn::FieldType::kF32: std::memcpy(at, &nasdqn::field_f32(f, t), sizeof(float)); break;
-      case nasdqn::FieldType::kU32: std::memcpy(at, &nasdqn::field_u32(f, t), sizeof(std::uint32_t)); break;
-      case nasdqn::FieldType::kU64: std::memcpy(at, &nasdqn::field_u64(f, t), sizeof(std::uint64_t)); break;
-      case nasdqn::FieldType::kBool:
-        word = nasdqn::field_bool(f, t) ? 1u : 0u;
-        std::memcpy(at, &word, sizeof word);
-        break;
-      case nasdqn::FieldType::kEnum:
-        word = nasdqn::field_enum(f, t);
-        std::memcpy(at, &word, sizeof word);
-        break;
-      default: break;
-    }
+    if (fields[k].c_offset >= 0) copy_scalar(fields[k], t, base + fields[k].c_offset, true);
   }
 }
 

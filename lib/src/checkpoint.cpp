@@ -16,24 +16,16 @@ constexpr std::size_t transition_bytes(std::uint32_t observation_size) {
   return (2u * static_cast<std::size_t>(observation_size) + 1u) * 4u + 2u;
 }
 
+// A list of shapes (a search space, a ladder): its count, checked against
+// the list's capacity at once, then each shape.
 template <typename IO>
-void io_space(IO& io, SearchSpace& space) {
-  io.u16(space.size);
-  if (space.size > kMaxSearchSpace) {
+void io_shapes(IO& io, ArchConfig* shapes, std::uint16_t& size, std::uint16_t capacity) {
+  io.u16(size);
+  if (size > capacity) {
     io.fail();
-    space.size = 0;
+    size = 0;
   }
-  for (std::uint16_t k = 0; k < space.size; ++k) io_arch(io, space.configs[k]);
-}
-
-template <typename IO>
-void io_ladder(IO& io, ArchLadder& ladder) {
-  io.u16(ladder.size);
-  if (ladder.size > kMaxLadderRungs) {
-    io.fail();
-    ladder.size = 0;
-  }
-  for (std::uint16_t r = 0; r < ladder.size; ++r) io_arch(io, ladder.rungs[r]);
+  for (std::uint16_t k = 0; k < size; ++k) io_arch(io, shapes[k]);
 }
 
 // The configuration block: every stored field of the field table, in its
@@ -52,8 +44,16 @@ void io_config(IO& io, TrainerConfig& c) {
       case FieldType::kBool: io.boolean(field_bool(f, c)); break;
       case FieldType::kEnum: io.u8(field_enum(f, c)); break;
       case FieldType::kArch: io_arch(io, *static_cast<ArchConfig*>(f.at(c))); break;
-      case FieldType::kSpace: io_space(io, *static_cast<SearchSpace*>(f.at(c))); break;
-      case FieldType::kLadder: io_ladder(io, *static_cast<ArchLadder*>(f.at(c))); break;
+      case FieldType::kSpace: {
+        SearchSpace& space = *static_cast<SearchSpace*>(f.at(c));
+        io_shapes(io, space.configs, space.size, kMaxSearchSpace);
+        break;
+      }
+      case FieldType::kLadder: {
+        ArchLadder& ladder = *static_cast<ArchLadder*>(f.at(c));
+        io_shapes(io, ladder.rungs, ladder.size, kMaxLadderRungs);
+        break;
+      }
       case FieldType::kSpaceLayers:
       case FieldType::kSpaceUnits:
       case FieldType::kSpaceActivations: break;  // views, never stored
