@@ -30,6 +30,7 @@ add_library(nasdqn STATIC
   src/mlp.cpp
   src/plant_acrobot.cpp
   src/plant_cartpole.cpp
+  src/plant_external.cpp
   src/plant_mountain_car.cpp
   src/plant_pendulum.cpp
   src/plant_table.cpp

@@ -72,7 +72,7 @@ TEST_CASE("act / tell with the plant outside the trainer gives trainer_step's bi
   const bool light = sweep != nullptr && std::string(sweep) == "light";
   const std::size_t bytes = golden_storage_bytes();
   auto block = nasdqn_test::aligned_block(bytes);
-  for (int p = 0; p < kPlantKindCount; ++p) {
+  for (int p = 0; p < kSimulatedPlantCount; ++p) {
     const PlantKind plant = static_cast<PlantKind>(p);
     for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
       if (light && a != 0u && a != 6u && a != 7u) continue;

@@ -387,7 +387,7 @@ TEST_CASE("cartpole: resume equivalence at every step of a short run, and a pend
 TEST_CASE("dqn.optimizer adam: resumes to the same bits from any step, its moments restart with every new network") {
   // nas (switches), fixed and grow (growths) on both plants; race refuses it.
   for (const std::uint32_t agent : {0u, 3u, 6u}) {
-    for (int p = 0; p < kPlantKindCount; ++p) {
+    for (int p = 0; p < kSimulatedPlantCount; ++p) {
       CAPTURE(agent);
       CAPTURE(p);
       TrainerConfig c = golden_config(agent, static_cast<PlantKind>(p));

@@ -54,6 +54,7 @@ std::size_t member_bytes(FieldType t) {
     case FieldType::kSpaceUnits:
     case FieldType::kSpaceActivations: return sizeof(SearchSpace);
     case FieldType::kLadder: return sizeof(ArchLadder);
+    case FieldType::kObservationList: return sizeof(float) * kMaxObservationSize;
   }
   return 0;
 }
@@ -100,6 +101,10 @@ TEST_CASE("config fields: every member of every Config struct is one stored fiel
   CHECK(fields_within(c, c.plant.cartpole) == member_count<CartPoleConfig>());
   CHECK(fields_within(c, c.plant.mountain_car) == member_count<MountainCarConfig>());
   CHECK(fields_within(c, c.plant.acrobot) == member_count<AcrobotConfig>());
+  // Its four per-observation lists are one field each; aggregate
+  // initialisation (brace elision) counts each of their elements.
+  constexpr std::size_t kExternalMembers = member_count<ExternalPlantConfig>() - 4u * (kMaxObservationSize - 1u);
+  CHECK(fields_within(c, c.plant.external) == kExternalMembers);
   CHECK(fields_within(c, c.dqn) == member_count<DqnConfig>());
   CHECK(fields_within(c, c.controller) == member_count<ControllerConfig>());
   CHECK(fields_within(c, c.transfer) == member_count<TransferConfig>());
@@ -110,7 +115,7 @@ TEST_CASE("config fields: every member of every Config struct is one stored fiel
   // PlantConfig: its kind and each plant's struct.
   CHECK(fields_within(c, c.plant) ==
         1u + member_count<PendulumConfig>() + member_count<CartPoleConfig>() + member_count<MountainCarConfig>() +
-            member_count<AcrobotConfig>());
+            member_count<AcrobotConfig>() + kExternalMembers);
   CHECK(member_count<PlantConfig>() == 1u + kPlantKindCount);
   // TrainerConfig's own scalars: its members less the nine structs above
   // (plant, dqn, controller, transfer, grow, deploy, race, select) and the
@@ -203,5 +208,8 @@ TEST_CASE("config fields: the agents and plants a field belongs to") {
     CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kMountainCar)) == in_mountain_car);
     const bool in_acrobot = p.offset >= ab && p.offset < ab + sizeof(AcrobotConfig);
     CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kAcrobot)) == in_acrobot);
+    const std::size_t eb = part_offset(c, c.plant.external);
+    const bool in_external = p.offset >= eb && p.offset < eb + sizeof(ExternalPlantConfig);
+    CHECK((p.field->plants == 1u << static_cast<unsigned>(PlantKind::kExternal)) == in_external);
   }
 }

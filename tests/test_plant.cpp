@@ -50,7 +50,7 @@ TEST_CASE("every plant's name maps back to it; unknown names and kinds are refus
 }
 
 TEST_CASE("every plant keeps its description: sizes, box, rewards, horizon, valid states") {
-  for (int k = 0; k < kPlantKindCount; ++k) {
+  for (int k = 0; k < kSimulatedPlantCount; ++k) {
     const PlantConfig plant = plant_of(k);
     CAPTURE(plant_name(plant.kind));
     REQUIRE(plant_validate(plant).ok());

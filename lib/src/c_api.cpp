@@ -202,7 +202,7 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
     }
     acts[k] = static_cast<nasdqn::Activation>(c->activations[k]);
   }
-  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kPlantKindCount)) {
+  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kSimulatedPlantCount)) {
     return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM, _CARTPOLE, _MOUNTAINCAR or _ACROBOT");
   }
   nasdqn::TrainerConfig t;
@@ -561,6 +561,7 @@ int nasdqn_trainer_q_values(nasdqn_trainer* trainer, const float* observation, f
   p.plant = t.config.plant.kind;
   p.limits = nasdqn::observation_limits_for(t.config.plant.pendulum);
   p.box = nasdqn::observation_box_of(t.config.plant);
+  p.safe_action = nasdqn::plant_spec(t.config.plant).safe_action;
   std::uint32_t action = 0;
   const Status s = nasdqn::policy_act_checked(p, observation, &action, q_out);
   return code(s);

@@ -12,6 +12,10 @@ PlantState start_state(const float* starts, std::uint32_t state_size, std::uint3
 
 }  // namespace
 
+Status check_rollouts_possible(const TrainerConfig& config, const char* agent_message) {
+  return plant_simulated(config.plant) ? ok_status() : make_error(StatusCode::kInvalidArgument, agent_message);
+}
+
 float draw_check_starts(const TrainerConfig& config, std::uint32_t count, float* starts) {
   const std::uint32_t state_size = plant_spec(config.plant).state_size;
   const std::uint32_t actions = plant_spec(config.plant).action_count;

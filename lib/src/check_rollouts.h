@@ -12,6 +12,11 @@
 
 namespace nasdqn {
 
+// Refuses a plant the library cannot step (an external one): the agents
+// that judge networks by these rollouts (`agent`: "grow", "race") need a
+// simulator, which a plant over a wire or a pipe is not.
+Status check_rollouts_possible(const TrainerConfig& config, const char* agent_message);
+
 // Draws `count` start states (each the plant's state_size floats, into
 // `starts`) from the grow-evaluation stream of config.seed, and returns the
 // mean return of uniformly random actions from them, drawn after them in

@@ -54,6 +54,11 @@ void io_config(IO& io, TrainerConfig& c) {
         io_shapes(io, ladder.rungs, ladder.size, kMaxLadderRungs);
         break;
       }
+      case FieldType::kObservationList: {
+        float* values = static_cast<float*>(f.at(c));
+        for (std::uint32_t d = 0; d < kMaxObservationSize; ++d) io.f32(values[d]);
+        break;
+      }
       case FieldType::kSpaceLayers:
       case FieldType::kSpaceUnits:
       case FieldType::kSpaceActivations: break;  // views, never stored
@@ -306,7 +311,9 @@ Status validate_state(const Trainer& s, const TrainerConfig& c) {
   else if (!(s.epsilon >= 0.0f && s.epsilon <= 1.0f)) bad = "checkpoint epsilon is out of range";
   else if (!plant_check_state(c.plant, s.plant).ok())
     bad = "checkpoint plant state is not a valid state";
-  else if (s.episode_step >= plant_spec(c.plant).horizon || (s.episode_step != 0u && s.plant.t != s.episode_step))
+  // An external plant's steps are counted by its caller alone.
+  else if (s.episode_step >= plant_spec(c.plant).horizon ||
+           (s.episode_step != 0u && plant_simulated(c.plant) && s.plant.t != s.episode_step))
     bad = "checkpoint episode step is out of range";
   else if (s.episodes_done > c.total_episodes) bad = "checkpoint episode count exceeds the run's total";
   else if (s.interval_episodes >= trainer_interval_episodes(c)) bad = "checkpoint interval counter is out of range";

@@ -28,6 +28,7 @@ constexpr std::uint8_t kPendulum = plant_bit(PlantKind::kPendulum);
 constexpr std::uint8_t kCartPole = plant_bit(PlantKind::kCartPole);
 constexpr std::uint8_t kMountainCar = plant_bit(PlantKind::kMountainCar);
 constexpr std::uint8_t kAcrobot = plant_bit(PlantKind::kAcrobot);
+constexpr std::uint8_t kExternal = plant_bit(PlantKind::kExternal);
 
 // A field as most are: settable, stored, always in config.json, read by
 // every agent, no C member.
@@ -68,6 +69,7 @@ constexpr ConfigField pendulum(ConfigField f) { return of_plant(f, kPendulum, Fi
 constexpr ConfigField cartpole(ConfigField f) { return of_plant(f, kCartPole, FieldInFile::kIfPlant); }
 constexpr ConfigField mountain_car(ConfigField f) { return of_plant(f, kMountainCar, FieldInFile::kIfPlant); }
 constexpr ConfigField acrobot(ConfigField f) { return of_plant(f, kAcrobot, FieldInFile::kIfPlant); }
+constexpr ConfigField external(ConfigField f) { return of_plant(f, kExternal, FieldInFile::kIfPlant); }
 // Decided by the agent preset, never by name.
 constexpr ConfigField preset(ConfigField f) {
   f.settable = false;
@@ -164,6 +166,27 @@ constexpr ConfigField kFields[] = {
     acrobot(field("acrobot.nips", T::kBool, "Acrobot the NIPS dynamics instead of the book's", AT(plant.acrobot.nips))),
     acrobot(field("acrobot.init_range", T::kF32, "Acrobot start state U(+-x) on all four", AT(plant.acrobot.init_range))),
     acrobot(field("acrobot.horizon", T::kU32, "Acrobot steps before truncation", AT(plant.acrobot.horizon))),
+    external(field("external.observations", T::kU32, "an external plant's observation size, 1..8",
+                   AT(plant.external.observation_size))),
+    external(field("external.actions", T::kU32, "an external plant's action count, 2..8", AT(plant.external.action_count))),
+    external(field("external.low", T::kObservationList,
+                   "an external plant's observation box, lower ends (3.40282347e+38: unbounded)",
+                   AT(plant.external.low))),
+    external(field("external.high", T::kObservationList, "an external plant's observation box, upper ends",
+                   AT(plant.external.high))),
+    external(field("external.probe_low", T::kObservationList,
+                   "an external plant's box of synthetic states (probes, distillation), lower ends",
+                   AT(plant.external.probe_low))),
+    external(field("external.probe_high", T::kObservationList, "an external plant's box of synthetic states, upper ends",
+                   AT(plant.external.probe_high))),
+    external(field("external.safe_action", T::kU32, "an external plant's action for a refused reading",
+                   AT(plant.external.safe_action))),
+    external(field("external.reward_min", T::kF32, "an external plant's least reward per step",
+                   AT(plant.external.reward_min))),
+    external(field("external.reward_max", T::kF32, "an external plant's largest reward per step",
+                   AT(plant.external.reward_max))),
+    external(field("external.horizon", T::kU32, "an external plant's longest episode, steps",
+                   AT(plant.external.horizon))),
     field("dqn.gamma", T::kF32, "discount, [0, 1]", AT(dqn.gamma)),
     in_c(field("dqn.batch_size", T::kU32, "minibatch, 1..4096", AT(dqn.batch_size)), C_AT(batch_size)),
     in_file(named(field("dqn.optimizer", T::kEnum, "the learner's step on the clipped gradients (race: sgd only)",

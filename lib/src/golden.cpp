@@ -80,7 +80,7 @@ TrainerConfig golden_config(std::uint32_t agent_index, PlantKind plant) {
 
 std::size_t golden_storage_bytes() {
   std::size_t most = 0;
-  for (int p = 0; p < kPlantKindCount; ++p) {
+  for (int p = 0; p < kSimulatedPlantCount; ++p) {
     for (std::uint32_t a = 0; a < kGoldenAgentCount; ++a) {
       std::size_t bytes = 0;
       if (trainer_storage_bytes(golden_config(a, static_cast<PlantKind>(p)), &bytes).ok() && bytes > most) {
@@ -177,7 +177,7 @@ Status golden_run_agent(std::uint32_t agent_index, void* storage, std::size_t st
   if (agent_index >= kGoldenAgentCount) {
     return make_error(StatusCode::kInvalidArgument, "golden agent index must be 0..8");
   }
-  if (static_cast<int>(plant) >= kPlantKindCount) {
+  if (static_cast<int>(plant) >= kSimulatedPlantCount) {
     return make_error(StatusCode::kInvalidArgument, "golden plant must be a built-in plant");
   }
   return golden_run_config(golden_config(agent_index, plant), storage, storage_bytes, out, driver);

@@ -116,7 +116,12 @@ int grow_deployed_rung(const Trainer& t) {
 namespace {
 namespace grow_agent {
 
-Status validate(const TrainerConfig& c) { return grow_config_validate(c.grow); }
+Status validate(const TrainerConfig& c) {
+  NASDQN_RETURN_IF_ERROR(check_rollouts_possible(
+      c, "grow judges each rung by greedy rollouts of a simulated plant; an external plant has none (use nas, "
+         "nas-fp, random, random-fp or a fixed network)"));
+  return grow_config_validate(c.grow);
+}
 
 SearchSpace shapes(const TrainerConfig& c) {
   SearchSpace s{};

@@ -12,6 +12,7 @@ const PlantOps* const kPlants[kPlantKindCount] = {
     &kCartPolePlant,
     &kMountainCarPlant,
     &kAcrobotPlant,
+    &kExternalPlant,
 };
 
 bool known(PlantKind kind) { return static_cast<int>(kind) < kPlantKindCount; }
@@ -37,7 +38,7 @@ bool plant_from_name(const char* name, PlantKind* kind) {
 }
 
 Status plant_validate(const PlantConfig& c) {
-  if (!known(c.kind)) return make_error(StatusCode::kInvalidArgument, "plant must be a built-in plant (pendulum or cartpole)");
+  if (!known(c.kind)) return make_error(StatusCode::kInvalidArgument, "plant must be pendulum, cartpole, mountaincar, acrobot or external");
   return plant_ops(c.kind).validate(c);
 }
 

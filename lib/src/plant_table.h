@@ -22,6 +22,7 @@ extern const PlantOps kPendulumPlant;
 extern const PlantOps kCartPolePlant;
 extern const PlantOps kMountainCarPlant;
 extern const PlantOps kAcrobotPlant;
+extern const PlantOps kExternalPlant;
 
 // The entry of a kind; plant_validate has checked it is in the table.
 const PlantOps& plant_ops(PlantKind kind);

@@ -42,7 +42,14 @@ struct BlobHeader {
   ArchConfig arch;
   PlantKind plant = PlantKind::kPendulum;
   ObservationBox box;
+  std::uint32_t safe_action = kSafeAction;
 };
+
+// The plant byte: the kind, and an external plant's safe action above it.
+std::uint8_t plant_byte(PlantKind plant, std::uint32_t safe_action) {
+  const std::uint32_t high = plant == PlantKind::kExternal ? safe_action << 4 : 0u;
+  return static_cast<std::uint8_t>(static_cast<std::uint32_t>(plant) | high);
+}
 
 std::size_t params_offset(const ArchConfig& arch) {
   return kPolicyBlobHeaderBytes + 8u * static_cast<std::size_t>(arch.inputs);
@@ -79,15 +86,29 @@ Status open_blob(const std::uint8_t* data, std::size_t size, BlobHeader* out) {
   if (!arch_validate(h.arch).ok()) {
     return make_error(StatusCode::kCorruptData, "policy blob architecture is out of range");
   }
-  if (plant >= static_cast<std::uint8_t>(kPlantKindCount)) {
-    return make_error(StatusCode::kCorruptData, "policy blob names no built-in plant");
+  const std::uint8_t kind = plant & 0x0Fu;
+  const std::uint8_t high = static_cast<std::uint8_t>(plant >> 4);
+  if (kind >= static_cast<std::uint8_t>(kPlantKindCount)) {
+    return make_error(StatusCode::kCorruptData, "policy blob names no plant the library knows");
   }
-  h.plant = static_cast<PlantKind>(plant);
-  PlantConfig defaults;
-  defaults.kind = h.plant;
-  const PlantSpec spec = plant_spec(defaults);
-  if (h.arch.inputs != spec.observation_size || h.arch.outputs != spec.action_count) {
-    return make_error(StatusCode::kCorruptData, "policy blob sizes are not its plant's observation size and action count");
+  h.plant = static_cast<PlantKind>(kind);
+  if (h.plant == PlantKind::kExternal) {
+    // Its sizes are its own: any the networks can have, the library's bounds.
+    if (h.arch.inputs < 1u || h.arch.inputs > kMaxObservationSize || h.arch.outputs < 2u ||
+        h.arch.outputs > kMaxActionCount || high >= h.arch.outputs) {
+      return make_error(StatusCode::kCorruptData,
+                        "policy blob of an external plant has sizes or a safe action out of range");
+    }
+    h.safe_action = high;
+  } else {
+    PlantConfig defaults;
+    defaults.kind = h.plant;
+    const PlantSpec spec = plant_spec(defaults);
+    if (high != 0u) return make_error(StatusCode::kCorruptData, "policy blob plant byte has bits a built-in plant never sets");
+    if (h.arch.inputs != spec.observation_size || h.arch.outputs != spec.action_count) {
+      return make_error(StatusCode::kCorruptData, "policy blob sizes are not its plant's observation size and action count");
+    }
+    h.safe_action = spec.safe_action;
   }
   if (count != param_count(h.arch)) {
     return make_error(StatusCode::kCorruptData, "policy blob parameter count does not match its architecture");
@@ -213,6 +234,7 @@ Status policy_init(Policy* policy, const ArchConfig& arch, const float* params, 
   Policy p = make_policy(arch, params, static_cast<float*>(scratch), limits);
   p.plant = plant.kind;
   p.box = observation_box_of(plant);
+  p.safe_action = spec.safe_action;
   *policy = p;
   return ok_status();
 }
@@ -261,8 +283,8 @@ Status policy_act_checked(Policy& policy, const float* observation, std::uint32_
 }
 
 namespace {
-Status write_blob(const MlpView& net, PlantKind plant, const ObservationBox& box, std::uint8_t* out,
-                  std::size_t capacity, std::size_t* written) {
+Status write_blob(const MlpView& net, PlantKind plant, std::uint32_t safe_action, const ObservationBox& box,
+                  std::uint8_t* out, std::size_t capacity, std::size_t* written) {
   const std::size_t total = policy_blob_size(net.arch);
   if (out == nullptr || capacity < total) {
     return make_error(StatusCode::kBufferTooSmall, "policy blob buffer is smaller than policy_blob_size()");
@@ -275,7 +297,7 @@ Status write_blob(const MlpView& net, PlantKind plant, const ObservationBox& box
   w.u16(net.arch.layers);
   w.u16(net.arch.units);
   w.u8(static_cast<std::uint8_t>(net.arch.activation));
-  w.u8(static_cast<std::uint8_t>(plant));
+  w.u8(plant_byte(plant, safe_action));
   w.u8(net.arch.inputs);
   w.u8(net.arch.outputs);
   w.u32(static_cast<std::uint32_t>(n));
@@ -297,13 +319,13 @@ Status policy_blob_save(const MlpView& net, std::uint8_t* out, std::size_t capac
   if (net.arch.inputs != spec.observation_size || net.arch.outputs != spec.action_count) {
     return make_error(StatusCode::kInvalidArgument, "network sizes are not the plant's observation size and action count");
   }
-  return write_blob(net, plant.kind, observation_box_of(plant), out, capacity, written);
+  return write_blob(net, plant.kind, spec.safe_action, observation_box_of(plant), out, capacity, written);
 }
 
 Status policy_save(const Policy& policy, std::uint8_t* out, std::size_t capacity, std::size_t* written) {
   if (policy.net.params == nullptr) return make_error(StatusCode::kInvalidArgument, "network parameters are null");
   NASDQN_RETURN_IF_ERROR(arch_validate(policy.net.arch));
-  return write_blob(policy.net, policy.plant, policy.box, out, capacity, written);
+  return write_blob(policy.net, policy.plant, policy.safe_action, policy.box, out, capacity, written);
 }
 
 Status policy_blob_arch(const std::uint8_t* bytes, std::size_t size, ArchConfig* arch) {
@@ -322,11 +344,7 @@ Status policy_blob_plant(const std::uint8_t* bytes, std::size_t size, PlantKind*
   return ok_status();
 }
 
-std::uint32_t policy_safe_action(const Policy& policy) {
-  PlantConfig plant;
-  plant.kind = policy.plant;
-  return plant_spec(plant).safe_action;
-}
+std::uint32_t policy_safe_action(const Policy& policy) { return policy.safe_action; }
 
 ObservationBox observation_box_of(const PlantConfig& plant) {
   const PlantSpec spec = plant_spec(plant);
@@ -353,6 +371,7 @@ Status policy_init_from_blob(Policy* policy, const std::uint8_t* bytes, std::siz
   Policy p = make_policy(arch, params, params + n, limits);
   p.plant = h.plant;
   p.box = h.box;
+  p.safe_action = h.safe_action;
   *policy = p;
   return ok_status();
 }
@@ -397,6 +416,10 @@ Status policy_evaluate(Policy& policy, const PlantConfig& plant, Rng& initial_rn
     return make_error(StatusCode::kFailedPrecondition, "policy is not initialised");
   }
   NASDQN_RETURN_IF_ERROR(plant_validate(plant));
+  if (!plant_simulated(plant)) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "an external plant cannot be simulated here: evaluate the policy on the plant itself");
+  }
   const PlantSpec spec = plant_spec(plant);
   if (policy.net.arch.inputs != spec.observation_size || policy.net.arch.outputs != spec.action_count) {
     return make_error(StatusCode::kInvalidArgument, "the policy's sizes are not the plant's observation size and action count");

@@ -300,6 +300,9 @@ namespace race_agent {
 std::uint32_t slots_of(const TrainerConfig& c) { return c.race.challengers + 1u; }
 
 Status validate(const TrainerConfig& c) {
+  NASDQN_RETURN_IF_ERROR(check_rollouts_possible(
+      c, "race judges its candidates by greedy rollouts of a simulated plant; an external plant has none (use "
+         "nas, nas-fp, random, random-fp or a fixed network)"));
   NASDQN_RETURN_IF_ERROR(search_space_validate(c.space));
   if (c.dqn.optimizer != DqnOptimizer::kSgd) {
     return make_error(StatusCode::kInvalidArgument,

@@ -429,6 +429,7 @@ Status trainer_tell(Trainer& t, float reward, const float* next_observation, std
 
 StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
   if (trainer_finished(t) || trainer_diverged(t) || t.awaiting_tell) return StepEvents{};
+  if (!plant_simulated(t.config.plant)) return StepEvents{};  // the caller steps it: act and tell
   if (t.episode_step == 0u) reset_plant(t);                               // line 6
   const std::uint32_t action = act(t, t.observation);                     // lines 7-9
   const PlantStep out = plant_step(t.config.plant, &t.plant, action);    // line 10
@@ -437,14 +438,14 @@ StepEvents trainer_step(Trainer& t, const TrainerSink* sink) {
 
 void trainer_run_episode(Trainer& t, const TrainerSink* sink) {
   if (trainer_finished(t) || trainer_diverged(t)) return;
-  if (t.awaiting_tell) return;
+  if (t.awaiting_tell || !plant_simulated(t.config.plant)) return;
   do {
     trainer_step(t, sink);
   } while (t.episode_step != 0u && !trainer_diverged(t));
 }
 
 void trainer_run(Trainer& t, const TrainerSink* sink) {
-  if (t.awaiting_tell) return;
+  if (t.awaiting_tell || !plant_simulated(t.config.plant)) return;
   while (!trainer_finished(t) && !trainer_diverged(t)) trainer_step(t, sink);
 }
 

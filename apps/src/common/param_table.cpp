@@ -45,6 +45,30 @@ bool is_text(FieldType t) {
   return t != FieldType::kF32 && t != FieldType::kU32 && t != FieldType::kU64 && t != FieldType::kBool;
 }
 
+// A list of one value per observation (kObservationList): 1..8 floats,
+// the rest of the array zeroed. An infinite value is stored as the
+// largest float, the library's "unbounded" (nasdqn/external_plant.h).
+bool parse_observation_list(const std::string& text, float* values) {
+  std::vector<std::string> items;
+  if (!split_list(text, &items) || items.empty() || items.size() > nasdqn::kMaxObservationSize) return false;
+  float parsed[nasdqn::kMaxObservationSize] = {};
+  for (std::size_t d = 0; d < items.size(); ++d) {
+    float v = 0.0f;
+    if (!parse_f32(items[d], &v) || v != v) return false;
+    constexpr float kLargest = 3.40282347e+38f;
+    parsed[d] = v > kLargest ? kLargest : v < -kLargest ? -kLargest : v;
+  }
+  for (std::uint32_t d = 0; d < nasdqn::kMaxObservationSize; ++d) values[d] = parsed[d];
+  return true;
+}
+
+std::string observation_list_text(const TrainerConfig& c, const float* values) {
+  const std::uint32_t size = std::min(std::max(c.plant.external.observation_size, 1u), nasdqn::kMaxObservationSize);
+  std::string s;
+  for (std::uint32_t d = 0; d < size; ++d) s += (d ? "," : "") + format_float(values[d]);
+  return s;
+}
+
 // The factor lists of a cartesian space, in first-appearance order.
 struct Factors {
   std::vector<std::uint16_t> layers, units;
@@ -201,6 +225,12 @@ bool set_param(TrainerConfig& c, const std::string& name, const std::string& val
       *static_cast<nasdqn::ArchLadder*>(f->at(c)) = ladder;
       return true;
     }
+    case FieldType::kObservationList:
+      if (!parse_observation_list(value, static_cast<float*>(f->at(c)))) {
+        *error = bad + " (1..8 comma-separated numbers, one per observation)";
+        return false;
+      }
+      return true;
     case FieldType::kArch:
     case FieldType::kSpace: break;  // preset fields, never found by name
   }
@@ -235,6 +265,7 @@ std::string get_param(const TrainerConfig& config, const std::string& name) {
       return s;
     }
     case FieldType::kLadder: return ladder_text(*static_cast<nasdqn::ArchLadder*>(f->at(c)));
+    case FieldType::kObservationList: return observation_list_text(c, static_cast<const float*>(f->at(c)));
     case FieldType::kArch:
     case FieldType::kSpace: break;
   }

@@ -24,6 +24,10 @@ enum class FieldType : std::uint8_t {
   kArch,    // ArchConfig
   kSpace,   // SearchSpace, every configuration in order
   kLadder,  // ArchLadder, its rungs in order
+  // float[kMaxObservationSize], one value per observation of the external
+  // plant (its first external.observations entries; the rest are 0): set
+  // and shown as a comma list.
+  kObservationList,
   // Views of `space` as a Cartesian product's factor lists (in
   // first-appearance order): set and shown, never stored, because the
   // space they view is.

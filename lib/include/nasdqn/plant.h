@@ -7,7 +7,8 @@
 // probes and distillation's synthetic states all reach the plant through
 // these calls, never through a plant's own functions, so a new built-in
 // plant is one file and one table entry. A plant outside the library (a
-// rig, a simulator of the caller's) needs none of this: it is driven
+// rig, a simulator of the caller's) is the `external` entry: its
+// description is configuration (nasdqn/external_plant.h) and it is driven
 // through trainer_act / trainer_tell.
 #pragma once
 
@@ -15,8 +16,10 @@
 
 #include "nasdqn/acrobot.h"
 #include "nasdqn/cartpole.h"
+#include "nasdqn/external_plant.h"
 #include "nasdqn/mountain_car.h"
 #include "nasdqn/pendulum.h"
+#include "nasdqn/plant_limits.h"
 #include "nasdqn/rng.h"
 #include "nasdqn/status.h"
 
@@ -27,15 +30,12 @@ enum class PlantKind : std::uint8_t {
   kCartPole = 1,  // CartPole-v1 (nasdqn/cartpole.h)
   kMountainCar = 2,  // MountainCar-v0 (nasdqn/mountain_car.h)
   kAcrobot = 3,      // Acrobot-v1 (nasdqn/acrobot.h)
+  kExternal = 4,     // a plant outside the library, described by its config (nasdqn/external_plant.h)
 };
-constexpr int kPlantKindCount = 4;
-
-// Library bounds on a plant's sizes: they size the fixed records (a step's
-// observation, a plant's state); the memory a trainer takes follows from
-// its plant's actual sizes.
-constexpr std::uint32_t kMaxObservationSize = 8;
-constexpr std::uint32_t kMaxActionCount = 8;
-constexpr std::uint32_t kMaxPlantStateSize = 4;  // the classic-control plants need at most 4
+constexpr int kPlantKindCount = 5;
+// The kinds the library can step: 0 .. kSimulatedPlantCount - 1 (all but
+// kExternal, which comes last).
+constexpr int kSimulatedPlantCount = 4;
 
 // Every built-in plant's configuration; a run uses the one `kind` names.
 struct PlantConfig {
@@ -44,7 +44,14 @@ struct PlantConfig {
   CartPoleConfig cartpole;
   MountainCarConfig mountain_car;
   AcrobotConfig acrobot;
+  ExternalPlantConfig external;
 };
+
+// Whether the library can step the plant (every kind but kExternal): what
+// trainer_step, simulated rollouts and policy_evaluate need.
+inline bool plant_simulated(const PlantConfig& config) {
+  return static_cast<int>(config.kind) < kSimulatedPlantCount;
+}
 
 // The pendulum with these parameters as a plant configuration.
 inline PlantConfig pendulum_plant(const PendulumConfig& pendulum) {
@@ -99,7 +106,7 @@ struct ProbeBox {
   float omega = 0.0f;  // rad/s
 };
 
-// "pendulum", "cartpole", "mountaincar", "acrobot"; "unknown" for a kind
+// "pendulum", "cartpole", "mountaincar", "acrobot", "external"; "unknown" for a kind
 // outside the table.
 const char* plant_name(PlantKind kind);
 

@@ -24,9 +24,13 @@
 //          12  u16      layers L       (1..kMaxHiddenLayers)
 //          14  u16      units U        (1..kMaxUnits)
 //          16  u8       activation     (0 relu, 1 tanh, 2 leaky_relu)
-//          17  u8       plant          (PlantKind: 0 pendulum, 1 cartpole)
+//          17  u8       plant          (PlantKind in the low 4 bits: 0 pendulum,
+//                       1 cartpole, 2 mountaincar, 3 acrobot, 4 external;
+//                       the high 4 bits are the safe action of an external
+//                       plant, 0 for a built-in one, whose own it is)
 //          18  u8       observation size k (the network's inputs, 1..8)
-//          19  u8       action count   (the network's outputs, 1..8)
+//          19  u8       action count   (the network's outputs, 1..8; a built-in
+//                       plant's sizes must be its own)
 //          20  u32      parameter count n (must equal param_count(arch))
 //          24  2k x u32 the observation box: k lower bounds, k upper bounds
 //                       (float bits; +-Inf for an unbounded component)
@@ -145,6 +149,7 @@ struct Policy {
   PlantKind plant = PlantKind::kPendulum;
   ObservationLimits limits;
   ObservationBox box;
+  std::uint32_t safe_action = kSafeAction;  // what a refused reading gets (the plant's safe_action)
 };
 
 // Bytes for policy_init_from_blob: the parameters plus 2 x units floats of
@@ -261,8 +266,8 @@ float policy_rollout(Policy& policy, const PlantConfig& plant, PlantState initia
 
 // `episodes` greedy rollouts (epsilon = 0): episode e starts from the e-th
 // plant_reset(plant, initial_rng) draw. Deterministic, no allocation.
-// Fails (and draws nothing) for an invalid plant, a policy whose sizes are
-// not the plant's, episodes == 0 or an uninitialised policy.
+// Fails (and draws nothing) for an invalid plant, an external plant (the
+// library cannot step it), a policy whose sizes are not the plant's, episodes == 0 or an uninitialised policy.
 Status policy_evaluate(Policy& policy, const PlantConfig& plant, Rng& initial_rng, std::uint32_t episodes,
                        ReturnStats* out);
 

@@ -248,7 +248,8 @@ Status trainer_tell(Trainer& trainer, float reward, const float* next_observatio
 
 // One environment step of Algorithm 1 on the built-in plant: a reset when
 // an episode starts, trainer_act on its observation, one plant step,
-// trainer_tell of the result. A no-op once finished or diverged, and while
+// trainer_tell of the result. A no-op once finished or diverged, on an
+// external plant (which only its caller can step), and while
 // an act of the caller's awaits its tell (a run is driven either by
 // trainer_step or by trainer_act / trainer_tell on the caller's plant). The TD
 // errors of every update are checked, the learning networks' parameters
