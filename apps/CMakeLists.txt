@@ -26,6 +26,7 @@ add_library(nasdqn_app_core STATIC
   src/cli/run_setup.cpp
   src/cli/cmd_tools.cpp
   src/cli/progress.cpp
+  src/cli/train_pipe.cpp
   # run/: one training run (the loop in run_one.cpp; the files it writes in
   # run_csv, run_json, final_policies, its checkpoint and lock in
   # run_resume), the worker-thread scheduler, the agents, policy files, the
@@ -34,6 +35,7 @@ add_library(nasdqn_app_core STATIC
   src/run/final_policies.cpp
   src/run/kept_policies.cpp
   src/run/owned_trainer.cpp
+  src/run/plant_pipe.cpp
   src/run/rollouts.cpp
   src/run/policy_file.cpp
   src/run/run_csv.cpp

@@ -63,6 +63,7 @@ Status external_plant_validate(const PlantConfig& p) {
     return make_error(StatusCode::kInvalidArgument, "external.reward_min must be <= external.reward_max");
   }
   if (c.horizon == 0u) return make_error(StatusCode::kInvalidArgument, "external.horizon must be >= 1");
+  NASDQN_RETURN_IF_ERROR(check_finite(c.solved_return, "external.solved_return must be finite"));
   return ok_status();
 }
 
@@ -83,7 +84,8 @@ PlantSpec external_plant_spec(const PlantConfig& p) {
   s.reward_max = c.reward_max;
   s.horizon = c.horizon;
   s.gymnasium_id = "";
-  s.solved_return = std::numeric_limits<float>::quiet_NaN();  // not known to the library
+  const bool declared = c.solved_return > -std::numeric_limits<float>::max();
+  s.solved_return = declared ? c.solved_return : std::numeric_limits<float>::quiet_NaN();
   return s;
 }
 

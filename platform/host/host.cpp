@@ -46,6 +46,8 @@ bool read_stdin_line(std::string* line) {
   return true;
 }
 
+void ignore_broken_pipe() { ::signal(SIGPIPE, SIG_IGN); }
+
 bool write_stdout_line(const std::string& line) {
   return std::fputs(line.c_str(), stdout) >= 0 && std::fputc('\n', stdout) != EOF && std::fflush(stdout) == 0;
 }

@@ -149,6 +149,11 @@ bool stderr_is_terminal();
 // it is dropped too); false at the end of input or on a read error.
 bool read_stdin_line(std::string* line);
 
+// A write to a pipe whose reader has gone fails (write_stdout_line returns
+// false) instead of killing the process with SIGPIPE: a plant that exits
+// leaves the trainer to checkpoint and stop.
+void ignore_broken_pipe();
+
 // `line` and an end of line to standard output, flushed at once: the other
 // end of a pipe waits for each answer.
 bool write_stdout_line(const std::string& line);

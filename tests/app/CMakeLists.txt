@@ -57,6 +57,15 @@ if(TARGET app_test_crash_resume)
   set_tests_properties(app_test_crash_resume_long PROPERTIES LABELS "app;long" ENVIRONMENT "NASDQN_CRASH_SWEEP=all")
 endif()
 
+# The plant on the other end of `nasdqn train --plant stdio` in
+# test_plant_pipe: CartPole stepped in its own process.
+add_executable(nasdqn_cartpole_pipe_plant pipe_plant/cartpole_pipe_plant.cpp)
+target_link_libraries(nasdqn_cartpole_pipe_plant PRIVATE nasdqn nasdqn_test_warnings)
+if(TARGET app_test_plant_pipe)
+  target_compile_definitions(app_test_plant_pipe PRIVATE NASDQN_PIPE_PLANT="$<TARGET_FILE:nasdqn_cartpole_pipe_plant>")
+  add_dependencies(app_test_plant_pipe nasdqn_cartpole_pipe_plant)
+endif()
+
 # test_export compiles the C++ header `nasdqn export --format header`
 # generates, at test time, with this build's compiler and flags, links it
 # with this build's libnasdqn.a, and runs the controller example.

@@ -11,33 +11,6 @@
 #include "run/policy_file.h"
 
 namespace nasdqn_app {
-namespace {
-
-// The values of one line: separated by spaces, tabs or commas; decimal or
-// hexadecimal floats (%a), "nan" and "inf" included (the policy's check
-// refuses them). False for anything that is not a number.
-bool parse_observation(const std::string& line, std::vector<float>* out) {
-  out->clear();
-  std::string item;
-  const auto flush = [&]() {
-    if (item.empty()) return true;
-    float v = 0.0f;
-    if (!parse_f32(item, &v)) return false;
-    out->push_back(v);
-    item.clear();
-    return true;
-  };
-  for (const char c : line) {
-    if (c == ' ' || c == '\t' || c == ',') {
-      if (!flush()) return false;
-    } else {
-      item.push_back(c);
-    }
-  }
-  return flush();
-}
-
-}  // namespace
 
 int cmd_act(int argc, char** argv, int first) {
   Args args(argc, argv, first);
@@ -84,7 +57,7 @@ int cmd_act(int argc, char** argv, int first) {
   std::string line;
   for (std::size_t number = 1; nasdqn_host::read_stdin_line(&line); ++number) {
     const std::string where = "line " + std::to_string(number);
-    if (!parse_observation(line, &observation)) return usage_error("act", where + ": not a list of numbers: '" + line + "'");
+    if (!parse_number_line(line, &observation)) return usage_error("act", where + ": not a list of numbers: '" + line + "'");
     if (observation.size() != inputs) {
       return usage_error("act", where + ": " + std::to_string(observation.size()) + " values, the policy takes " +
                                     std::to_string(inputs));

@@ -9,6 +9,7 @@
 #include "host/host.h"
 #include "common/param_table.h"
 #include "cli/run_setup.h"
+#include "cli/train_pipe.h"
 #include "report/report.h"
 #include "report/run_reader.h"
 #include "common/run_files.h"
@@ -49,11 +50,21 @@ const char* const kRunHelp =
 const char* const kTrainHelp =
     "usage: nasdqn train --agent NAME --seed K [--episodes N] [--interval M] --out DIR\n"
     "                    [--set name=value ...] [--force] [--checkpoint-every N] [--resume]\n"
+    "                    [--plant stdio [--q]]\n"
     "\n"
     "Agents as for `nasdqn run --agents`.\n"
     "Exactly one run: the unit a cluster job executes. Many train jobs of one sweep\n"
     "may share DIR; they must agree on DIR/config.json. `nasdqn report DIR` then\n"
-    "builds the summary from whatever runs are there.\n";
+    "builds the summary from whatever runs are there.\n"
+    "  --plant stdio   the plant is the program on the other end of standard input\n"
+    "                  and output: its first line declares it (plant observations=N\n"
+    "                  actions=A low=.. high=.. reward_min=.. reward_max=..\n"
+    "                  horizon=H [probe_low=.. probe_high=.. safe_action=S]), then\n"
+    "                  'reset <obs>' and 'step <reward> <terminated> <truncated> <obs>'\n"
+    "                  lines, each answered with one line (action <a>, end, evaluate,\n"
+    "                  done, stop). Agents nas, random, nas-fp, random-fp and the fixed\n"
+    "                  networks (grow and race need a simulator). See apps/README.md.\n"
+    "  --q             answers carry the Q-values: action <a> q <q0> <q1> ...\n";
 
 int execute(const std::string& command, ExperimentOptions& o, const RunOptions& ro, bool shared_dir) {
   nasdqn_host::install_stop_handlers();
@@ -179,10 +190,23 @@ int cmd_train(int argc, char** argv, int first) {
   o.out_dir.clear();
   o.jobs = 1;
   RunOptions ro;
+  std::string plant;
+  bool with_q = false;
   while (!args.done()) {
     if (args.peek() == "--help" || args.peek() == "-h") {
       std::fputs(kTrainHelp, stdout);
       return kExitOk;
+    }
+    std::string value;
+    bool missing = false;
+    if (args.option("--plant", &value, &missing)) {
+      if (missing || value != "stdio") return usage_error("train", "--plant takes stdio (the plant over a pipe)");
+      plant = value;
+      continue;
+    }
+    if (args.flag("--q")) {
+      with_q = true;
+      continue;
     }
     bool handled = false;
     std::string error;
@@ -194,6 +218,8 @@ int cmd_train(int argc, char** argv, int first) {
   if (o.agents.size() != 1) return usage_error("train", "--agent NAME is required (exactly one agent)");
   if (o.seeds.size() != 1) return usage_error("train", "--seed K is required (exactly one seed)");
   if (o.out_dir.empty()) return usage_error("train", "--out DIR is required");
+  if (with_q && plant.empty()) return usage_error("train", "--q is for --plant stdio");
+  if (!plant.empty()) return train_over_pipe(o, ro, with_q);
   return execute("train", o, ro, true);
 }
 

@@ -33,6 +33,27 @@ bool parse_f32(const std::string& text, float* out) {
   return true;
 }
 
+bool parse_number_line(const std::string& line, std::vector<float>* out) {
+  out->clear();
+  std::string item;
+  const auto flush = [&]() {
+    if (item.empty()) return true;
+    float v = 0.0f;
+    if (!parse_f32(item, &v)) return false;
+    out->push_back(v);
+    item.clear();
+    return true;
+  };
+  for (const char c : line) {
+    if (c == ' ' || c == '\t' || c == ',') {
+      if (!flush()) return false;
+    } else {
+      item.push_back(c);
+    }
+  }
+  return flush();
+}
+
 bool parse_bool(const std::string& text, bool* out) {
   if (text == "true" || text == "1" || text == "yes" || text == "on") { *out = true; return true; }
   if (text == "false" || text == "0" || text == "no" || text == "off") { *out = false; return true; }

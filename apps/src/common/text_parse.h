@@ -16,6 +16,12 @@ bool parse_bool(const std::string& text, bool* out);  // true/false/1/0/yes/no/o
 // Splits on ',' ; an empty item makes the list malformed.
 bool split_list(const std::string& text, std::vector<std::string>* out);
 
+// The numbers of a line of values (an observation): separated by spaces,
+// tabs or commas; decimal or hexadecimal floats (%a), "nan" and "inf"
+// included (the caller checks them). False for anything that is not a
+// number.
+bool parse_number_line(const std::string& line, std::vector<float>* out);
+
 // %.9g: nine significant digits, which read back as v for every float.
 std::string format_float(float v);
 // The fewest significant digits that read back as v ("9.8" for 9.8f): for

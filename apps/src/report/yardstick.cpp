@@ -135,11 +135,20 @@ void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, Rep
   if (!is_pendulum_run(params)) {
     // A Gymnasium plant: its reward threshold, as the plant describes it.
     const nasdqn::PlantSpec spec = plant_spec_of(params);
-    if (!std::isfinite(spec.solved_return)) return;
-    options->metrics.threshold = static_cast<double>(spec.solved_return);
-    std::string note = "The threshold is Gymnasium's reward threshold for " + std::string(spec.gymnasium_id) + ", " +
-                       fmt_num(static_cast<double>(spec.solved_return));
     const double best = static_cast<double>(spec.horizon) * static_cast<double>(spec.reward_max);
+    if (!std::isfinite(spec.solved_return)) {
+      // A plant outside the library that declared none: the best return
+      // an episode can earn, which only a perfect run reaches.
+      options->metrics.threshold = best;
+      options->threshold_note = "The plant declares no reward threshold (solved_return), so the threshold is the "
+                                "best return an episode can earn, horizon x reward_max = " + fmt_num(best) + ".";
+      return;
+    }
+    options->metrics.threshold = static_cast<double>(spec.solved_return);
+    std::string note = (*spec.gymnasium_id != '\0' ? "The threshold is Gymnasium's reward threshold for " +
+                                                         std::string(spec.gymnasium_id)
+                                                   : std::string("The threshold is the plant's declared reward threshold")) +
+                       ", " + fmt_num(static_cast<double>(spec.solved_return));
     if (best > 0.0) note += " (of the " + fmt_num(best) + " a time-limited episode can earn)";
     options->threshold_note = note + ".";
     return;

@@ -9,6 +9,7 @@
 
 #include "common/run_files.h"
 #include "host/host.h"
+#include "run/plant_pipe.h"
 
 namespace nasdqn_app {
 namespace {
@@ -27,6 +28,12 @@ bool policy_blob_and_greedy(const RunSpec& spec, const std::string& stem, const 
   if (s.ok()) {
     s = nasdqn::policy_init_from_blob(&policy, reinterpret_cast<const std::uint8_t*>(blob->data()), blob->size(),
                                       storage.data(), storage.size() * sizeof(float));
+  }
+  if (s.ok() && spec.pipe != nullptr) {
+    // A plant outside the library evaluates the policy itself, over the pipe.
+    if (pipe_evaluate(*spec.pipe, policy, nasdqn::kEvaluationEpisodes, greedy)) return true;
+    *error = "final policy of " + stem + ": " + spec.pipe->error;
+    return false;
   }
   nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
   if (s.ok()) s = nasdqn::policy_evaluate(policy, spec.config.plant, rng, nasdqn::kEvaluationEpisodes, greedy);

@@ -16,6 +16,7 @@
 #include "nasdqn/checkpoint.h"
 #include "run/final_policies.h"
 #include "run/owned_trainer.h"
+#include "run/plant_pipe.h"
 #include "run/run_csv.h"
 #include "run/run_json.h"
 #include "run/run_resume.h"
@@ -153,13 +154,32 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     result.switches = trainer.switches;
     result.episodes_done = trainer.episodes_done;
   };
+  if (spec.pipe != nullptr && !pipe_ready(*spec.pipe, trainer.episodes_done)) {
+    result.error = spec.pipe->error;
+    return result;
+  }
   // Step by step so that a stop request is honoured within one step.
   while (!nasdqn::trainer_finished(trainer)) {
     if (nasdqn_host::stop_requested()) {
       result.interrupted = true;
       break;
     }
-    const nasdqn::StepEvents events = nasdqn::trainer_step(trainer, &sink);
+    nasdqn::StepEvents events;
+    if (spec.pipe == nullptr) {
+      events = nasdqn::trainer_step(trainer, &sink);
+    } else {
+      const PipeStep got = pipe_step(*spec.pipe, trainer, &sink, &events);
+      if (got == PipeStep::kEndOfInput) {
+        // A stop signal interrupts a blocked read as well.
+        (nasdqn_host::stop_requested() ? result.interrupted : result.end_of_input) = true;
+        break;
+      }
+      if (got != PipeStep::kStepped) {
+        result.bad_input = got == PipeStep::kBadInput;
+        result.error = spec.pipe->error;
+        return result;
+      }
+    }
     if (events.diverged) break;
     if (!events.episode_ended) continue;
     // A row that did not reach its file ends the run here: the last good
@@ -189,6 +209,17 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
   }
   account();
   result.rss_mib_end = nasdqn_host::current_private_rss_mib();
+  if (trainer.awaiting_tell) {
+    // A pipe run stopped inside an episode: its rows are kept (a resume
+    // cuts them back), its last checkpoint and run.json stay as they are.
+    result.mid_episode = true;
+    if (!sync_rows(&episodes, &decisions, &error) || !episodes.close(&error) || !decisions.close(&error)) {
+      result.error = error;
+      return result;
+    }
+    result.ok = true;
+    return result;
+  }
   // The final state is checkpointed too: an interrupted run resumes from
   // here, a finished one keeps its final networks on disk.
   FinalPolicies policies;

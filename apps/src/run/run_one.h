@@ -10,6 +10,8 @@
 
 namespace nasdqn_app {
 
+struct PlantPipe;  // run/plant_pipe.h
+
 struct RunSpec {
   std::string agent;           // nas, random, small, medium, large
   std::uint64_t seed = 1;
@@ -21,6 +23,10 @@ struct RunSpec {
   // Continue from the run's checkpoint (see check_resumable,
   // run/run_resume.h) instead of starting over; a finished run is skipped.
   bool resume = false;
+  // The plant over standard input and output (`train --plant stdio`,
+  // run/plant_pipe.h) instead of the built-in one; its final greedy
+  // evaluation is over the pipe too.
+  PlantPipe* pipe = nullptr;
 };
 
 // Live figures of a run, read by the progress display from another thread.
@@ -39,6 +45,14 @@ struct RunResult {
   bool ok = false;
   bool skipped = false;      // resume found the run already finished
   bool interrupted = false;  // stopped by SIGINT/SIGTERM
+  // A pipe run: standard input ended before the run did (a clean stop,
+  // like an interruption); bad_input: a line broke the protocol (error
+  // says which). mid_episode: either came inside an episode, so the last
+  // periodic checkpoint stands (an episode of a plant outside the library
+  // cannot be resumed in its middle).
+  bool end_of_input = false;
+  bool bad_input = false;
+  bool mid_episode = false;
   // Stopped by divergence (ok stays true: the run did what it should, stop
   // at once): one line naming the run, the episode, what went non-finite
   // and the usual causes.

@@ -32,6 +32,9 @@ struct ExternalPlantConfig {
   float reward_min = -1.0f;       // per step, finite, <= reward_max
   float reward_max = 1.0f;
   std::uint32_t horizon = 1000;   // the longest episode, steps (>= 1)
+  // The mean return that counts as solving it (a Gymnasium environment's
+  // reward_threshold), for the report; the lowest float: none declared.
+  float solved_return = -3.40282347e+38f;
 };
 
 }  // namespace nasdqn
