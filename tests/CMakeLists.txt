@@ -68,9 +68,16 @@ nasdqn_add_suite(example_policy)
 nasdqn_add_suite(act_cost LABELS golden)
 nasdqn_add_suite(golden LABELS golden SOURCES support/golden_text.cpp)
 nasdqn_add_suite(mcu_profile LABELS golden SOURCES support/golden_text.cpp)
-add_executable(golden_print golden_print.cpp support/golden_text.cpp)
+# The hardware-in-the-loop example's loop and rig (platform/cortex-m), run
+# on the host; fw_hil runs the same sources on the Cortex-M4F.
+set(NASDQN_HIL_SOURCES ${PROJECT_SOURCE_DIR}/platform/cortex-m/hil_loop.cpp
+                       ${PROJECT_SOURCE_DIR}/platform/cortex-m/hil_rig.cpp)
+nasdqn_add_suite(hil LABELS golden SOURCES ${NASDQN_HIL_SOURCES})
+target_include_directories(test_hil PRIVATE ${PROJECT_SOURCE_DIR}/platform/cortex-m)
+add_executable(golden_print golden_print.cpp support/golden_text.cpp ${NASDQN_HIL_SOURCES})
 target_link_libraries(golden_print PRIVATE nasdqn::nasdqn)
-target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(golden_print PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/platform/cortex-m)
+target_compile_options(golden_print PRIVATE -ffp-contract=off)
 nasdqn_add_suite(learning LABELS slow)
 # distill_pairs runs as four ctest entries, each distilling from a quarter
 # of the teachers (NASDQN_DISTILL_SHARD=k/4: teachers s with s % 4 == k).

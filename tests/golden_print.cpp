@@ -8,10 +8,13 @@
 //                        (platform/cortex-m/act_cost.h), tests/golden/m4_act_cost.txt
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
+#include <vector>
 #include <string>
 
 #include "../platform/cortex-m/act_cost.h"
+#include "hil_loop.h"
 #include "nasdqn/mcu_profile.h"
 #include "support/golden_text.h"
 
@@ -63,7 +66,32 @@ bool print_act_cost() {
 }
 }  // namespace
 
+// The hardware-in-the-loop example's run (platform/cortex-m/hil_loop.h).
+bool print_hil() {
+  std::vector<unsigned char> storage(hil::kStorageBytes + 64u);
+  void* aligned = storage.data() + (64u - reinterpret_cast<std::uintptr_t>(storage.data()) % 64u) % 64u;
+  std::vector<std::uint8_t> blob(6 * 1024);
+  hil::RunResult run;
+  if (hil::run_example(aligned, hil::kStorageBytes, blob.data(), blob.size(), &run) != NASDQN_OK) return false;
+  std::printf("# nasdqn hardware-in-the-loop example (platform/cortex-m/hil_loop.h): the MCU profile's NAS-DQN\n"
+              "# trained through nasdqn_trainer_act/tell on the firmware's simulated rig; fw_hil prints the same.\n"
+              "# Regenerate only with tools/regen-golden --hil and explain why.\n");
+  std::printf("host storage %zu bytes, switches %u\n", run.storage_bytes, run.switches);
+  for (std::uint32_t e = 0; e < hil::kEpisodes; ++e) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &run.returns[e], sizeof bits);
+    std::printf("episode %u return %08x\n", e + 1u, bits);
+  }
+  std::printf("golden %016llx\n", static_cast<unsigned long long>(run.hash));
+  return true;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--hil") == 0) {
+    if (print_hil()) return 0;
+    std::fprintf(stderr, "hardware-in-the-loop example failed to run\n");
+    return 1;
+  }
   if (argc > 1 && std::strcmp(argv[1], "--act-cost") == 0) {
     if (print_act_cost()) return 0;
     std::fprintf(stderr, "act-cost workload failed to run\n");
@@ -72,7 +100,7 @@ int main(int argc, char** argv) {
   const bool mcu = argc > 1 && std::strcmp(argv[1], "--mcu") == 0;
   const bool cartpole = argc > 1 && std::strcmp(argv[1], "--cartpole") == 0;
   if (argc > 1 && !mcu && !cartpole) {
-    std::fprintf(stderr, "usage: golden_print [--mcu | --cartpole | --act-cost]\n");
+    std::fprintf(stderr, "usage: golden_print [--mcu | --cartpole | --act-cost | --hil]\n");
     return 2;
   }
   static nasdqn_test::GoldenRun run;

@@ -41,6 +41,9 @@ static_assert(NASDQN_RELU == static_cast<int>(nasdqn::Activation::kRelu) &&
                   NASDQN_TANH == static_cast<int>(nasdqn::Activation::kTanh) &&
                   NASDQN_LEAKY_RELU == static_cast<int>(nasdqn::Activation::kLeakyRelu),
               "C activations follow Activation");
+static_assert(NASDQN_PLANT_EXTERNAL == static_cast<int>(nasdqn::PlantKind::kExternal) &&
+                  NASDQN_MAX_OBSERVATIONS == static_cast<int>(nasdqn::kMaxObservationSize),
+              "the C external plant follows ExternalPlantConfig");
 static_assert(NASDQN_PLANT_PENDULUM == static_cast<int>(nasdqn::PlantKind::kPendulum) &&
                   NASDQN_PLANT_CARTPOLE == static_cast<int>(nasdqn::PlantKind::kCartPole) &&
                   NASDQN_PLANT_MOUNTAINCAR == static_cast<int>(nasdqn::PlantKind::kMountainCar) &&
@@ -149,6 +152,9 @@ void copy_scalar(const nasdqn::ConfigField& f, nasdqn::TrainerConfig& t, unsigne
       move(&word, sizeof word);
       nasdqn::field_enum(f, t) = static_cast<std::uint8_t>(word);
       break;
+    case nasdqn::FieldType::kObservationList:
+      move(f.at(t), sizeof(float) * nasdqn::kMaxObservationSize);
+      break;
     default: break;  // lists and shapes have their own C form
   }
 }
@@ -166,6 +172,8 @@ void scalars_from_c(const nasdqn_trainer_config& c, nasdqn::TrainerConfig& t) {
   for (std::size_t k = 0; k < count; ++k) {
     const nasdqn::ConfigField& f = fields[k];
     if (f.c_offset < 0 || !nasdqn::config_field_used_by(f, t.agent)) continue;
+    // Another plant's description (the external plant's) keeps its defaults.
+    if (f.in_file == nasdqn::FieldInFile::kIfPlant && (f.plants >> c.plant & 1u) == 0u) continue;
     copy_scalar(f, t, base + f.c_offset, false);
   }
 }
@@ -202,8 +210,9 @@ Status to_config(const nasdqn_trainer_config* c, nasdqn::TrainerConfig* out) {
     }
     acts[k] = static_cast<nasdqn::Activation>(c->activations[k]);
   }
-  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kSimulatedPlantCount)) {
-    return make_error(StatusCode::kInvalidArgument, "plant must be NASDQN_PLANT_PENDULUM, _CARTPOLE, _MOUNTAINCAR or _ACROBOT");
+  if (c->plant >= static_cast<std::uint32_t>(nasdqn::kPlantKindCount)) {
+    return make_error(StatusCode::kInvalidArgument,
+                      "plant must be NASDQN_PLANT_PENDULUM, _CARTPOLE, _MOUNTAINCAR, _ACROBOT or _EXTERNAL");
   }
   nasdqn::TrainerConfig t;
   t.agent = static_cast<nasdqn::AgentKind>(c->agent);
@@ -492,6 +501,7 @@ int nasdqn_trainer_step(nasdqn_trainer* trainer, int* episode_ended) {
   nasdqn::Trainer& t = trainer->trainer;
   if (nasdqn::trainer_diverged(t)) return NASDQN_DIVERGED;
   if (nasdqn::trainer_finished(t)) return NASDQN_FAILED_PRECONDITION;
+  if (!nasdqn::plant_simulated(t.config.plant)) return NASDQN_FAILED_PRECONDITION;  // only act and tell step it
   const nasdqn::StepEvents events = nasdqn::trainer_step(t, nullptr);
   if (events.episode_ended) {
     // G stays in episode_return until the next step starts an episode.

@@ -13,6 +13,8 @@
 #   fw_controller       the controller example: a policy in flash
 #                       (example_policy.h, `nasdqn export --format header`)
 #                       run for 10 episodes of `nasdqn evaluate --seed 1`
+#   fw_hil              hardware in the loop: the firmware's own plant (a
+#                       simulated rig) trained through nasdqn_trainer_act/tell
 #   fw_act_cost         instructions per policy_act for the 9 ReLU shapes
 #                       of `nasdqn bench --act` (act_cost.h; weights in
 #                       PSRAM), counted under qemu -icount shift=0, with the
@@ -94,6 +96,9 @@ nasdqn_firmware(fw_controller PORT semihosting SOURCES fw_controller.cpp LINK_OP
 # second -O3 target in this tree would only recompile fw_act_cost.cpp.
 nasdqn_firmware(fw_act_cost PORT semihosting SOURCES fw_act_cost.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
 nasdqn_firmware(fw_reference PORT uart SOURCES fw_reference.cpp LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
+# Hardware in the loop: the firmware's own plant, trained through the C API.
+nasdqn_firmware(fw_hil PORT semihosting SOURCES fw_hil.cpp hil_loop.cpp hil_rig.cpp
+  LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
 # The same product link, built by a test (so the link itself is on record).
 nasdqn_firmware(fw_reference_linkcheck EXCLUDE_FROM_ALL PORT uart SOURCES fw_reference.cpp
   LINK_OPTIONS ${NASDQN_NO_HEAP_LINK})
@@ -121,8 +126,13 @@ add_test(NAME m4_controller_firmware
 add_test(NAME m4_act_cost_firmware
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_act_cost.sh ${NASDQN_QEMU_SYSTEM_ARM}
           $<TARGET_FILE:fw_act_cost> ${NASDQN_ROOT}/tests/golden/m4_act_cost.txt)
+# The hardware-in-the-loop example's hash equals the host's run of the
+# same loop through the C API (tests/test_hil.cpp).
+add_test(NAME hil_firmware
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_firmware.sh ${NASDQN_QEMU_SYSTEM_ARM}
+          $<TARGET_FILE:fw_hil> ${NASDQN_ROOT}/tests/golden/hil_golden.txt)
 set_tests_properties(mcu_golden_firmware scenario_golden_firmware m4_controller_firmware m4_act_cost_firmware
-  PROPERTIES LABELS "cortex-m;golden" TIMEOUT 600)
+  hil_firmware PROPERTIES LABELS "cortex-m;golden" TIMEOUT 600)
 
 # The archive built for the M4 references no allocator, exception runtime,
 # guard or atexit.

@@ -1076,7 +1076,7 @@ TEST_CASE("a CartPole trainer through C: 4 observations, 2 actions, its box, its
   const char* message = nullptr;
   REQUIRE(nasdqn_trainer_config_check(&c, &message) == NASDQN_OK);
   nasdqn_trainer_config bad = c;
-  bad.plant = NASDQN_PLANT_ACROBOT + 1;  // past the last plant
+  bad.plant = NASDQN_PLANT_EXTERNAL + 1;  // past the last plant
   CHECK(nasdqn_trainer_config_check(&bad, &message) == NASDQN_INVALID_ARGUMENT);
   CHECK(std::string(message).find("plant") != std::string::npos);
   std::size_t need = 0;

@@ -202,18 +202,23 @@ int nasdqn_policy_evaluate(nasdqn_policy* policy, uint64_t seed, uint32_t episod
 
 enum nasdqn_agent { NASDQN_AGENT_NAS = 0, NASDQN_AGENT_RANDOM = 1, NASDQN_AGENT_FIXED = 2, NASDQN_AGENT_GROW = 3 };
 
-/* The built-in plants (nasdqn/plant.h): the observation size and action
- * count a trainer and a policy take are the plant's (pendulum 3 and 3,
- * cartpole 4 and 2). */
+/* The plants (nasdqn/plant.h): the observation size and action count a
+ * trainer and a policy take are the plant's (pendulum 3 and 3, cartpole 4
+ * and 2, mountaincar 2 and 3, acrobot 6 and 3). NASDQN_PLANT_EXTERNAL is a
+ * plant outside the library, described by the external_* members below
+ * and driven by nasdqn_trainer_act / nasdqn_trainer_tell alone
+ * (nasdqn/external_plant.h). */
 enum nasdqn_plant {
   NASDQN_PLANT_PENDULUM = 0,
   NASDQN_PLANT_CARTPOLE = 1,
   NASDQN_PLANT_MOUNTAINCAR = 2,
-  NASDQN_PLANT_ACROBOT = 3
+  NASDQN_PLANT_ACROBOT = 3,
+  NASDQN_PLANT_EXTERNAL = 4
 };
 
 #define NASDQN_MAX_LIST 8
 #define NASDQN_MAX_LADDER 8
+#define NASDQN_MAX_OBSERVATIONS 8
 
 /* Every other hyperparameter (gamma, learning rate, epsilon schedules, the
  * controller, the pendulum's physics) keeps the paper's default of the C++
@@ -254,6 +259,23 @@ typedef struct nasdqn_trainer_config {
    * pendulum, in a zeroed tail. The horizon above is the pendulum's; a
    * CartPole keeps its 500 steps. */
   uint32_t plant;
+  /* NASDQN_PLANT_EXTERNAL only (ignored for the other plants, so a zeroed
+   * tail is fine for them): the plant's description. Per observation
+   * d < external_observations: the box a deployed policy accepts
+   * (low < high; 3.40282347e+38f for an unbounded side) and the box the
+   * trainer's synthetic states are drawn from (finite); the entries past
+   * the observation size must be 0. nasdqn_trainer_step does nothing on
+   * such a plant, and NASDQN_AGENT_GROW refuses it. */
+  uint32_t external_observations;         /* 1..NASDQN_MAX_OBSERVATIONS */
+  uint32_t external_actions;              /* 2..8 */
+  float external_low[NASDQN_MAX_OBSERVATIONS];
+  float external_high[NASDQN_MAX_OBSERVATIONS];
+  float external_probe_low[NASDQN_MAX_OBSERVATIONS];
+  float external_probe_high[NASDQN_MAX_OBSERVATIONS];
+  uint32_t external_safe_action;          /* answered for a refused reading, < external_actions */
+  float external_reward_min;              /* per step, <= external_reward_max */
+  float external_reward_max;
+  uint32_t external_horizon;              /* the longest episode, steps, >= 1 */
 } nasdqn_trainer_config;
 
 /* The paper's setup: L {2,3,4} x U {32,64,128} x {relu, tanh, leaky_relu},
@@ -299,7 +321,8 @@ int nasdqn_trainer_init(void* storage, size_t storage_bytes, const nasdqn_traine
 /* One environment step (with its minibatch update, and the architecture
  * update when one falls due). *episode_ended (may be NULL) is 1 when the
  * step ended an episode. NASDQN_FAILED_PRECONDITION once all episodes are
- * done (nothing happens then), so `while (nasdqn_trainer_step(t, 0) == 0)`
+ * done and on NASDQN_PLANT_EXTERNAL, which only act and tell step (nothing
+ * happens then), so `while (nasdqn_trainer_step(t, 0) == 0)`
  * trains to the end. *episode_ended is 0 after every call that did not end
  * an episode, failed calls included. NASDQN_DIVERGED from the step whose
  * update or parameter scan met the first NaN or Inf (nasdqn::trainer_step)
