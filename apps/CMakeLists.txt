@@ -50,6 +50,7 @@ add_library(nasdqn_app_core STATIC
   src/report/combine.cpp
   src/report/cost_plane.cpp
   src/report/m4_act_cost.cpp
+  src/report/published_results.cpp
   src/report/deployed_network.cpp
   src/report/json_mini.cpp
   src/report/kept_summaries.cpp

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "report/published_results.h"
 #include "report/yardstick.h"
 
 using namespace nasdqn_app;
@@ -85,4 +86,40 @@ TEST_CASE("yardstick: percent of optimal") {
   CHECK(std::isnan(percent_of_optimal(Yardstick{}, 150.0)));
   CHECK(std::isnan(percent_of_optimal(given(200.0), std::nan(""))));
   CHECK(std::isnan(percent_of_optimal(given(-5.0), 1.0)));
+}
+
+TEST_CASE("yardstick: a Gymnasium plant's threshold and published results; an external plant's threshold") {
+  ReportOptions cartpole;
+  adapt_threshold({{"plant", "cartpole"}}, Yardstick{}, &cartpole);
+  CHECK(cartpole.metrics.threshold == 475.0);
+  CHECK(cartpole.gymnasium_id == "CartPole-v1");
+  for (const char* id : {"CartPole-v1", "Acrobot-v1", "MountainCar-v0"}) {
+    CAPTURE(id);
+    const std::vector<PublishedResult> published = published_dqn_results(id);
+    REQUIRE(published.size() == 2u);
+    const std::vector<std::vector<std::string>> rows = published_table_rows(published);
+    CHECK(rows.front().front().find("rl-baselines3-zoo") != std::string::npos);
+    CHECK(rows.back().front().find("CleanRL") != std::string::npos);
+    CHECK(rows.front().size() == published_table_header().size());
+  }
+  CHECK(published_dqn_results("").empty());
+  CHECK(published_dqn_results("Pendulum-v1").empty());
+  ReportOptions pendulum;
+  adapt_threshold({{"env.init_theta", "0.100000001"}}, given(199.93), &pendulum);
+  CHECK(pendulum.gymnasium_id.empty());
+
+  // A plant outside the library: its declared threshold, or else the best
+  // return an episode can earn.
+  ReportOptions declared;
+  adapt_threshold({{"plant", "external"}, {"external.horizon", "200"}, {"external.reward_max", "0"},
+                   {"external.solved_return", "-110"}},
+                  Yardstick{}, &declared);
+  CHECK(declared.metrics.threshold == -110.0);
+  CHECK(declared.threshold_note.find("the plant's declared reward threshold") != std::string::npos);
+  CHECK(declared.gymnasium_id.empty());
+  ReportOptions undeclared;
+  adapt_threshold({{"plant", "external"}, {"external.horizon", "100"}, {"external.reward_max", "1"}}, Yardstick{},
+                  &undeclared);
+  CHECK(undeclared.metrics.threshold == 100.0);
+  CHECK(undeclared.threshold_note.find("declares no reward threshold") != std::string::npos);
 }

@@ -21,6 +21,10 @@ struct ReportOptions {
   // Why metrics.threshold is not the paper's 150 (yardstick.h), shown with
   // the method notes; empty when it is.
   std::string threshold_note;
+  // The Gymnasium environment the runs' plant follows ("" for the
+  // pendulum and for a plant outside the library): its published DQN
+  // results stand beside the greedy means (published_results.h).
+  std::string gymnasium_id;
 };
 
 struct ReportContents {

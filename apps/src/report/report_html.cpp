@@ -1,6 +1,7 @@
 #include "report/report_html.h"
 
 #include "report/cost_plane.h"
+#include "report/published_results.h"
 #include "report/report_format.h"
 #include "report/transfer_table.h"
 #include "report/report_tables.h"
@@ -89,6 +90,12 @@ std::string report_html(const ReportContents& report, const std::vector<Figure>&
   for (const MetricColumn& metric : summary_metrics(report.options)) {
     out += "<h3>" + html_escape(metric.title) + "</h3>\n";
     out += html_table(metric_table_header(), metric_table_rows(report, metric));
+  }
+  const std::vector<PublishedResult> published = published_dqn_results(report.options.gymnasium_id);
+  if (!published.empty()) {
+    out += "<h3>Published DQN results on " + html_escape(report.options.gymnasium_id) + "</h3>\n<p>" +
+           html_escape(kPublishedNote) + "</p>\n";
+    out += html_table(published_table_header(), published_table_rows(published));
   }
   out += "<h3>P(NAS-DQN beats agent) on final_mean</h3>\n";
   if (find_agent(report.agents, "nas") == nullptr) {

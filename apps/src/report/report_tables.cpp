@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "report/cost_plane.h"
+#include "report/published_results.h"
 #include "report/report_format.h"
 #include "report/transfer_table.h"
 
@@ -155,6 +156,12 @@ std::string summary_markdown(const ReportContents& report) {
   for (const MetricColumn& metric : summary_metrics(report.options)) {
     out += "\n### " + metric.title + "\n\n";
     out += md_table(metric_table_header(), metric_table_rows(report, metric));
+  }
+  const std::vector<PublishedResult> published = published_dqn_results(report.options.gymnasium_id);
+  if (!published.empty()) {
+    out += "\n### Published DQN results on " + report.options.gymnasium_id + "\n\n" + std::string(kPublishedNote) +
+           "\n\n";
+    out += md_table(published_table_header(), published_table_rows(published));
   }
   out += "\n### P(NAS-DQN beats agent) on final_mean\n\n";
   if (find_agent(report.agents, "nas") == nullptr) {

@@ -145,6 +145,7 @@ void adapt_threshold(const ConfigParams& params, const Yardstick& yardstick, Rep
       return;
     }
     options->metrics.threshold = static_cast<double>(spec.solved_return);
+    options->gymnasium_id = spec.gymnasium_id;
     std::string note = (*spec.gymnasium_id != '\0' ? "The threshold is Gymnasium's reward threshold for " +
                                                          std::string(spec.gymnasium_id)
                                                    : std::string("The threshold is the plant's declared reward threshold")) +
