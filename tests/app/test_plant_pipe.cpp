@@ -12,9 +12,11 @@ using namespace nasdqn_app_test;
 
 namespace {
 
-// Small runs: 40-step episodes, learning from step 30.
+// Small runs of the cartpole scenario's learner (apps/src/run/scenarios.cpp):
+// 40-step episodes, learning from step 30.
 const std::string kTiny = "--episodes 12 --interval 4 --set dqn.learning_starts=30 --set dqn.batch_size=8 "
-                          "--set dqn.replay_capacity=200 --checkpoint-every 4";
+                          "--set dqn.replay_capacity=200 --checkpoint-every 4 --set dqn.learning_rate=0.01 "
+                          "--set dqn.huber_delta=10 --set dqn.grad_clip=10 --set dqn.bootstrap_on_time_limit=true";
 
 struct PipeOutcome {
   int trainer = -1;  // nasdqn's exit status
@@ -107,12 +109,11 @@ TEST_CASE("a CartPole over the pipe trains to the built-in cartpole's bits, its 
     check_same_run(a, dir + "/piped-" + agent, std::string(agent) + "-seed3");
   }
   // nas's update after the final episode switched: its post-update
-  // network is evaluated over the pipe too.
+  // network is evaluated over the pipe too, after its own 'evaluate'.
   const std::string ja = slurp(dir + "/builtin-nas/runs/nas-seed3-run.json");
-  if (json_value(ja, "final_switch") == "true") {
-    CHECK(json_value(ja, "greedy_mean_post_update") ==
-          json_value(slurp(dir + "/piped-nas/runs/nas-seed3-run.json"), "greedy_mean_post_update"));
-  }
+  REQUIRE(json_value(ja, "final_switch") == "true");
+  CHECK(json_value(ja, "greedy_mean_post_update") ==
+        json_value(slurp(dir + "/piped-nas/runs/nas-seed3-run.json"), "greedy_mean_post_update"));
   // The configuration names the plant's description.
   const std::string config = slurp(dir + "/piped-nas/config.json");
   CHECK(config.find("\"plant\": \"external\"") != std::string::npos);

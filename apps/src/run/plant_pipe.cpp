@@ -212,7 +212,9 @@ PipeStep pipe_step(PlantPipe& pipe, nasdqn::Trainer& t, const nasdqn::TrainerSin
 bool pipe_evaluate(PlantPipe& pipe, nasdqn::Policy& policy, std::uint32_t episodes, nasdqn::ReturnStats* out) {
   const std::uint32_t n = policy.net.arch.inputs;
   const std::uint32_t actions = policy.net.arch.outputs;
-  const char* word = pipe.evaluating ? "end" : "evaluate";
+  // Each network's evaluation is announced, so that a plant with a fixed
+  // set of evaluation starts can give every network the same ones.
+  const char* word = "evaluate";
   pipe.evaluating = true;
   nasdqn::ReturnStats stats;
   float q[nasdqn::kMaxActionCount];

@@ -10,8 +10,9 @@
 //   plant  -> trainer   step <reward> <terminated 0|1> <truncated 0|1> <observation>
 //   trainer -> plant    action <a> [q ...]   the episode goes on
 //                       end                  it ended: send the next reset
-//                       evaluate             it ended the training: the next
-//                                            episodes are greedy evaluation
+//                       evaluate             it ended the training (or the last
+//                                            evaluation): the next episodes
+//                                            evaluate one network greedily
 //                       done                 the run is over: exit
 //                       stop                 the trainer stopped (interrupted)
 //
@@ -64,8 +65,8 @@ PipeStep pipe_step(PlantPipe& pipe, nasdqn::Trainer& trainer, const nasdqn::Trai
 
 // `episodes` greedy episodes of `policy` over the pipe (policy_act_checked:
 // a refused reading gets the safe action, as in deployment), their returns
-// in *out. The first call answers the training's last step with
-// "evaluate".
+// in *out. It answers the episode before it (the training's last, or the
+// last of another network's evaluation) with "evaluate".
 bool pipe_evaluate(PlantPipe& pipe, nasdqn::Policy& policy, std::uint32_t episodes, nasdqn::ReturnStats* out);
 
 // The last answer: "done" (the run is over) or "stop" (interrupted); none
