@@ -114,6 +114,10 @@ TEST_CASE("a CartPole over the pipe trains to the built-in cartpole's bits, its 
   REQUIRE(json_value(ja, "final_switch") == "true");
   CHECK(json_value(ja, "greedy_mean_post_update") ==
         json_value(slurp(dir + "/piped-nas/runs/nas-seed3-run.json"), "greedy_mean_post_update"));
+  // Its policy runs through act; evaluate, which simulates, refuses it.
+  const Outcome evaluated = run_cli("evaluate --policy piped-nas/policies/nas-seed3.policy", dir);
+  CHECK(evaluated.exit_code == 2);
+  CHECK(evaluated.err.find("nasdqn act") != std::string::npos);
   // The configuration names the plant's description.
   const std::string config = slurp(dir + "/piped-nas/config.json");
   CHECK(config.find("\"plant\": \"external\"") != std::string::npos);

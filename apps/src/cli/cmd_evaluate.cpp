@@ -74,6 +74,10 @@ int cmd_evaluate(int argc, char** argv, int first) {
   LoadedPolicy policy;
   std::string error;
   if (!load_policy_file(file, &policy, &error)) return usage_error("evaluate", error);
+  if (policy.policy.plant == nasdqn::PlantKind::kExternal) {
+    return usage_error("evaluate", "the policy is of a plant outside the library, which only that plant can run: "
+                                   "answer its readings with nasdqn act --policy " + file);
+  }
   nasdqn::Rng rng = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
   const nasdqn::Status s = nasdqn::policy_evaluate(policy.policy, config.plant, rng, episodes, &stats);
