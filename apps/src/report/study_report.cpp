@@ -92,10 +92,15 @@ Table claims_table(const ScenarioResult& s) {
 }
 
 std::string yardstick_line(const ScenarioResult& s) {
+  const ReportOptions& o = s.report.options;
+  const std::string whose = !o.gymnasium_id.empty() ? " (Gymnasium's reward threshold for " + o.gymnasium_id + ")"
+                            : o.threshold_note.empty() ? " (the paper's)"
+                            : s.yardstick.known        ? " (75% of optimal)"
+                                                       : " (the plant's)";
   const std::string threshold = "; episodes to threshold: the first episode whose " +
-                                std::to_string(s.report.options.metrics.rolling_window) + "-episode mean exceeds " +
-                                fmt_num(s.report.options.metrics.threshold) +
-                                (s.report.options.threshold_note.empty() ? " (the paper's)" : " (75% of optimal)");
+                                std::to_string(o.metrics.rolling_window) + "-episode mean exceeds " +
+                                fmt_num(o.metrics.threshold) + whose;
+  if (!o.gymnasium_id.empty()) return "returns in the plant's own units (it has no DP optimum)" + threshold;
   if (!s.yardstick.known) return "optimal return unknown (no valid pendulum in config.json)" + threshold;
   return "optimal mean return " + fmt_num(s.yardstick.optimal) + ", zero torque " + fmt_num(s.yardstick.zero_torque) +
          ", uniformly random actions " + fmt_num(s.yardstick.random_action) +
