@@ -140,6 +140,18 @@ TEST_CASE("an ended pipe is a clean stop; --resume with the plant again gives th
   INFO(resumed.err);
   REQUIRE(resumed.trainer == 0);
   check_same_run(dir + "/straight", dir + "/cut", "nas-seed3");
+  // A pipe that ends in the final evaluation (after the answer to episode
+  // 12, "evaluate"): the training stays checkpointed, and a resume answers
+  // the header with "evaluate" and evaluates again, to the same numbers.
+  const PipeOutcome in_eval = run_piped("--seed 3 --horizon 40 --stop-after 12", piped_args("nas", "eval-cut"), dir);
+  CHECK(in_eval.trainer == 0);
+  CHECK(in_eval.err.find("end of input during the final evaluation") != std::string::npos);
+  CHECK(line_count(in_eval.err) == 1);
+  const PipeOutcome evaluated = run_piped("--seed 3 --horizon 40", piped_args("nas", "eval-cut") + " --resume", dir);
+  INFO(evaluated.err);
+  REQUIRE(evaluated.trainer == 0);
+  CHECK(evaluated.plant == 0);
+  check_same_run(dir + "/straight", dir + "/eval-cut", "nas-seed3");
   // A finished run: the plant is told so at once.
   const PipeOutcome again = run_piped("--seed 3 --horizon 40", piped_args("nas", "cut") + " --resume", dir);
   CHECK(again.trainer == 0);
@@ -198,10 +210,15 @@ TEST_CASE("the plant's header is validated like any configuration, and the agent
       {"plant observations=2 actions=3 low=-1,-2 high=1,2 reward_min=-1 reward_max=0", "lacks horizon="},
       {good + " colour=red", "header item 'colour=red'"},
       {good + " horizon=5", "names horizon twice"},
-      {"plant observations=9 actions=3 low=-1,-2 high=1,2 reward_min=-1 reward_max=0 horizon=100", "external.observations"},
+      {"plant observations=9 actions=3 low=-1,-2 high=1,2 reward_min=-1 reward_max=0 horizon=100", "low has 2 values, observations=9"},
       {"plant observations=2 actions=3 low=-1,-2 high=1,-3 reward_min=-1 reward_max=0 horizon=100", "external.low and external.high"},
       {"plant observations=2 actions=3 low=-1,x high=1,2 reward_min=-1 reward_max=0 horizon=100", "external.low"},
       {"plant observations=2 actions=3 low=-inf,-2 high=inf,2 reward_min=-1 reward_max=0 horizon=100", "finite width"},
+      {"plant observations=3 actions=3 low=-1,-2,-3 high=1,2,3 probe_low=-1,-1 probe_high=1,1,1 reward_min=-1 "
+       "reward_max=0 horizon=100",
+       "probe_low has 2 values, observations=3"},
+      {"plant observations=2 actions=3 low=-1,-2,0 high=1,2 reward_min=-1 reward_max=0 horizon=100",
+       "low has 3 values, observations=2"},
       {good + " safe_action=3", "external.safe_action"},
   };
   for (const auto& c : cases) {
@@ -210,6 +227,7 @@ TEST_CASE("the plant's header is validated like any configuration, and the agent
     CHECK(o.exit_code == 2);
     CHECK(line_count(o.err) == 1);
     CHECK(o.err.find(c.words) != std::string::npos);
+    CHECK(o.out == "stop\n");  // the header is answered
   }
   for (const char* agent : {"grow", "race"}) {
     CAPTURE(agent);
@@ -222,6 +240,10 @@ TEST_CASE("the plant's header is validated like any configuration, and the agent
   CHECK(ended.exit_code == 0);
   CHECK(ended.out == "ready 0\n");
   CHECK(run_cli("train --agent medium --seed 1 --q --out h3", dir).exit_code == 2);
+  // An external plant without the pipe would have nothing to step it.
+  const Outcome unpiped = run_cli("train --agent medium --seed 1 --set plant=external --out h4", dir);
+  CHECK(unpiped.exit_code == 2);
+  CHECK(unpiped.err.find("train it with nasdqn train --plant stdio") != std::string::npos);
 }
 
 TEST_CASE("--q: every action line carries the Q-values") {

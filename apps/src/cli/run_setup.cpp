@@ -45,6 +45,10 @@ int prepare_runs(const std::string& command, ExperimentOptions& o, const RunOpti
       s.resume = ro.resume;
       const nasdqn::Status st = nasdqn::trainer_config_validate(s.config);
       if (!st.ok()) return usage_error(command, std::string("invalid configuration: ") + st.message);
+      if (!nasdqn::plant_simulated(s.config.plant) && !ro.plant_over_pipe) {
+        return usage_error(command, "plant=external is a plant outside the library, which only that plant can step: "
+                                    "train it with nasdqn train --plant stdio");
+      }
       specs->push_back(s);
     }
   }

@@ -17,6 +17,9 @@ namespace nasdqn_app {
 struct RunOptions {
   std::uint32_t checkpoint_every = 50;
   bool resume = false;
+  // The plant is the program on the other end of a pipe (train --plant
+  // stdio); without it an external plant is refused, as nothing would step it.
+  bool plant_over_pipe = false;
 };
 
 // Parses --checkpoint-every and --resume. *handled false: not one of them.

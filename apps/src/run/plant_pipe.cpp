@@ -19,13 +19,17 @@ void split_word(const std::string& line, std::string* word, std::string* rest) {
 
 bool bad(PlantPipe& pipe, const std::string& what) {
   pipe.error = "plant line " + std::to_string(pipe.line_number) + ": " + what;
+  pipe.bad_line = true;
   return false;
 }
 
-// The next line; false at the end of input (pipe.error empty) or when a
-// stop signal interrupted the read.
+// The next line; false at the end of input (pipe.ended) or when a stop
+// signal interrupted the read.
 bool next_line(PlantPipe& pipe, std::string* line) {
-  if (!nasdqn_host::read_stdin_line(line)) return false;
+  if (!nasdqn_host::read_stdin_line(line)) {
+    pipe.ended = true;
+    return false;
+  }
   pipe.line_number += 1;
   return true;
 }
@@ -156,13 +160,34 @@ bool read_plant_header(PlantPipe& pipe, std::vector<std::string>* settings) {
   for (const char* key : kRequired) {
     if (seen.count(key) == 0u) return bad(pipe, std::string("the header lacks ") + key + "=");
   }
+  // Each list has one value per observation: a short or a long one would
+  // otherwise read as zeros or be cut.
+  std::string observations;
+  for (const std::string& kv : *settings) {
+    if (kv.rfind("external.observations=", 0) == 0) observations = kv.substr(22);
+  }
+  const std::string prefix = "external.";
+  for (const std::string& kv : *settings) {
+    if (kv.rfind(prefix, 0) != 0) continue;
+    const std::size_t eq = kv.find('=');
+    const std::string key = kv.substr(prefix.size(), eq - prefix.size());
+    if (key != "low" && key != "high" && key != "probe_low" && key != "probe_high") continue;
+    std::size_t values = 1;
+    for (const char c : kv.substr(eq + 1)) values += c == ',' ? 1u : 0u;
+    if (std::to_string(values) != observations) {
+      return bad(pipe, key + " has " + std::to_string(values) + " values, observations=" + observations);
+    }
+  }
   if (seen.count("probe_low") == 0u) settings->push_back("external.probe_low=" + low);
   if (seen.count("probe_high") == 0u) settings->push_back("external.probe_high=" + high);
   return true;
 }
 
-bool pipe_ready(PlantPipe& pipe, std::uint32_t episodes_done) {
-  return answer(pipe, "ready " + std::to_string(episodes_done));
+bool pipe_ready(PlantPipe& pipe, std::uint32_t episodes_done, bool training_done) {
+  if (!training_done) return answer(pipe, "ready " + std::to_string(episodes_done));
+  // The evaluation's own announcement, answered to the header instead.
+  pipe.evaluating = true;
+  return answer(pipe, "evaluate");
 }
 
 PipeStep pipe_step(PlantPipe& pipe, nasdqn::Trainer& t, const nasdqn::TrainerSink* sink, nasdqn::StepEvents* events) {
@@ -213,7 +238,8 @@ bool pipe_evaluate(PlantPipe& pipe, nasdqn::Policy& policy, std::uint32_t episod
   const std::uint32_t n = policy.net.arch.inputs;
   const std::uint32_t actions = policy.net.arch.outputs;
   // Each network's evaluation is announced, so that a plant with a fixed
-  // set of evaluation starts can give every network the same ones.
+  // set of evaluation starts can give every network the same ones (the
+  // first may have been announced already, in answer to the header).
   const char* word = "evaluate";
   pipe.evaluating = true;
   nasdqn::ReturnStats stats;

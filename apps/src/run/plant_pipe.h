@@ -37,6 +37,8 @@ struct PlantPipe {
   bool owes_answer = false;      // the last line ended an episode and awaits end/evaluate/done
   bool evaluating = false;       // the final greedy evaluation has begun
   std::string error;             // what the last failed call saw
+  bool bad_line = false;         // a line broke the protocol (error says which)
+  bool ended = false;            // standard input ended (or a stop signal interrupted a read)
 };
 
 // Reads the header line and turns it into the settings it stands for
@@ -46,8 +48,10 @@ struct PlantPipe {
 // low/high and safe_action to 0.
 bool read_plant_header(PlantPipe& pipe, std::vector<std::string>* settings);
 
-// Tells the plant where the run stands: "ready <episodes done>".
-bool pipe_ready(PlantPipe& pipe, std::uint32_t episodes_done);
+// Tells the plant where the run stands: "ready <episodes done>", or
+// "evaluate" when the training is done and only the final greedy
+// evaluation remains (a run resumed after the pipe ended in it).
+bool pipe_ready(PlantPipe& pipe, std::uint32_t episodes_done, bool training_done);
 
 enum class PipeStep : std::uint8_t {
   kStepped,     // one environment step was taken (*events says what it did)

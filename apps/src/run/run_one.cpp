@@ -154,7 +154,7 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
     result.switches = trainer.switches;
     result.episodes_done = trainer.episodes_done;
   };
-  if (spec.pipe != nullptr && !pipe_ready(*spec.pipe, trainer.episodes_done)) {
+  if (spec.pipe != nullptr && !pipe_ready(*spec.pipe, trainer.episodes_done, nasdqn::trainer_finished(trainer))) {
     result.error = spec.pipe->error;
     return result;
   }

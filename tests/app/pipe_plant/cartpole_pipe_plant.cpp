@@ -9,7 +9,8 @@
 //   cartpole_pipe_plant --seed K [--horizon H] [--stop-after N] [--bad KIND] [--q]
 //
 // --stop-after N closes the pipe after episode N's end (a clean end of
-// input); --bad KIND sends one line that breaks the protocol in episode 2
+// input; episodes are counted on from those the trainer said were done, the
+// evaluation's included); --bad KIND sends one line that breaks the protocol in episode 2
 // (nan, count, word, step-first, reset-mid, reward, flag); --q expects the
 // Q-values in every action line. Exit 0 when the trainer said done or
 // stop, 3 on anything unexpected.
@@ -91,10 +92,18 @@ int main(int argc, char** argv) {
   }
   std::string line;
   if (!std::getline(std::cin, line)) return fail("no answer to the header");
-  if (line.rfind("ready ", 0) != 0) return line == "stop" || line == "done" ? 0 : fail("expected ready, got " + line);
-  const long done_before = std::strtol(line.c_str() + 6, nullptr, 10);
+  if (line == "stop" || line == "done") return 0;
   nasdqn::Rng starts = nasdqn::rng_for_stream(seed, nasdqn::RngStream::kEnvironment);
-  for (long e = 0; e < done_before; ++e) (void)nasdqn::plant_reset(plant, starts);  // the episodes already run
+  long done_before = 0;
+  if (line == "evaluate") {
+    // A run resumed after its training: only the evaluation remains.
+    starts = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
+  } else if (line.rfind("ready ", 0) == 0) {
+    done_before = std::strtol(line.c_str() + 6, nullptr, 10);
+    for (long e = 0; e < done_before; ++e) (void)nasdqn::plant_reset(plant, starts);  // the episodes already run
+  } else {
+    return fail("expected ready or evaluate, got " + line);
+  }
 
   for (long episode = done_before + 1;; ++episode) {
     nasdqn::PlantState state = nasdqn::plant_reset(plant, starts);
