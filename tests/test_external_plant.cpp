@@ -147,6 +147,25 @@ TEST_CASE("external plant: its description is validated, each bad value by name"
   c.external.horizon = 0;
   refused(c, "external.horizon");
 
+  // The library holds no state of it: a reset is the empty state, a step
+  // (which no valid trainer takes) an ended episode, never a loop.
+  Rng rng = rng_from_seed(5);
+  const Rng before = rng;
+  PlantState state = plant_reset(p, rng);
+  CHECK(std::memcmp(&rng, &before, sizeof rng) == 0);  // draws nothing
+  CHECK(state.t == 0u);
+  CHECK(plant_check_state(p, state).ok());
+  float observation[kMaxObservationSize] = {9.0f};
+  plant_observe(p, state, observation);
+  CHECK(observation[0] == 0.0f);
+  const PlantStep step = plant_step(p, &state, 1);
+  CHECK(step.terminated);
+  CHECK_FALSE(step.truncated);
+  CHECK(step.reward == 0.0f);
+  PlantState later;
+  later.t = 3;
+  CHECK(plant_check_state(p, later).code == StatusCode::kInvalidArgument);
+
   const PlantSpec spec = plant_spec(p);
   CHECK(std::string(spec.name) == "external");
   CHECK(std::string(spec.observation_names) == "o0");
