@@ -16,7 +16,8 @@ using Bytes = std::vector<std::uint8_t>;
 // Runs an accepted policy: every call of the run phase, on observations
 // near and far from upright (policy.h: it cannot fail), of the size its
 // plant gives (the rows hold the most any plant takes), and two greedy
-// episodes of its own plant; another plant's evaluation is refused.
+// episodes of its own plant; another plant's evaluation is refused, and a
+// plant outside the library's always is (nothing can simulate it).
 void use(nasdqn::Policy& policy) {
   const float observations[][nasdqn::kMaxObservationSize] = {
       {1.0f, 0.0f, 0.0f}, {-1.0f, 0.0f, 8.0f}, {0.6f, -0.8f, -8.0f, 0.1f}};
@@ -31,6 +32,11 @@ void use(nasdqn::Policy& policy) {
   plant.cartpole.horizon = 6;
   nasdqn::Rng rng = nasdqn::rng_for_stream(nasdqn::kEvaluationSeed, nasdqn::RngStream::kEvaluation);
   nasdqn::ReturnStats stats;
+  if (!nasdqn::plant_simulated(plant)) {
+    if (nasdqn::policy_evaluate(policy, plant, rng, 2, &stats).code != nasdqn::StatusCode::kInvalidArgument) std::abort();
+    if (policy.safe_action >= policy.net.arch.outputs) std::abort();
+    return;
+  }
   if (!nasdqn::policy_evaluate(policy, plant, rng, 2, &stats).ok() || stats.count != 2) std::abort();
   plant.kind = policy.plant == nasdqn::PlantKind::kPendulum ? nasdqn::PlantKind::kCartPole : nasdqn::PlantKind::kPendulum;
   if (nasdqn::policy_evaluate(policy, plant, rng, 2, &stats).ok()) std::abort();
@@ -111,6 +117,21 @@ bool write_policy_seeds(const std::string& out_dir, const std::string& fixture_d
     Bytes blob = blob_of(nasdqn::arch_for_sizes({2, 5, Activation::kRelu}, 4, 2), seed++, cartpole);
     if (blob.empty()) return false;
     seeds.emplace_back("blob-cartpole-2x5-relu", blob);
+  }
+  {
+    // A plant outside the library: its own sizes, box and safe action.
+    nasdqn::PlantConfig external;
+    external.kind = nasdqn::PlantKind::kExternal;
+    external.external.observation_size = 2;
+    external.external.action_count = 3;
+    external.external.low[1] = -5.0f;
+    external.external.high[1] = 5.0f;
+    external.external.probe_low[1] = -1.0f;
+    external.external.probe_high[1] = 1.0f;
+    external.external.safe_action = 2;
+    Bytes blob = blob_of(nasdqn::arch_for_sizes({1, 3, Activation::kTanh}, 2, 3), seed++, external);
+    if (blob.empty()) return false;
+    seeds.emplace_back("blob-external-1x3-tanh", blob);
   }
   for (const auto& s : seeds) {
     std::ofstream(out_dir + "/seed-" + s.first, std::ios::binary)
