@@ -1,19 +1,9 @@
 #include "hil_loop.h"
 
 #include "hil_rig.h"
+#include "nasdqn/hash.h"
 
 namespace hil {
-namespace {
-
-constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-void fnv_bytes(std::uint64_t* h, const void* data, std::size_t n) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < n; ++k) *h = (*h ^ p[k]) * kFnvPrime;
-}
-
-}  // namespace
 
 int example_config(nasdqn_trainer_config* c) {
   const int s = nasdqn_trainer_config_mcu(c, NASDQN_AGENT_NAS);
@@ -56,7 +46,7 @@ int run_example(void* storage, std::size_t storage_bytes, std::uint8_t* blob, st
   Rig rig;
   rig_seed(&rig, 2024u);
   float reading[kObservations];
-  std::uint64_t hash = kFnvOffset;
+  nasdqn::Hasher hash;
   for (std::uint32_t episode = 0; episode < kEpisodes; ++episode) {
     // The loop a firmware runs once per period.
     rig_reset(&rig, reading);
@@ -71,7 +61,7 @@ int run_example(void* storage, std::size_t storage_bytes, std::uint8_t* blob, st
       episode_return = episode_return + step.reward;
     }
     out->returns[episode] = episode_return;
-    fnv_bytes(&hash, &episode_return, sizeof episode_return);
+    nasdqn::hash_f32(hash, episode_return);
   }
   nasdqn_trainer_progress progress;
   s = nasdqn_trainer_progress_get(trainer, &progress);
@@ -80,8 +70,8 @@ int run_example(void* storage, std::size_t storage_bytes, std::uint8_t* blob, st
   std::size_t written = 0;
   s = nasdqn_trainer_policy_blob(trainer, blob, blob_capacity, &written);
   if (s != NASDQN_OK) return s;
-  fnv_bytes(&hash, blob, written);
-  out->hash = hash;
+  for (std::size_t k = 0; k < written; ++k) nasdqn::hash_u8(hash, blob[k]);
+  out->hash = hash.state;
   return NASDQN_OK;
 }
 

@@ -26,7 +26,7 @@ constexpr std::size_t kStorageBytes = 96u * 1024u;
 int example_config(nasdqn_trainer_config* config);
 
 struct RunResult {
-  std::uint64_t hash = 0;  // FNV-1a of every episode's return bits, then the deployed policy blob
+  std::uint64_t hash = 0;  // nasdqn::Hasher over every episode's return bits, then the deployed policy blob
   float returns[kEpisodes] = {};
   std::uint32_t switches = 0;
   std::size_t storage_bytes = 0;  // what nasdqn_trainer_storage_bytes asked for
