@@ -51,7 +51,7 @@ int train_over_pipe(ExperimentOptions& o, const RunOptions& given, bool with_q) 
   const std::string resume = "nasdqn train --plant stdio --resume --out " + o.out_dir +
                              " (and the same --agent/--seed/--set options)";
   // A broken line, in training or in the final evaluation: one line, exit 2.
-  if (r.bad_input || pipe.bad_line) return refuse(pipe.error + " (the last checkpoint is intact)");
+  if (pipe.bad_line) return refuse(pipe.error + " (the last checkpoint is intact)");
   if (!r.ok && pipe.ended) {
     // The pipe ended in the final evaluation: the training is checkpointed.
     std::fprintf(stderr, "nasdqn train: %s: the training is checkpointed; continue with %s\n", pipe.error.c_str(),

@@ -186,7 +186,6 @@ bool read_plant_header(PlantPipe& pipe, std::vector<std::string>* settings) {
 bool pipe_ready(PlantPipe& pipe, std::uint32_t episodes_done, bool training_done) {
   if (!training_done) return answer(pipe, "ready " + std::to_string(episodes_done));
   // The evaluation's own announcement, answered to the header instead.
-  pipe.evaluating = true;
   return answer(pipe, "evaluate");
 }
 
@@ -241,7 +240,6 @@ bool pipe_evaluate(PlantPipe& pipe, nasdqn::Policy& policy, std::uint32_t episod
   // set of evaluation starts can give every network the same ones (the
   // first may have been announced already, in answer to the header).
   const char* word = "evaluate";
-  pipe.evaluating = true;
   nasdqn::ReturnStats stats;
   float q[nasdqn::kMaxActionCount];
   for (std::uint32_t e = 0; e < episodes; ++e) {

@@ -35,7 +35,6 @@ struct PlantPipe {
   std::size_t line_number = 0;   // of standard input, for error messages
   bool in_episode = false;       // a reset was read and its episode has not ended
   bool owes_answer = false;      // the last line ended an episode and awaits end/evaluate/done
-  bool evaluating = false;       // the final greedy evaluation has begun
   std::string error;             // what the last failed call saw
   bool bad_line = false;         // a line broke the protocol (error says which)
   bool ended = false;            // standard input ended (or a stop signal interrupted a read)

@@ -175,7 +175,6 @@ RunResult execute_run(const RunSpec& spec, RunProgress* progress) {
         break;
       }
       if (got != PipeStep::kStepped) {
-        result.bad_input = got == PipeStep::kBadInput;
         result.error = spec.pipe->error;
         return result;
       }

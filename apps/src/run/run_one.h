@@ -46,12 +46,11 @@ struct RunResult {
   bool skipped = false;      // resume found the run already finished
   bool interrupted = false;  // stopped by SIGINT/SIGTERM
   // A pipe run: standard input ended before the run did (a clean stop,
-  // like an interruption); bad_input: a line broke the protocol (error
-  // says which). mid_episode: either came inside an episode, so the last
-  // periodic checkpoint stands (an episode of a plant outside the library
-  // cannot be resumed in its middle).
+  // like an interruption; a line that broke the protocol is the pipe's
+  // own record, PlantPipe::bad_line). mid_episode: a stop came inside an
+  // episode, so the last periodic checkpoint stands (an episode of a plant
+  // outside the library cannot be resumed in its middle).
   bool end_of_input = false;
-  bool bad_input = false;
   bool mid_episode = false;
   // Stopped by divergence (ok stays true: the run did what it should, stop
   // at once): one line naming the run, the episode, what went non-finite
