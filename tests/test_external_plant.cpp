@@ -59,32 +59,35 @@ struct Returns {
 void on_episode(void* context, const EpisodeRecord& r) { static_cast<Returns*>(context)->returns.push_back(r.episode_return); }
 void on_decision(void* context, const DecisionRecord&) { static_cast<Returns*>(context)->decisions += 1u; }
 
-// The integrator's loop: `plant` stepped outside the trainer, reset from
-// the trainer's environment stream as trainer_step would.
-void drive(Trainer& t, const PlantConfig& plant, Returns* out) {
+// The integrator's loop: `plant` stepped outside the trainer until
+// `episodes` are done, each started from `env` as trainer_step would start
+// it from the trainer's environment stream.
+void drive_until(Trainer& t, const PlantConfig& plant, Rng& env, std::uint32_t episodes, Returns* out) {
   TrainerSink sink;
   sink.context = out;
   sink.on_episode = on_episode;
   sink.on_decision = on_decision;
-  Rng env = rng_for_stream(t.config.seed, RngStream::kEnvironment);
   const std::uint32_t n = plant_spec(plant).observation_size;
-  PlantState state;
-  float observation[kMaxObservationSize] = {};
-  bool in_episode = false;
-  while (!trainer_finished(t) && !trainer_diverged(t)) {
-    if (!in_episode) {
-      state = plant_reset(plant, env);
-      plant_observe(plant, state, observation);
-      in_episode = true;
+  while (t.episodes_done < episodes && !trainer_finished(t) && !trainer_diverged(t)) {
+    PlantState state = plant_reset(plant, env);
+    float observation[kMaxObservationSize] = {};
+    plant_observe(plant, state, observation);
+    for (bool over = false; !over;) {
+      std::uint32_t action = 0;
+      REQUIRE(trainer_act(t, observation, n, &action).ok());
+      const PlantStep step = plant_step(plant, &state, action);
+      StepEvents events;
+      REQUIRE(trainer_tell(t, step.reward, step.observation, n, step.terminated, step.truncated, &sink, &events).ok());
+      std::memcpy(observation, step.observation, sizeof observation);
+      over = events.episode_ended || events.diverged;
     }
-    std::uint32_t action = 0;
-    REQUIRE(trainer_act(t, observation, n, &action).ok());
-    const PlantStep step = plant_step(plant, &state, action);
-    StepEvents events;
-    REQUIRE(trainer_tell(t, step.reward, step.observation, n, step.terminated, step.truncated, &sink, &events).ok());
-    std::memcpy(observation, step.observation, sizeof observation);
-    in_episode = !events.episode_ended;
   }
+}
+
+// The whole run from the trainer's own environment stream.
+void drive(Trainer& t, const PlantConfig& plant, Returns* out) {
+  Rng env = rng_for_stream(t.config.seed, RngStream::kEnvironment);
+  drive_until(t, plant, env, t.config.total_episodes, out);
 }
 
 std::vector<float> params_of(const MlpView& net) {
@@ -234,43 +237,18 @@ TEST_CASE("external plant: a checkpoint at an episode's end resumes to the same 
   TrainerBox first(config);
   const PlantConfig cartpole = golden_config(0, PlantKind::kCartPole).plant;
   Rng env = rng_for_stream(config.seed, RngStream::kEnvironment);
-  const std::uint32_t n = 4;
-  while (first->episodes_done < 3u) {
-    PlantState state = plant_reset(cartpole, env);
-    float observation[kMaxObservationSize] = {};
-    plant_observe(cartpole, state, observation);
-    for (bool over = false; !over;) {
-      std::uint32_t action = 0;
-      REQUIRE(trainer_act(*first, observation, n, &action).ok());
-      const PlantStep step = plant_step(cartpole, &state, action);
-      StepEvents events;
-      REQUIRE(trainer_tell(*first, step.reward, step.observation, n, step.terminated, step.truncated, nullptr, &events).ok());
-      std::memcpy(observation, step.observation, sizeof observation);
-      over = events.episode_ended;
-    }
-  }
+  Returns first_part;
+  drive_until(*first, cartpole, env, 3u, &first_part);
+  REQUIRE(first->episodes_done == 3u);
   std::vector<std::uint8_t> bytes(checkpoint_size(*first));
   std::size_t written = 0;
   REQUIRE(checkpoint_save(*first, bytes.data(), bytes.size(), &written).ok());
   TrainerBox resumed(config);
   REQUIRE(checkpoint_load(*resumed, bytes.data(), written).ok());
   // The rest of the run, with the plant's stream past its first three starts.
-  TrainerSink none;
-  Rng rest = env;
-  while (!trainer_finished(*resumed)) {
-    PlantState state = plant_reset(cartpole, rest);
-    float observation[kMaxObservationSize] = {};
-    plant_observe(cartpole, state, observation);
-    for (bool over = false; !over;) {
-      std::uint32_t action = 0;
-      REQUIRE(trainer_act(*resumed, observation, n, &action).ok());
-      const PlantStep step = plant_step(cartpole, &state, action);
-      StepEvents events;
-      REQUIRE(trainer_tell(*resumed, step.reward, step.observation, n, step.terminated, step.truncated, &none, &events).ok());
-      std::memcpy(observation, step.observation, sizeof observation);
-      over = events.episode_ended;
-    }
-  }
+  Returns rest;
+  drive_until(*resumed, cartpole, env, config.total_episodes, &rest);
+  REQUIRE(trainer_finished(*resumed));
   CHECK(same_bits(params_of(resumed->online), params_of(straight->online)));
   CHECK(resumed->total_steps == straight->total_steps);
 }
