@@ -12,17 +12,12 @@
 #include "startup.h"
 #include "text.h"
 
+using fw::write_line;
+
 namespace {
 alignas(64) unsigned char g_storage[hil::kStorageBytes];
 std::uint8_t g_blob[6 * 1024];
 hil::RunResult g_result;
-
-void write_line(const char* a, const char* b, const char* c) {
-  port_write(a);
-  port_write(b);
-  port_write(c);
-  port_write("\n");
-}
 }  // namespace
 
 int main() {

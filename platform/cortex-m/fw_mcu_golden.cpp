@@ -10,16 +10,11 @@
 #include "startup.h"
 #include "text.h"
 
+using fw::write_line;
+
 namespace {
 alignas(nasdqn::kStorageAlignment) unsigned char g_storage[nasdqn::kMcuStorageBytes];
 nasdqn::GoldenAgentResult g_results[nasdqn::kMcuGoldenAgentCount];
-
-void write_line(const char* a, const char* b, const char* c) {
-  port_write(a);
-  port_write(b);
-  port_write(c);
-  port_write("\n");
-}
 }  // namespace
 
 int main() {

@@ -4,7 +4,17 @@
 
 #include <cstdint>
 
+#include "port.h"
+
 namespace fw {
+
+// a, b and c, then an end of line, through port_write.
+inline void write_line(const char* a, const char* b, const char* c) {
+  port_write(a);
+  port_write(b);
+  port_write(c);
+  port_write("\n");
+}
 
 // 16 lower-case hex digits and a NUL (out holds 17 chars).
 inline void hex64(std::uint64_t v, char* out) {
